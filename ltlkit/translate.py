@@ -242,7 +242,15 @@ def _prune_alternating(trans: list[_Trans]) -> list[_Trans]:
 def _edges_of_state(
     builder: _Builder, targets_of_state: Iterable[int]
 ) -> list[tuple[int, int, int]]:
-    """The TGBA edges ``(label, target set, marks)`` of the state made of those obligations."""
+    """The TGBA edges ``(label, target set, fulfilled eventualities)`` of that state.
+
+    The marks are not returned: they depend on every eventuality of the formula,
+    and eventualities nested under ``X`` or inside another eventuality are only
+    discovered when a later state is expanded.  :func:`translate_tgba` computes the
+    marks once the whole automaton is built.  (Within this function the marks
+    only decide between edges of the same state through bits of their targets,
+    which are all known, so the partial view is exact there.)
+    """
     trans: list[_Trans] = [(builder.alphabet.full, 0, 0)]
     for i in targets_of_state:
         trans = _prune_alternating(_product(trans, builder.delta(builder.states[i])))
@@ -271,15 +279,17 @@ def _edges_of_state(
         ),
     )
     out: list[tuple[int, int, int]] = []
+    kept_marks: list[int] = []
     for i in order:
         c, t, m, f = items[i]
-        for c2, t2, m2 in out:
+        for (c2, t2, _), m2 in zip(out, kept_marks, strict=True):
             if c & c2 and f & t2 & ~m2 == 0 and builder.weaker(t, t2):
                 c &= ~c2
                 if not c:
                     break
         if c:
-            out.append((c, t, m))
+            out.append((c, t, f))
+            kept_marks.append(m)
     return out
 
 
@@ -301,7 +311,7 @@ def translate_tgba(
     k = 0
     while k < len(order):
         s = order[k]
-        for label, t, marks in _edges_of_state(builder, bits(s)):
+        for label, t, fulfilled in _edges_of_state(builder, bits(s)):
             if t not in number:
                 if len(order) >= max_states:
                     raise LimitError(
@@ -310,17 +320,17 @@ def translate_tgba(
                     )
                 number[t] = len(order)
                 order.append(t)
-            raw_edges.append((number[s], label, number[t], marks))
+            raw_edges.append((number[s], label, t, fulfilled))
         k += 1
     # Acceptance sets: one per eventuality, numbered in order of first appearance.
     ev_bits = list(bits(builder.eventualities))
     set_of = {b: i for i, b in enumerate(ev_bits)}
     edges = []
-    for src, label, dst, marks in raw_edges:
+    for src, label, targets, fulfilled in raw_edges:
         m = 0
-        for b in bits(marks):
+        for b in bits(builder.marks(targets, fulfilled)):
             m |= 1 << set_of[b]
-        edges.append(Edge(src, label, dst, m))
+        edges.append(Edge(src, label, number[targets], m))
     return Automaton(
         alphabet=alphabet,
         num_states=len(order),
