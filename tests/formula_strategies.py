@@ -56,3 +56,35 @@ def lassos(alphabet: Alphabet, max_prefix: int = 4, max_cycle: int = 4) -> st.Se
         st.lists(letter, max_size=max_prefix),
         st.lists(letter, min_size=1, max_size=max_cycle),
     )
+
+
+# Temporal operators weigh more (repeated entries), so eventualities nest under X
+# and inside each other: the shape of the translator bugs that small uniform
+# formulas never reached (issue 8).
+_NESTED_UNARY = (X, X, F, F, G, G, Not)
+_NESTED_BINARY = (U, U, R, R, W, M, And, Or, Implies, Equiv, Xor)
+FIVE_ATOMS = ("a", "b", "c", "d", "e")
+
+
+def nested_formulas(
+    atoms: tuple[str, ...] = FIVE_ATOMS, min_size: int = 5, max_size: int = 25
+) -> st.SearchStrategy[Formula]:
+    """Random formulas of ``min_size``..``max_size`` nodes, biased towards temporal operators.
+
+    The size is drawn first and then split top-down (as Spot's ``randltl`` does),
+    so large formulas are as likely as small ones, unlike ``st.recursive``.
+    """
+    leaves = [ap(a) for a in atoms] * 4 + [TRUE, FALSE]
+
+    @st.composite
+    def sized(draw: st.DrawFn, n: int) -> Formula:
+        if n == 1:
+            return draw(st.sampled_from(leaves))
+        if n == 2 or draw(st.integers(0, 2)) == 0:
+            op = draw(st.sampled_from(_NESTED_UNARY))
+            return op(draw(sized(n - 1)))
+        op2 = draw(st.sampled_from(_NESTED_BINARY))
+        left = draw(st.integers(1, n - 2))
+        return op2(draw(sized(left)), draw(sized(n - 1 - left)))
+
+    return st.integers(min_size, max_size).flatmap(sized)
