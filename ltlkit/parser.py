@@ -59,6 +59,7 @@ _TERMINAL_NAMES = {
     "AND": "'&'",
     "UNTIL": "'U'",
     "RELEASE": "'R'",
+    "RELEASE_V": "'V'",
     "WEAK": "'W'",
     "STRONG": "'M'",
     "NOT": "'!'",

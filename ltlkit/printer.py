@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ltlkit.formula import Formula, Op
 
-__all__ = ["to_spot", "to_unicode", "atom_text", "Syntax", "SPOT", "UNICODE"]
+__all__ = ["to_spot", "to_unicode", "to_spin", "atom_text", "Syntax", "SPOT", "UNICODE", "SPIN"]
 
 # Binding strength, loosest first, as in Spot's grammar.
 _PREC = {
@@ -32,7 +32,7 @@ _PREC = {
 _ATOMIC = 7
 _RIGHT_ASSOC = frozenset({Op.IMPLIES, Op.EQUIV, Op.U, Op.R, Op.W, Op.M})
 
-_KEYWORDS = frozenset({"true", "false", "xor", "U", "R", "W", "M", "X", "F", "G"})
+_KEYWORDS = frozenset({"true", "false", "xor", "U", "R", "V", "W", "M", "X", "F", "G"})
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _SPLITS = re.compile(r"[FGX]*[a-z_]")
 _OP_RUN = re.compile(r"[FGX]+")
@@ -45,7 +45,7 @@ class Syntax:
     true: str
     false: str
     ops: dict[Op, str]
-    glue_unary: bool  # write "Fa" rather than "F a" when the operand is an atom
+    glue_unary: bool  # write "Fa" rather than "F a" when it reads back the same
 
 
 SPOT = Syntax(
@@ -91,6 +91,26 @@ UNICODE = Syntax(
 )
 
 
+#: Spin's (and ltl2ba's) spelling; it has no W, M or xor (see :func:`to_spin`).
+SPIN = Syntax(
+    true="true",
+    false="false",
+    ops={
+        Op.NOT: "!",
+        Op.AND: " && ",
+        Op.OR: " || ",
+        Op.IMPLIES: " -> ",
+        Op.EQUIV: " <-> ",
+        Op.X: "X",
+        Op.F: "<>",
+        Op.G: "[]",
+        Op.U: " U ",
+        Op.R: " V ",
+    },
+    glue_unary=False,  # "Xa" is an identifier for Spin: write "X a"
+)
+
+
 def atom_text(name: str) -> str:
     """An atom as it must be written to be read back: bare when possible, else quoted."""
     if (
@@ -123,7 +143,11 @@ def _render(f: Formula, syn: Syntax) -> str:
         if _prec(arg) < prec:
             text = "(" + text + ")"
         op_text = syn.ops[op]
-        glue = not (text[0].isalnum() or text[0] == "_") or _glues(op_text, text)
+        glue = (
+            not (text[0].isalnum() or text[0] == "_")
+            or not op_text[-1].isalnum()
+            or (syn.glue_unary and _glues(op_text, text))
+        )
         return op_text + ("" if glue else " ") + text
     parts = []
     last = len(f.args) - 1
@@ -163,6 +187,40 @@ def _glues(op_text: str, operand: str) -> bool:
 def to_spot(f: Formula) -> str:
     """The formula in Spot's ASCII syntax, e.g. ``G(a -> F b)`` is ``G(a -> Fb)``."""
     return _render(f, SPOT)
+
+
+def _spin_operators(f: Formula) -> Formula:
+    """``f`` with W, M and xor rewritten into the operators Spin has."""
+    from ltlkit.formula import And, Equiv, Not, Or, R, U, make
+
+    args = [_spin_operators(a) for a in f.args]
+    if f.op is Op.W:  # a W b = b R (a | b)
+        return R(args[1], Or(args[0], args[1]))
+    if f.op is Op.M:  # a M b = b U (a & b)
+        return U(args[1], And(args[0], args[1]))
+    if f.op is Op.XOR:
+        return Not(Equiv(args[0], args[1]))
+    return make(f.op, args) if args else f
+
+
+def to_spin(f: Formula) -> str:
+    """The formula in Spin's syntax, which ltl2ba reads: ``[]``, ``<>``, ``&&``, ``||``, ``V``.
+
+    Spin has no ``W``, ``M`` or ``xor``; they are rewritten (``a W b`` as
+    ``b V (a || b)``, ``a M b`` as ``b U (a && b)``, ``a xor b`` as ``!(a <-> b)``),
+    so the text is equivalent to ``f``, not always identical when read back.
+
+    >>> to_spin(parse_spot("G(a -> F b) & (c W d)"))
+    '[](a -> <>b) && (d V (c || d))'
+    """
+    return _render(_spin_operators(f), SPIN)
+
+
+def parse_spot(text: str) -> Formula:
+    """Parse ``text`` (for this module's examples)."""
+    from ltlkit.parser import parse
+
+    return parse(text)
 
 
 def to_unicode(f: Formula) -> str:
