@@ -62,10 +62,8 @@ from sim.result import AttemptRecord, Frame, RobotOutcome, SimulationResult, Tas
 from sim.settings import SimSettings
 from sim.world import World
 
-__all__ = ["Executor", "PROGRESS"]
+__all__ = ["Executor"]
 
-#: m a box must move for a push to count as moving (the stall test's resolution).
-PROGRESS = 0.02
 #: s a team may spend docking before the attempt counts as stalled.
 DOCK_LIMIT = 20.0
 
@@ -446,7 +444,9 @@ class Executor:
         attempt.pushing = self.t
         x, y = self.world.box_position(k)
         attempt.on_x, attempt.on_y = x, y
-        attempt.ref_x, attempt.ref_y, attempt.ref_t = x, y, self.t
+        # the stall clock starts once the push has leaned in to its full force
+        attempt.ref_x, attempt.ref_y = x, y
+        attempt.ref_t = self.t + self.settings.accel_time
         if job.deadline is not None:
             attempt.deadline = job.deadline
         elif self.window is not None:
@@ -514,7 +514,7 @@ class Executor:
                         if i not in attempt.broken and progress >= at:
                             attempt.broken.append(i)
                             self.robots[i].behaviour.dead = True
-                if math.hypot(x - attempt.ref_x, y - attempt.ref_y) >= PROGRESS:
+                if math.hypot(x - attempt.ref_x, y - attempt.ref_y) >= self.settings.progress:
                     attempt.ref_x, attempt.ref_y, attempt.ref_t = x, y, t
                     attempt.decided = True
                 elif t - attempt.ref_t >= self.settings.stall_time:

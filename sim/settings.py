@@ -28,7 +28,15 @@ key                       default    meaning
 ``no_load``               10.0       the drive's no-load speed as a multiple of the
                                      robot's speed: the drive force falls linearly from the
                                      thrust at rest to 0 there (a DC motor's line)
-``stall_time``            2.0        s a push may show no progress before it has failed
+``stall_time``            2.0        s a push at full force may show no progress before it
+                                     has failed (its clock starts once the push has leaned
+                                     in, ``accel_time`` after the robots start pushing)
+``progress``              0.001      m a box must move within ``stall_time`` to count as
+                                     moving: the stall test's resolution (docs/simulation.md:
+                                     a push of 1.005 × the need at 0.05 m/s moves the box
+                                     2.5 mm/s, one of exactly the need creeps < 0.01 mm/s)
+``wait_limit``            300.0      s without any event before the executor declares the
+                                     longest waiting team stuck and reallocates its task
 ``opening``               "plan"     "plan": the method's plan from the start;
                                      "homologous": §4.1, box k first to robot k (k mod n),
                                      all at once, and the method allocates what is forwarded
@@ -65,6 +73,8 @@ _FLOATS: dict[str, tuple[float, bool]] = {
     "accel_time": (0.0, True),
     "no_load": (1.0, True),
     "stall_time": (0.0, True),
+    "progress": (0.0, True),
+    "wait_limit": (0.0, True),
 }
 _INTS = {"iterations": 1, "lanes": 1, "max_attempts": 1}
 
@@ -86,6 +96,8 @@ class SimSettings:
     accel_time: float = 1.0
     no_load: float = 10.0
     stall_time: float = 2.0
+    progress: float = 0.001
+    wait_limit: float = 300.0
     opening: str = "plan"
     failures: bool = True
     max_attempts: int = 50
