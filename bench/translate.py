@@ -11,15 +11,23 @@ Families:
   pattern library, lists of 3 locations and counts of 3, in both alphabets (the
   event alphabet has one more event, ``idle``, so that "not l1" can happen);
 
-the classic three from ``bench/families/*.ltl``, in the propositional alphabet.  For
-each formula: TGBA states, edges and acceptance sets, state-based BA states and
-edges, and the best-of-``--repeat`` time of each translation in milliseconds; then
-the totals and medians per family, and the issue's targets (median under 20 ms on
-the classic families, every paper pattern with 8 events under 1 s), reported, never
-asserted.
+the classic three from ``bench/families/*.ltl``, in the propositional alphabet.
+
+The output is made of sections (``--section NAME``, repeatable; default all), each
+one function of :data:`SECTIONS`:
+
+* ``spot``: the classic families against Spot 2.12 (``bench/reference/``): per
+  family ltlkit's BA and TGBA state totals beside Spot's, how many formulas have a
+  BA above / equal to / below Spot's, how many BAs are deterministic (ltlkit's and
+  Spot's), and the formulas with the largest excess over Spot;
+* ``tables``: for each formula of each family, TGBA states, edges and acceptance
+  sets, state-based BA states and edges, and the best-of-``--repeat`` time of each
+  translation in milliseconds; then the totals and medians per family, and the
+  issue's targets (median under 20 ms on the classic families, every paper pattern
+  with 8 events under 1 s), reported, never asserted.
 
 Run ``python bench/translate.py`` (``--quick`` for a short run, ``--family NAME``
-for one family).
+for one family of the tables, ``--section spot`` for the comparison only).
 """
 
 from __future__ import annotations
@@ -49,7 +57,10 @@ from ltlkit.patterns import (  # noqa: E402
 from ltlkit.printer import to_spot  # noqa: E402
 
 FAMILY_DIR = Path(__file__).resolve().parent / "families"
+REFERENCE = Path(__file__).resolve().parent / "reference" / "spot-2.12-sizes.tsv"
 CLASSIC = ("dwyer", "eh", "sb")
+#: The family names of the reference table.
+REFERENCE_FAMILY = {"dwyer": "dac", "eh": "eh", "sb": "sb"}
 PAPER_PATTERNS: dict[str, Callable[[list[str]], Formula]] = {
     "reach_avoid": lambda ev: reach_avoid(ev[:-1], ev[-1]),
     "sequence": sequence,
@@ -249,27 +260,128 @@ def _translator() -> Callable[..., object]:
     return translate
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the benchmark and print the tables."""
-    parser = argparse.ArgumentParser(
-        description="Translate the benchmark families and print sizes and times."
+@dataclass(frozen=True)
+class Reference:
+    """Spot 2.12's automata for one formula (one row of the reference table)."""
+
+    family: str
+    formula: str
+    ba_states: int
+    ba_deterministic: bool
+    tgba_states: int
+    tgba_sets: int
+
+
+@dataclass(frozen=True)
+class Compared:
+    """ltlkit's automata for one formula beside Spot's."""
+
+    family: str
+    formula: Formula
+    ref: Reference
+    ba_states: int
+    ba_deterministic: bool
+    tgba_states: int
+    tgba_sets: int
+
+    @property
+    def excess(self) -> tuple[int, int]:
+        """BA and TGBA states above Spot's (negative: below)."""
+        return self.ba_states - self.ref.ba_states, self.tgba_states - self.ref.tgba_states
+
+
+def read_reference(path: Path = REFERENCE) -> dict[str, list[Reference]]:
+    """The reference table, per family of ``bench/families`` (rows in file order)."""
+    by_name = {v: k for k, v in REFERENCE_FAMILY.items()}
+    out: dict[str, list[Reference]] = {fam: [] for fam in CLASSIC}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if not line or line.startswith("#"):
+            continue
+        fam, text, ba, det, tgba, sets = line.split("\t")
+        out[by_name[fam]].append(
+            Reference(by_name[fam], text, int(ba), det == "1", int(tgba), int(sets))
+        )
+    return out
+
+
+def compare_family(family: str, refs: Sequence[Reference]) -> list[Compared]:
+    """Translate every formula of ``family`` to a TGBA and a BA, beside its reference row."""
+    translate = _translator()
+    cases = family_cases(family, None)
+    if len(cases) != len(refs):
+        raise SystemExit(
+            f"bench/translate.py: {family} has {len(cases)} formulas, the reference {len(refs)}"
+        )
+    out = []
+    for case, ref in zip(cases, refs, strict=True):
+        tgba = translate(case.formula, kind="tgba")
+        ba = translate(case.formula, kind="ba")
+        out.append(
+            Compared(
+                family, case.formula, ref, ba.num_states,  # type: ignore[attr-defined]
+                ba.is_deterministic, tgba.num_states, tgba.num_sets,  # type: ignore[attr-defined]
+            )
+        )
+    return out
+
+
+def section_spot(args: argparse.Namespace) -> None:
+    """The classic families against Spot 2.12: totals, above/equal/below, determinism."""
+    refs = read_reference()
+    rows: list[Compared] = []
+    print("\n== sizes against Spot 2.12 (ltl2tgba -B for the BA, ltl2tgba for the TGBA)")
+    head = (
+        f"{'family':<8} {'n':>3} {'BA':>5} {'Spot':>5} {'TGBA':>5} {'Spot':>5} "
+        f"{'above':>5} {'equal':>5} {'below':>5} {'>+1':>4} {'det':>4} {'Spot':>5}"
     )
-    parser.add_argument(
-        "--family", action="append", choices=("paper", *CLASSIC, "menghi"),
-        help="only this family (repeatable; default: all)",
-    )
-    parser.add_argument("--quick", action="store_true",
-                        help="n = 1..4 events, the first 10 formulas of each family, one run each")
-    parser.add_argument("--repeat", type=int, default=3, help="best of this many runs (default 3)")
-    parser.add_argument("--width", type=int, default=44, help="formula column width")
-    args = parser.parse_args(argv)
+    print(head)
+    print("-" * len(head))
+
+    def line(name: str, group: Sequence[Compared]) -> None:
+        ba = sum(c.ba_states for c in group)
+        tgba = sum(c.tgba_states for c in group)
+        above = sum(c.excess[0] > 0 for c in group)
+        equal = sum(c.excess[0] == 0 for c in group)
+        below = sum(c.excess[0] < 0 for c in group)
+        over1 = sum(c.excess[0] > 1 for c in group)
+        det = sum(c.ba_deterministic for c in group)
+        print(
+            f"{name:<8} {len(group):>3} {ba:>5} {sum(c.ref.ba_states for c in group):>5} "
+            f"{tgba:>5} {sum(c.ref.tgba_states for c in group):>5} {above:>5} {equal:>5} "
+            f"{below:>5} {over1:>4} {det:>4} {sum(c.ref.ba_deterministic for c in group):>5}"
+        )
+
+    for family in CLASSIC:
+        group = compare_family(family, refs[family])
+        rows += group
+        line(family, group)
+    print("-" * len(head))
+    line("total", rows)
+    print("(BA, TGBA: states; above/equal/below: formulas whose BA has more/as many/fewer "
+          "states than Spot's; >+1: more than one state above; det: deterministic BAs)")
+    worst = sorted(rows, key=lambda c: (-c.excess[0], -c.excess[1]))[: args.top]
+    print(f"\n{len(worst)} largest excesses over Spot (BA states, then TGBA states)")
+    head = f"{'family':<6} {'BA':>7} {'TGBA':>7} {'sets':>5} {'det':>5}  formula"
+    print(head)
+    print("-" * len(head))
+    for c in worst:
+        det = ("y" if c.ba_deterministic else "n") + "/" + ("y" if c.ref.ba_deterministic else "n")
+        print(
+            f"{c.family:<6} {c.ba_states:>3}/{c.ref.ba_states:<3} "
+            f"{c.tgba_states:>3}/{c.ref.tgba_states:<3} {c.tgba_sets:>2}/{c.ref.tgba_sets:<2} "
+            f"{det:>5}  {_short(to_spot(c.formula), args.width + 30)}"
+        )
+    print("(ltlkit/Spot)")
+
+
+def section_tables(args: argparse.Namespace) -> None:
+    """Per-formula sizes and translation times of every family, and the time targets."""
     translate = _translator()
     families = args.family or ["paper", *CLASSIC, "menghi"]
     repeat = 1 if args.quick else max(1, args.repeat)
     max_n = 4 if args.quick else 8
     limit = 10 if args.quick else None
     results: dict[str, list[Row]] = {}
-    started = time.perf_counter()
     for family in families:
         if family == "paper":
             cases = paper_cases(max_n)
@@ -287,7 +399,41 @@ def main(argv: Sequence[str] | None = None) -> int:
         }[family]
         print_table(title, results[family], args.width)
     print_targets(results, max_n)
-    print(f"\nbest of {repeat}; whole run {time.perf_counter() - started:.1f} s")
+    print(f"(best of {repeat})")
+
+
+#: The sections of the report, in the order they are printed.
+SECTIONS: dict[str, Callable[[argparse.Namespace], None]] = {
+    "spot": section_spot,
+    "tables": section_tables,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the benchmark and print the sections."""
+    parser = argparse.ArgumentParser(
+        description="Translate the benchmark families; compare with Spot; print sizes and times."
+    )
+    parser.add_argument(
+        "--section", action="append", choices=tuple(SECTIONS),
+        help="only this section (repeatable; default: all)",
+    )
+    parser.add_argument(
+        "--family", action="append", choices=("paper", *CLASSIC, "menghi"),
+        help="only this family in the tables (repeatable; default: all)",
+    )
+    parser.add_argument("--quick", action="store_true",
+                        help="tables: n = 1..4 events, the first 10 formulas of each family, "
+                             "one run each")
+    parser.add_argument("--repeat", type=int, default=3, help="best of this many runs (default 3)")
+    parser.add_argument("--width", type=int, default=44, help="formula column width")
+    parser.add_argument("--top", type=int, default=10,
+                        help="how many of the largest excesses over Spot to list (default 10)")
+    args = parser.parse_args(argv)
+    started = time.perf_counter()
+    for name in args.section or SECTIONS:
+        SECTIONS[name](args)
+    print(f"\nwhole run {time.perf_counter() - started:.1f} s")
     return 0
 
 
