@@ -32,11 +32,12 @@ from reputation.fleet import (
     state_from_mission,
 )
 from reputation.ledger import Ledger, LedgerError, OutcomeRecord, default_ledger_path
-from reputation.params import GROUP_TYPES, GroupType, ReputationParams
+from reputation.observers import collaboration_outcomes, observers
+from reputation.params import DYNAMICS, GROUP_TYPES, GroupType, ReputationParams
 from reputation.periodic import overdue, reallocate
 from reputation.queries import direct, gamma, group, individual, overall, overall_row, tau
 from reputation.state import ReputationState
-from reputation.update import Outcome, collaboration_outcomes, observe, observe_round
+from reputation.update import Outcome, observe, observe_round
 
 __all__ = [
     "METHODS",
@@ -67,6 +68,7 @@ __all__ = [
     "LedgerError",
     "OutcomeRecord",
     "default_ledger_path",
+    "DYNAMICS",
     "GROUP_TYPES",
     "GroupType",
     "ReputationParams",
@@ -82,6 +84,7 @@ __all__ = [
     "ReputationState",
     "Outcome",
     "collaboration_outcomes",
+    "observers",
     "observe",
     "observe_round",
 ]

@@ -6,7 +6,8 @@
   (eq. 17), the ``drm`` matrix (eqs. 15, 18), the robots' groups.
 - :func:`merge_state`: a ledger's state brought up to the spec's fleet: robots the
   ledger has never seen join as newcomers with the spec's values; robots the spec
-  no longer lists stay in the state (their history is kept).
+  no longer lists stay in the state (their history is kept).  :func:`join_state`
+  does the same with a state for the fleet.
 - :func:`problem_from_mission`: the allocation problem: boxes as tasks, robots.
 """
 
@@ -22,7 +23,13 @@ from reputation.allocators.base import Problem, Robot, Task
 from reputation.params import ReputationParams
 from reputation.state import DEFAULT_DRM, ReputationState, group_means
 
-__all__ = ["params_from_mission", "state_from_mission", "merge_state", "problem_from_mission"]
+__all__ = [
+    "params_from_mission",
+    "state_from_mission",
+    "merge_state",
+    "join_state",
+    "problem_from_mission",
+]
 
 
 def params_from_mission(mission: Mission) -> ReputationParams:
@@ -53,33 +60,44 @@ def merge_state(
     reputations were built on the old groups.
     """
     params = params or params_from_mission(mission)
-    for r in mission.robots:
-        if r.name in state.robots and state.groups[state.index(r.name)] != r.group:
+    return join_state(state, state_from_mission(mission, params, t0=state.t0), params)
+
+
+def join_state(
+    state: ReputationState, fleet: ReputationState, params: ReputationParams | None = None
+) -> ReputationState:
+    """``state`` with ``params`` (default ``fleet.params``) and every robot of ``fleet``:
+    the robots ``state`` lacks join with ``fleet``'s values (Ω, Ω⁰, DRM pairs, group),
+    as newcomers that have collaborated with no one; ``state``'s history is kept."""
+    params = params or fleet.params
+    for name, grp in zip(fleet.robots, fleet.groups, strict=True):
+        if name in state.robots and state.groups[state.index(name)] != grp:
             raise LtlkitError(
-                f"robot '{r.name}' is in group {state.groups[state.index(r.name)]!r} in the "
-                f"ledger but {r.group!r} in the spec; keep its group or use a new ledger (--db)"
+                f"robot '{name}' is in group {state.groups[state.index(name)]!r} in the "
+                f"ledger but {grp!r} in the spec; keep its group or use a new ledger (--db)"
             )
-    new = [r for r in mission.robots if r.name not in state.robots]
+    new = [k for k, name in enumerate(fleet.robots) if name not in state.robots]
     if not new:
         return replace(state, params=params)
-    robots = state.robots + tuple(r.name for r in new)
-    groups = state.groups + tuple(r.group for r in new)
+    robots = state.robots + tuple(fleet.robots[k] for k in new)
+    groups = state.groups + tuple(fleet.groups[k] for k in new)
     n_old, n = len(state.robots), len(robots)
+    pos = np.array([fleet.robots.index(r) if r in fleet.robots else -1 for r in robots])
     drm = np.full((n, n), DEFAULT_DRM)
     drm[:n_old, :n_old] = state.drm
-    if mission.drm is not None:  # pairs with a newcomer take the spec's values
-        spec_index = {name: i for i, name in enumerate(mission.robot_names())}
-        pos = np.array([spec_index.get(r, -1) for r in robots])
-        newcomer = np.arange(n) >= n_old
-        in_spec = pos >= 0
-        a, b = np.nonzero((newcomer[:, None] | newcomer[None, :]) & np.outer(in_spec, in_spec))
-        drm[a, b] = np.array(mission.drm)[pos[a], pos[b]]
+    newcomer = np.arange(n) >= n_old
+    known = pos >= 0
+    a, b = np.nonzero((newcomer[:, None] | newcomer[None, :]) & np.outer(known, known))
+    drm[a, b] = fleet.drm[pos[a], pos[b]]  # pairs with a newcomer take the fleet's values
     np.fill_diagonal(drm, 1.0)
     gamma = np.ones((n, n))
     gamma[:n_old, :n_old] = state.gamma
     last = np.full((n, n), np.nan)
     last[:n_old, :n_old] = state.last
-    omega = np.concatenate([state.omega, [r.reputation for r in new]])
+    opinion = np.full((n, n), np.nan)
+    opinion[:n_old, :n_old] = state.opinion
+    omega = np.concatenate([state.omega, fleet.omega[new]])
+    prior = np.concatenate([state.prior, fleet.prior[new]])
     probe = ReputationState.initial(robots, groups=groups, drm=drm, params=params, t0=state.t0)
     units = probe.units
     psi = group_means(drm, probe.unit_of, len(units))
@@ -95,6 +113,8 @@ def merge_state(
         gamma=gamma,
         last=last,
         omega=omega,
+        prior=prior,
+        opinion=opinion,
         psi=psi,
         psi_time=psi_time,
         clock=state.clock,

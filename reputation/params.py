@@ -1,12 +1,17 @@
 """The parameters of the reputation mechanism (§3.2), validated and immutable.
 
 Defaults are Table 2 of the seed (α = β = θ = 1/3, m0 = 0.6, m1 = 0.5) and, where
-the paper gives no number, the values that ``design.md`` fixes (k0 = 1, k = 0.2,
+the paper gives no number, the values that ``docs/reputation.md`` fixes (k0 = 1, k = 0.2,
 k3 = 0.5: the "natural attenuation curve" of Characteristic 2; ρ = 0; newcomer
 τ = 0.65; DRM steps +0.01 / −0.05 of §4.1).  The reward and penalty coefficients
 k1, k2, r⁺, r⁻ and the period T of eq. 11 are not given by the paper: they are
 chosen once here (k1 = k2 = 1, r⁺ = r⁻ = 1, T = 30 s, the window of Table 2) and
 never tuned.  Times are in seconds, so k is in 1/s.
+
+``dynamics`` chooses how eqs. 8 and 11 are read (``docs/reputation.md``):
+``"calibrated"`` (the default: γ is the freshness of a pair's information, outcomes
+move the DRM, Ω is a confidence-weighted mean with the prior's weight ``w0``) or
+``"paper"`` (the literal reading, whose products collapse every reputation towards 0).
 
 Table 1's eight group types are :data:`GROUP_TYPES`, each with its m0/m1 ranges;
 ``ReputationParams.for_group_type("honesty")`` takes the middle of the ranges.
@@ -25,7 +30,10 @@ from typing import Any
 
 from ltlkit.errors import LtlkitError, SpecError
 
-__all__ = ["ReputationParams", "GroupType", "GROUP_TYPES", "SUM_TOLERANCE"]
+__all__ = ["ReputationParams", "GroupType", "GROUP_TYPES", "SUM_TOLERANCE", "DYNAMICS"]
+
+#: The two readings of eqs. 8 and 11 (``[reputation] dynamics``); the first is the default.
+DYNAMICS = ("calibrated", "paper")
 
 #: How far α + β + θ may be from 1 (eq. 6) before it is an error.
 SUM_TOLERANCE = 1e-6
@@ -85,6 +93,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool, bool, str]] = {
     "rho": (-1.0, 1.0, False, False, "offset ρ inside S(ρ + Γ) (eq. 8)"),
     "drm_success": (0.0, 1.0, False, False, "DRM step after a success (§4.1)"),
     "drm_failure": (0.0, 1.0, False, False, "DRM step down after a failure (§4.1)"),
+    "w0": (0.0, None, True, False, "weight of the initial Ω in the calibrated eq. 8"),
 }
 
 
@@ -110,8 +119,16 @@ class ReputationParams:
     rho: float = 0.0
     drm_success: float = 0.01
     drm_failure: float = 0.05
+    w0: float = 1.0
+    dynamics: str = "calibrated"
 
     def __post_init__(self) -> None:
+        if self.dynamics not in DYNAMICS:
+            raise SpecError(
+                f"dynamics must be one of {', '.join(repr(d) for d in DYNAMICS)}, "
+                f"not {self.dynamics!r}",
+                key="dynamics",
+            )
         for name, (low, high, low_open, high_open, meaning) in _RANGES.items():
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | float):
@@ -131,7 +148,7 @@ class ReputationParams:
             raise SpecError(f"alpha + beta + theta must be 1 (eq. 6), not {total:.9g}", key="alpha")
 
     @classmethod
-    def for_group_type(cls, name: str, **overrides: float) -> ReputationParams:
+    def for_group_type(cls, name: str, **overrides: Any) -> ReputationParams:
         """Parameters with m0, m1 at the middle of Table 1's ranges for ``name``."""
         group = GROUP_TYPES.get(name.lower())
         if group is None:
@@ -139,7 +156,7 @@ class ReputationParams:
                 f"unknown group type '{name}'; Table 1 has {', '.join(GROUP_TYPES)}",
                 key="group_type",
             )
-        values = {"m0": group.m0_mid, "m1": group.m1_mid}
+        values: dict[str, Any] = {"m0": group.m0_mid, "m1": group.m1_mid}
         values.update(overrides)
         return cls(**values)
 
@@ -181,7 +198,12 @@ class ReputationParams:
         except SpecError as exc:
             raise make(exc.message, f"{prefix}.{exc.key}") from None
 
-    def to_mapping(self) -> dict[str, float]:
+    @property
+    def calibrated(self) -> bool:
+        """True for the default dynamics, false for the paper's literal reading."""
+        return self.dynamics == "calibrated"
+
+    def to_mapping(self) -> dict[str, float | str]:
         """The parameters as a plain mapping (``from_mapping`` inverts it)."""
         return dataclasses.asdict(self)
 

@@ -4,15 +4,18 @@ Scalar functions take robot (or group) names; the ``*_block`` functions take ind
 arrays ``rows`` × ``cols`` (raters × ratees) and return a matrix, which is how the
 allocators and :mod:`reputation.update` use them.  All values lie in [0, 1].
 
-- γ_ij(t), eq. 11 without an outcome: decay from the pair's reference time (its last
-  collaboration, or ``t0`` if none); the diagonal is 1.
+- γ_ij(t), eq. 11 without an outcome, from the pair's reference time (its last
+  collaboration, or ``t0`` if none); the diagonal is 1.  ``calibrated`` dynamics:
+  the freshness k0 − k3·(1 − e^{−kΔ}), reset to 1 at each collaboration; ``paper``:
+  the stored γ_ij times that factor (it compounds).  See ``docs/reputation.md``.
 - τ(l_i, l_j), eq. 13: 1 within a group; NULL group reputation → newcomer value.
-  design.md reads Characteristic 4 ("a robot [that] does not belong to a group or has
+  ``docs/reputation.md`` reads Characteristic 4 ("a robot [that] does not belong to a group or has
   no collaboration with any robot in the group"): the group reputation is NULL for
   the pair (i, j) when the ratee j has no recorded collaboration, in either
   direction, with any member of the rater's unit (a groupless rater is its own unit).
-- Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j), eq. 7.
-- Ω_j, eq. 8: state (design.md), constant between rounds; see :mod:`reputation.update`.
+- Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j), eq. 7.  For i = j the calibrated
+  dynamics uses Ω_i instead (so no robot prefers itself); the paper's is DRM[i][i] = 1.
+- Ω_j, eq. 8: state, constant between rounds; see :mod:`reputation.update`.
 - Ψ(D_a, D_b, t) = Ψ(D_a, D_b, t_ab) · γ(t − t_ab), eq. 9, with γ(·) the decay factor
   of eq. 11 (γ(t_ab) = 1).
 - Γ(i, j, t) = α·Θ(i, j, t) + β·Ω_j + θ·Ψ(D_i, D_j, t), eq. 6.
@@ -61,7 +64,10 @@ def gamma_block(
     r, c = _grid(state, rows, cols)
     last = state.last[r, c]
     ref = np.where(np.isnan(last), state.t0, last)
-    value = np.asarray(time_calibration(state.gamma[r, c], t - ref, state.params), dtype=float)
+    if state.params.calibrated:  # freshness, reset at each collaboration (no compounding)
+        value = np.asarray(decay_factor(t - ref, state.params), dtype=float)
+    else:  # eq. 11 as written: γ(t_ab) carried over
+        value = np.asarray(time_calibration(state.gamma[r, c], t - ref, state.params))
     return np.where(r == c, 1.0, value)
 
 
@@ -90,9 +96,12 @@ def tau_block(
 def direct_block(
     state: ReputationState, t: float, rows: ArrayLike | None = None, cols: ArrayLike | None = None
 ) -> FloatArray:
-    """Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j) (eq. 7)."""
+    """Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j) (eq. 7); calibrated: Θ(i, i) = Ω_i."""
     r, c = _grid(state, rows, cols)
-    return state.drm[r, c] * gamma_block(state, t, rows, cols) * tau_block(state, rows, cols)
+    value = state.drm[r, c] * gamma_block(state, t, rows, cols) * tau_block(state, rows, cols)
+    if state.params.calibrated:  # departs from eq. 10's DRM[i][i] = 1: no self-preference
+        value = np.where(r == c, state.omega[c], value)
+    return np.asarray(value, dtype=float)
 
 
 def group_block(

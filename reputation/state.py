@@ -1,16 +1,18 @@
 """The reputation state: everything eqs. 6-13 need, as one immutable value.
 
 Per ordered robot pair (i, j), i rating j: DRM[i][j] (eq. 10, diagonal 1), the time
-calibration γ_ij stored at its reference time and the last collaboration time t_ij
-(NaN: never).  Per robot: the individual reputation Ω_j (state, design.md) and its
-group.  Per ordered group pair: Ψ(D_a, D_b) and the time it was last reset.
+calibration γ_ij stored at its reference time (used by the ``paper`` dynamics), the
+last collaboration time t_ij (NaN: never) and i's latest opinion Γ'(i, j) of j (the
+``calibrated`` eq. 8; NaN: none).  Per robot: the individual reputation Ω_j (state,
+``docs/reputation.md``), its initial value Ω_j⁰ (eq. 17) and its group.  Per ordered
+group pair: Ψ(D_a, D_b) and the time it was last reset.
 
 Groups and "units": Ψ and τ work on groups.  A robot without a group (``None``, the
 newcomer of Characteristic 4) is treated as a group of its own, its *unit*, named
 after the robot; so a group may not share the name of a groupless robot.
 
 A pair that has never collaborated decays from the state's origin ``t0`` with
-γ = 1 (design.md: "γ starts at 1").  The diagonal never decays: Θ(i, i) = 1.
+γ = 1 (``docs/reputation.md``: "γ starts at 1").  The diagonal never decays: γ_ii = 1.
 
 The arrays are read-only copies; :func:`reputation.update.observe` returns a new
 state.  Build a fresh one with :meth:`ReputationState.initial`.
@@ -62,6 +64,9 @@ class ReputationState:
     omega: FloatArray
     psi: FloatArray
     psi_time: FloatArray
+    # None: filled in by __post_init__ (no opinions yet; the prior is Ω)
+    opinion: FloatArray = None  # type: ignore[assignment]
+    prior: FloatArray = None  # type: ignore[assignment]
     t0: float = 0.0
     clock: float = 0.0
     rounds: int = 0
@@ -82,6 +87,10 @@ class ReputationState:
                 "without a group"
             )
         u = len(self.units)
+        if self.opinion is None:
+            object.__setattr__(self, "opinion", np.full((n, n), np.nan))
+        if self.prior is None:
+            object.__setattr__(self, "prior", np.array(self.omega, dtype=float))
         for name, shape in (
             ("drm", (n, n)),
             ("gamma", (n, n)),
@@ -89,10 +98,13 @@ class ReputationState:
             ("omega", (n,)),
             ("psi", (u, u)),
             ("psi_time", (u, u)),
+            ("opinion", (n, n)),
+            ("prior", (n,)),
         ):
             object.__setattr__(self, name, _frozen(getattr(self, name), shape, name))
-        for name in ("drm", "gamma", "omega", "psi"):
+        for name in ("drm", "gamma", "omega", "psi", "prior", "opinion"):
             a = getattr(self, name)
+            a = a[~np.isnan(a)] if name == "opinion" else a
             if not np.all((a >= 0.0) & (a <= 1.0)):
                 raise LtlkitError(f"reputation state: every {name} value must lie in [0, 1]")
         if not np.all(np.diag(self.drm) == 1.0):
@@ -121,7 +133,7 @@ class ReputationState:
         """A state before any collaboration: γ = 1 everywhere, no t_ij, Ω as given
         (eq. 17; default 0.5), DRM as given (eq. 18; default 1 on the diagonal and
         :data:`DEFAULT_DRM` elsewhere), Ψ of each group pair the mean DRM over its
-        member pairs (design.md's reset rule, applied at t0)."""
+        member pairs (the reset rule of eq. 9, applied at t0).  The prior Ω⁰ is Ω."""
         names = tuple(robots)
         n = len(names)
         grp = tuple(groups) if groups is not None else (None,) * n
@@ -221,7 +233,7 @@ class ReputationState:
         if not isinstance(other, ReputationState):
             return NotImplemented
         scalars = ("params", "robots", "groups", "t0", "clock", "rounds")
-        arrays = ("drm", "gamma", "last", "omega", "psi", "psi_time")
+        arrays = ("drm", "gamma", "last", "omega", "psi", "psi_time", "opinion", "prior")
         return all(getattr(self, s) == getattr(other, s) for s in scalars) and all(
             np.array_equal(getattr(self, a), getattr(other, a), equal_nan=True) for a in arrays
         )
@@ -244,8 +256,8 @@ def _units(
 
 def group_means(drm: FloatArray, unit_of: NDArray[np.intp], units: int) -> FloatArray:
     """Mean DRM[i][j] over the pairs i ∈ D_a, j ∈ D_b, i ≠ j, for every unit pair;
-    1 where there is no such pair (a group of one with itself).  design.md: the
-    reset value of Ψ(D_a, D_b) after a collaboration between the groups."""
+    1 where there is no such pair (a group of one with itself): the reset value of
+    Ψ(D_a, D_b) after a collaboration between the groups (eq. 9, ``docs/reputation.md``)."""
     m = np.zeros((units, len(unit_of)))
     m[unit_of, np.arange(len(unit_of))] = 1.0
     off = np.array(drm, dtype=float)

@@ -1,43 +1,43 @@
 """Observing collaboration outcomes: ``observe(state, outcome, t) -> new state``.
 
 One call of :func:`observe_round` is one collaboration round at time t (a single
-:func:`observe` is a round of one outcome).  For each outcome (rater i, ratee j, S):
+:func:`observe` is a round of one outcome).  Who rates whom after a task is
+:func:`collaboration_outcomes` (:mod:`reputation.observers`).  The two dynamics of
+``params.dynamics`` (``docs/reputation.md``) share steps 2 and 3.
 
-1. γ_ij: eq. 11 from its reference time to t, with the reward on success and the
-   penalty on failure (sign fixed, see :mod:`reputation.calibration`); t_ij = t.
-2. DRM[i][j] += ``drm_success`` on success, −= ``drm_failure`` on failure (§4.1:
-   +0.01 / −0.05), clamped to [0, 1].
+For each outcome (rater i, ratee j, S):
+
+1. ``paper``: γ_ij by eq. 11 from its reference time to t, with the reward on
+   success and the penalty on failure (sign fixed, see :mod:`reputation.calibration`);
+   ``calibrated``: γ_ij is the freshness of the pair's information and only its
+   reference time moves (t_ij = t, so γ_ij(t) = 1; Characteristics 1-2, no compounding).
+2. DRM[i][j] moves (§4.1: +0.01 / −0.05, clamped to [0, 1]).  ``paper``: by
+   ``drm_success`` / ``drm_failure``; ``calibrated``: by r⁺·k1·``drm_success`` /
+   r⁻·k2·``drm_failure``, where eq. 11's reward and penalty act on the history
+   (Characteristic 3; the same steps with the default k1 = k2 = r⁺ = r⁻ = 1).
 3. Ψ(D_i, D_j) is reset to the mean DRM over the member pairs of the two units and
-   its time set to t (design.md's reading of eq. 9).
+   its time set to t (eq. 9).
 
-Then Ω is recomputed (eq. 8) for every robot j rated in this round.  The paper's
-eq. 8 defines Ω through Γ, which contains Ω (a recursion), names the time
-calibration both γ and λ, and calls ρ a standard deviation without defining it.
-design.md settles it: Ω is state, and
+Then Ω (eq. 8) is recomputed for every robot j rated in this round, over the robots
+i ≠ j that have rated j:
 
-    Ω_j = (1/n) Σ_i S(ρ + Γ_prev(i, j, t)) · γ_ij(t) · τ_prev(l_i, l_j)
+- ``paper``: Ω_j = (1/n) Σ_i S(ρ + Γ_prev(i, j, t)) · γ_ij(t) · τ_prev(l_i, l_j), with
+  Γ_prev, τ_prev those of the state before the round (the recursion of eq. 8 broken
+  by one round).  A product of factors ≤ 1: it shrinks at every round.
+- ``calibrated``: Ω_j = (w0·Ω_j⁰ + Σ_i w_ij·S(ρ + Γ'(i, j))) / (w0 + Σ_i w_ij),
+  w_ij = γ_ij(t)·τ(l_i, l_j), with Γ'(i, j) i's opinion: Γ just after i's latest
+  outcome with j (DRM updated, γ_ij = 1, the previous Ω_j); a confidence-weighted mean
+  in which freshness weighs an opinion and does not lower it.
 
-over the n robots i that have ever collaborated with j (rated it), where Γ_prev and
-τ_prev are those of the state *before* the round (so the Ω inside them is the
-previous round's), γ_ij(t) is the one just updated, S clamps to [0, 1] and ρ is a
-single offset (``params.rho``, default 0).  Only the robots rated in a round are
-recomputed; the others keep their Ω, and a robot never rated keeps its initial
-value (eq. 17).
-
-Times must not go backwards: ``t`` must be at least ``state.clock``.
-
-Characteristic 3 (history relatedness) holds for every pair: a success and a
-failure of (i, j) at t differ only in DRM[i][j] (higher after the success), γ_ij
-(eq. 11: not lower) and, through γ_ij, Ω_j and Ψ(D_i, D_j) (not lower).  τ(l_i, l_j)
-falls as Ω_j rises, but γ·τ = γ / (1 + m1·sqrt(u + v·γ)) still increases with γ
-(u, v ≥ 0), so Γ(i, j, t') after the success is at least that after the failure
-at every t' ≥ t.  The tests check it with hypothesis.
+S clamps to [0, 1] and ρ is one offset (``params.rho``, default 0).  Robots not rated
+keep their Ω; one never rated keeps its initial value (eq. 17).  Times must not go
+backwards: ``t`` must be at least ``state.clock``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -47,7 +47,7 @@ from reputation.calibration import time_calibration
 from reputation.queries import gamma_block, overall_block, tau_block
 from reputation.state import ReputationState
 
-__all__ = ["Outcome", "observe", "observe_round", "collaboration_outcomes"]
+__all__ = ["Outcome", "observe", "observe_round"]
 
 
 @dataclass(frozen=True)
@@ -59,16 +59,6 @@ class Outcome:
     ratee: str
     success: bool
     task: str | None = None
-
-
-def collaboration_outcomes(
-    allocator: str, team: Sequence[str], success: bool, task: str | None = None
-) -> tuple[Outcome, ...]:
-    """The outcomes of one task: the allocating robot rates each team member other
-    than itself, and the members of a coalition rate each other."""
-    out = [Outcome(allocator, m, success, task) for m in team if m != allocator]
-    out += [Outcome(a, b, success, task) for a in team for b in team if a != b]
-    return tuple(out)
 
 
 def observe(state: ReputationState, outcome: Outcome, t: float) -> ReputationState:
@@ -91,24 +81,40 @@ def observe_round(state: ReputationState, outcomes: Iterable[Outcome], t: float)
             f"an outcome at t = {t} is before the reputation state's clock {state.clock}: "
             "times must not go backwards"
         )
-    p = state.params
     pairs = []
     for o in items:
         i, j = state.index(o.rater), state.index(o.ratee)
         if i == j:
             raise LtlkitError(f"robot '{o.rater}' cannot rate itself: DRM[i][i] is fixed at 1")
         pairs.append((i, j, bool(o.success)))
+    mid = _pairs_and_groups(state, pairs, t)
+    if state.params.calibrated:
+        new = _calibrated_omega(state, mid, pairs, t)
+    else:
+        new = _paper_omega(state, mid, pairs, t)
+    return replace(new, rounds=state.rounds + 1)
 
+
+def _pairs_and_groups(
+    state: ReputationState, pairs: list[tuple[int, int, bool]], t: float
+) -> ReputationState:
+    """Steps 1-3 of the module docs: γ_ij, t_ij, DRM[i][j], then Ψ of the unit pairs."""
+    p = state.params
     drm = state.drm.copy()
     gamma = state.gamma.copy()
     last = state.last.copy()
+    if p.calibrated:
+        up, down = p.r_plus * p.k1 * p.drm_success, p.r_minus * p.k2 * p.drm_failure
+    else:
+        up, down = p.drm_success, p.drm_failure
     for i, j, success in pairs:
-        ref = state.t0 if np.isnan(last[i, j]) else last[i, j]
-        gamma[i, j] = time_calibration(gamma[i, j], t - ref, p, success)  # eq. 11
-        step = p.drm_success if success else -p.drm_failure
-        drm[i, j] = min(1.0, max(0.0, drm[i, j] + step))  # §4.1
+        if p.calibrated:
+            gamma[i, j] = 1.0  # freshness restarts (the reference time is t)
+        else:
+            ref = state.t0 if np.isnan(last[i, j]) else last[i, j]
+            gamma[i, j] = time_calibration(gamma[i, j], t - ref, p, success)  # eq. 11
+        drm[i, j] = min(1.0, max(0.0, drm[i, j] + (up if success else -down)))  # §4.1
         last[i, j] = t
-
     psi = state.psi.copy()
     psi_time = state.psi_time.copy()
     unit_of = state.unit_of
@@ -116,18 +122,41 @@ def observe_round(state: ReputationState, outcomes: Iterable[Outcome], t: float)
     for a, b in {(unit_of[i], unit_of[j]) for i, j, _ in pairs}:
         psi[a, b] = _pair_mean(drm, members[a], members[b])  # eq. 9 reset
         psi_time[a, b] = t
+    return replace(state, drm=drm, gamma=gamma, last=last, psi=psi, psi_time=psi_time, clock=t)
 
-    mid = replace(state, drm=drm, gamma=gamma, last=last, psi=psi, psi_time=psi_time, clock=t)
+
+def _paper_omega(
+    state: ReputationState, mid: ReputationState, pairs: list[tuple[int, int, bool]], t: float
+) -> ReputationState:
+    p = state.params
     omega = state.omega.copy()
     for j in sorted({j for _, j, _ in pairs}):
-        raters = np.flatnonzero(~np.isnan(last[:, j]))
+        raters = np.flatnonzero(~np.isnan(mid.last[:, j]))
         raters = raters[raters != j]
         g_prev = overall_block(state, t, raters, [j])[:, 0]
         support = np.clip(p.rho + g_prev, 0.0, 1.0)  # S(ρ + Γ)
         g_now = gamma_block(mid, t, raters, [j])[:, 0]
         tau_prev = tau_block(state, raters, [j])[:, 0]
         omega[j] = float(np.clip(np.mean(support * g_now * tau_prev), 0.0, 1.0))  # eq. 8
-    return replace(mid, omega=omega, rounds=state.rounds + 1)
+    return replace(mid, omega=omega)
+
+
+def _calibrated_omega(
+    state: ReputationState, mid: ReputationState, pairs: list[tuple[int, int, bool]], t: float
+) -> ReputationState:
+    p = state.params
+    opinion = state.opinion.copy()
+    for i, j in {(i, j) for i, j, _ in pairs}:
+        opinion[i, j] = overall_block(mid, t, [i], [j])[0, 0]  # Γ'(i, j), eq. 6 just after
+    omega = state.omega.copy()
+    for j in sorted({j for _, j, _ in pairs}):
+        raters = np.flatnonzero(~np.isnan(opinion[:, j]))
+        raters = raters[raters != j]
+        weight = gamma_block(mid, t, raters, [j])[:, 0] * tau_block(mid, raters, [j])[:, 0]
+        support = np.clip(p.rho + opinion[raters, j], 0.0, 1.0)  # S(ρ + Γ')
+        total = p.w0 * state.prior[j] + float(np.sum(weight * support))
+        omega[j] = float(np.clip(total / (p.w0 + float(np.sum(weight))), 0.0, 1.0))  # eq. 8
+    return replace(mid, omega=omega, opinion=opinion)
 
 
 def _pair_mean(drm: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> float:

@@ -29,10 +29,12 @@ counts on at once leaves the planned task it is doing (§4.1: R3 leaves D3 to he
 with D2), to resume it after.
 
 Reputation.  After each attempt the allocating robot rates each member other than
-itself and the members of a coalition rate each other (:func:`reputation.observe_round`,
-and the ledger when one is given): success unless the member broke down, or the
-task was overdue.  A stall without a breakdown is no one's failure: the task is
-forwarded (§2, delegation), as when a robot cannot move a box alone at planning time.
+itself, the members of a coalition rate each other, and a commander that acted alone
+is rated by its group (:func:`reputation.collaboration_outcomes`; applied with
+:func:`reputation.observe_round`, or atomically by the ledger when one is given):
+success unless the member broke down, or the task was overdue.  A stall without a
+breakdown is no one's failure: the task is forwarded (§2, delegation), as when a
+robot cannot move a box alone at planning time.
 
 The executor keeps its state in one object per run; randomness comes only from
 ``random.Random`` streams seeded from the run's seed.
@@ -51,9 +53,10 @@ from ltlkit.errors import LtlkitError
 from ltlkit.mission import Mission
 from reputation.allocators import Allocator, Assignment, Plan, Problem
 from reputation.ledger import Ledger
+from reputation.observers import collaboration_outcomes
 from reputation.periodic import reallocate
 from reputation.state import ReputationState
-from reputation.update import Outcome, observe_round
+from reputation.update import observe_round
 from sim import events as ev
 from sim.behaviours import Dock, Push, Stand, Travel, offsets, place
 from sim.layout import Layout
@@ -425,8 +428,7 @@ class Executor:
         team = [self.names[i] for i in attempt.job.team]
         task = self.box_names[attempt.job.box]
         good = {self.names[i]: v for i, v in ok.items()}
-        outcomes = [Outcome(self.commander, m, good[m], task) for m in team if m != self.commander]
-        outcomes += [Outcome(a, b, good[b], task) for a in team for b in team if a != b]
+        outcomes = collaboration_outcomes(self.state, self.commander, team, good, task)
         if not outcomes:
             return
         now = self.t0 + self.t

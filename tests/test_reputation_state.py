@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import LtlkitError
+from reputation.observers import collaboration_outcomes
 from reputation.params import ReputationParams
 from reputation.queries import (
     direct,
@@ -24,13 +25,13 @@ from reputation.queries import (
     tau,
 )
 from reputation.state import ReputationState
-from reputation.update import Outcome, collaboration_outcomes, observe, observe_round
+from reputation.update import Outcome, observe, observe_round
 
 unit = st.floats(0.0, 1.0)
 
 
 @st.composite
-def params(draw):
+def params(draw, dynamics=None):
     a = draw(unit)
     b = draw(st.floats(0.0, 1.0 - a))
     k0 = draw(st.floats(0.05, 1.0))
@@ -48,11 +49,13 @@ def params(draw):
         m1=draw(st.floats(0.01, 1.0)),
         newcomer_tau=draw(st.floats(0.5, 0.8)),
         rho=draw(st.floats(-0.5, 0.5)),
+        w0=draw(st.floats(0.01, 5.0)),
+        dynamics=draw(st.sampled_from(["calibrated", "paper"]) if dynamics is None else dynamics),
     )
 
 
 @st.composite
-def states(draw, groups=None, p=None):
+def states(draw, groups=None, p=None, dynamics=None):
     groups = st.sampled_from(["A", "B", None]) if groups is None else groups
     n = draw(st.integers(2, 5))
     names = [f"R{i + 1}" for i in range(n)]
@@ -63,7 +66,9 @@ def states(draw, groups=None, p=None):
         groups=draw(st.lists(groups, min_size=n, max_size=n)),
         omega=draw(st.lists(unit, min_size=n, max_size=n)),
         drm=drm,
-        params=draw(params()) if p is None else p,
+        params=(draw(params()) if dynamics is None else draw(params(st.just(dynamics))))
+        if p is None
+        else p,
     )
 
 
@@ -121,7 +126,10 @@ def test_direct_is_eq_7(state, data):
     i, j = data.draw(st.sampled_from(state.robots)), data.draw(st.sampled_from(state.robots))
     t = state.clock + data.draw(st.floats(0.0, 100.0))
     d = state.drm[state.index(i), state.index(j)]
-    assert direct(state, i, j, t) == pytest.approx(d * gamma(state, i, j, t) * tau(state, i, j))
+    if i == j and state.params.calibrated:  # Θ(i, i) is replaced by Ω_i
+        assert direct(state, i, j, t) == individual(state, i)
+    else:
+        assert direct(state, i, j, t) == pytest.approx(d * gamma(state, i, j, t) * tau(state, i, j))
 
 
 @settings(max_examples=40, deadline=None)
@@ -155,7 +163,7 @@ def test_characteristic_3_success_beats_failure_at_every_later_time(state, data)
 
 
 @settings(max_examples=60, deadline=None)
-@given(states().flatmap(history), st.data())
+@given(states(dynamics="paper").flatmap(history), st.data())
 def test_success_never_lowers_and_failure_never_raises_direct_reputation(state, data):
     """The sign fix of eq. 11.  At the outcome, the stored γ (eq. 11 with S) is at
     least / at most what eq. 11 gives without an outcome; DRM moves the same way; and
@@ -179,7 +187,9 @@ def test_success_never_lowers_and_failure_never_raises_direct_reputation(state, 
 
 @settings(max_examples=40, deadline=None)
 @given(
-    states(p=ReputationParams(k1=0.7, k2=0.9, r_plus=0.8, r_minus=0.6)).flatmap(history),
+    states(p=ReputationParams(k1=0.7, k2=0.9, r_plus=0.8, r_minus=0.6, dynamics="paper")).flatmap(
+        history
+    ),
     st.data(),
 )
 def test_with_k0_one_success_never_lowers_theta_at_the_outcome(state, data):
@@ -218,7 +228,7 @@ def test_tau_is_one_within_a_group_and_newcomer_across_without_history():
 
 
 @settings(max_examples=50, deadline=None)
-@given(states().flatmap(history), st.data())
+@given(states(dynamics="paper").flatmap(history), st.data())
 def test_observe_follows_eqs_8_9_10_11(state, data):
     n = len(state.robots)
     k = data.draw(st.integers(1, 3))
@@ -272,6 +282,7 @@ def test_observe_follows_eqs_8_9_10_11(state, data):
 def test_a_robot_never_rated_keeps_its_initial_reputation():
     s = ReputationState.initial(["R1", "R2", "R3"], omega=[0.81, 0.61, 0.55], groups=["G"] * 3)
     s = observe(s, Outcome("R1", "R2", False), 10.0)
+    assert np.array_equal(s.prior, [0.81, 0.61, 0.55])
     assert individual(s, "R3") == 0.55 and individual(s, "R1") == 0.81
     assert individual(s, "R2") != 0.61
 
@@ -301,12 +312,41 @@ def test_state_arrays_are_read_only_and_validated():
 
 
 def test_collaboration_outcomes_of_a_coalition():
-    out = collaboration_outcomes("R2", ("R1", "R3"), True, task="D2")
-    assert {(o.rater, o.ratee) for o in out} == {
+    s = ReputationState.initial(["R1", "R2", "R3"], groups=["G"] * 3)
+    out = collaboration_outcomes(s, "R2", ("R1", "R3"), True, task="D2")
+    assert [(o.rater, o.ratee) for o in out] == [
         ("R2", "R1"),
         ("R2", "R3"),
         ("R1", "R3"),
         ("R3", "R1"),
-    }
+    ]
     assert all(o.success and o.task == "D2" for o in out)
-    assert {(o.rater, o.ratee) for o in collaboration_outcomes("R2", ("R2",), True)} == set()
+
+
+def test_a_commander_in_its_coalition_is_rated_once_per_pair():
+    """The issue's example: R2 commands R2 + R3; each ordered pair once (a list, not a set)."""
+    s = ReputationState.initial(["R1", "R2", "R3"], groups=["G"] * 3)
+    out = collaboration_outcomes(s, "R2", ("R2", "R3"), False)
+    assert [(o.rater, o.ratee) for o in out] == [("R2", "R3"), ("R3", "R2")]
+    after = observe_round(s, out, 5.0)
+    assert after.drm[1, 2] == pytest.approx(s.drm[1, 2] - s.params.drm_failure)
+
+
+def test_a_solo_commander_is_rated_by_its_group_or_the_fleet():
+    s = ReputationState.initial(["R1", "R2", "R3", "R4", "R5"], groups=["G", "H", "G", "G", None])
+    out = collaboration_outcomes(s, "R1", ("R1",), False)
+    assert [(o.rater, o.ratee, o.success) for o in out] == [
+        ("R3", "R1", False),
+        ("R4", "R1", False),
+    ]
+    alone = collaboration_outcomes(s, "R5", ("R5",), True)
+    assert [o.rater for o in alone] == ["R1", "R2", "R3", "R4"]
+    only = collaboration_outcomes(s, "R2", ("R2",), True)  # alone in group H
+    assert [o.rater for o in only] == ["R1", "R3", "R4", "R5"]
+    per_member = collaboration_outcomes(s, "R2", ("R1", "R3"), {"R1": True, "R3": False})
+    assert {(o.rater, o.ratee): o.success for o in per_member} == {
+        ("R2", "R1"): True,
+        ("R2", "R3"): False,
+        ("R1", "R3"): False,
+        ("R3", "R1"): True,
+    }

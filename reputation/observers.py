@@ -1,0 +1,63 @@
+"""Who observes an outcome, and so who rates whom (``docs/reputation.md``).
+
+After a task done by ``team`` (one robot or a coalition) for the allocating robot
+``commander``:
+
+- the commander rates every member of the team except itself;
+- the members of a coalition rate each other;
+- when the commander acted alone, every other robot of its group rates it, or, if
+  it has no group or is alone in it, every other robot of the fleet.
+
+Each ordered (rater, ratee) pair appears at most once per outcome, and every robot
+of the team is rated by at least one robot (in any fleet of two or more), so every
+outcome changes at least one rating of each robot that acted.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+from ltlkit.errors import LtlkitError
+from reputation.state import ReputationState
+from reputation.update import Outcome
+
+__all__ = ["observers", "collaboration_outcomes"]
+
+
+def observers(
+    state: ReputationState, commander: str, team: Sequence[str]
+) -> tuple[tuple[str, str], ...]:
+    """The (rater, ratee) pairs of one task, each once, in a fixed order."""
+    members = tuple(dict.fromkeys(team))
+    for name in (commander, *members):
+        state.index(name)  # an unknown robot is an LtlkitError
+    if not members:
+        raise LtlkitError("a task outcome needs at least one robot that acted")
+    pairs: dict[tuple[str, str], None] = {}
+    for m in members:
+        if m != commander:
+            pairs[(commander, m)] = None
+    for a in members:
+        for b in members:
+            if a != b:
+                pairs[(a, b)] = None
+    if members == (commander,):
+        group = state.groups[state.index(commander)]
+        peers = [r for r, g in zip(state.robots, state.groups, strict=True) if r != commander]
+        same = [r for r in peers if group is not None and state.groups[state.index(r)] == group]
+        for r in same or peers:
+            pairs[(r, commander)] = None
+    return tuple(pairs)
+
+
+def collaboration_outcomes(
+    state: ReputationState,
+    commander: str,
+    team: Sequence[str],
+    success: bool | Mapping[str, bool],
+    task: str | None = None,
+) -> tuple[Outcome, ...]:
+    """The outcomes of one task: :func:`observers`, each with the ratee's S
+    (``success`` for all, or per member of the team)."""
+    ok = success if isinstance(success, Mapping) else {m: bool(success) for m in team}
+    return tuple(Outcome(a, b, bool(ok[b]), task) for a, b in observers(state, commander, team))
