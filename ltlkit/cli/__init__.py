@@ -2,16 +2,23 @@
 
 Each verb module exposes ``register(subparsers)``, which adds its parser and sets
 ``func`` to a callable ``(args) -> int`` returning the exit status: 0 holds, 1
-checked and does not hold, 2 bad input.  No algorithm lives here.
+checked and does not hold, 2 bad input (or a failed write).  :func:`main` is the
+one guard: any other exception is an internal error, exit 3.  No algorithm lives
+here.  See ``docs/cli.md``.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
+import io
+import os
 import sys
-from collections.abc import Sequence
+import traceback
+from collections.abc import Iterator, Sequence
 
+from ltlkit import __version__
 from ltlkit.errors import LtlkitError
 
 __all__ = ["main", "build_parser", "VERB_MODULES"]
@@ -30,11 +37,27 @@ VERB_MODULES: tuple[str, ...] = (
     "ltlkit.cli.compare",
 )
 
-EXIT_STATUS_HELP = "exit status: 0 ok/holds, 1 checked and does not hold, 2 bad input"
+EXIT_STATUS_HELP = (
+    "exit status: 0 ok/holds, 1 checked and does not hold, 2 bad input or a failed write, "
+    "3 internal error (a bug: please report it; --debug shows the traceback)"
+)
+
+
+def _walk(parser: argparse.ArgumentParser) -> Iterator[argparse.ArgumentParser]:
+    """``parser`` and every sub-parser below it."""
+    yield parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in dict.fromkeys(action.choices.values()):
+                yield from _walk(child)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The root parser with every available verb registered."""
+    """The root parser with every available verb registered.
+
+    Every parser, the root's and each verb's, takes ``--debug`` and states the
+    exit statuses in its ``--help``.
+    """
     parser = argparse.ArgumentParser(
         prog="ltlkit",
         description=(
@@ -42,6 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
         ),
         epilog=EXIT_STATUS_HELP,
     )
+    parser.add_argument("--version", action="version", version=f"ltlkit {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for name in VERB_MODULES:
         try:
@@ -51,29 +75,90 @@ def build_parser() -> argparse.ArgumentParser:
                 continue
             raise
         module.register(sub)
+    for p in _walk(parser):
+        p.add_argument(
+            "--debug",
+            action="store_true",
+            default=False if p is parser else argparse.SUPPRESS,
+            help="on an internal error, print the traceback",
+        )
+        if "3 internal error" not in (p.epilog or ""):
+            p.epilog = f"{p.epilog}  {EXIT_STATUS_HELP}" if p.epilog else EXIT_STATUS_HELP
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status (also used by ``python -m ltlkit``)."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if getattr(args, "func", None) is None:
-        parser.print_help()
-        return 2
+def _say(text: str) -> None:
+    """One paragraph on standard error; a closed stderr does not change the exit status."""
     try:
-        return int(args.func(args))
+        print(text, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
+
+
+def _silence_stdout() -> None:
+    """After a broken pipe, point stdout at /dev/null so the exit flush cannot fail."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError, io.UnsupportedOperation):
+        pass
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status (also used by ``python -m ltlkit``).
+
+    0 holds, 1 checked and does not hold, 2 bad input or a failed write, 3 an
+    internal error (any unexpected exception: one line, the traceback only with
+    ``--debug``).
+    """
+    raw = list(sys.argv[1:] if argv is None else argv)
+    verb = "ltlkit"
+    try:
+        parser = build_parser()
+        args = parser.parse_args(raw)
+        if getattr(args, "func", None) is None:
+            parser.print_help()
+            return 2
+        verb = f"ltlkit {args.verb}"
+        status = int(args.func(args))
+        sys.stdout.flush()
+        return status
     except LtlkitError as exc:
-        print(f"ltlkit {args.verb}: error: {exc}", file=sys.stderr)
+        _say(f"{verb}: error: {exc}")
         return 2
     except RecursionError:
-        print(
-            f"ltlkit {args.verb}: error: the input is nested too deeply to process",
-            file=sys.stderr,
-        )
+        _say(f"{verb}: error: the input is nested too deeply to process")
+        return 2
+    except MemoryError:
+        _say(f"{verb}: error: the input needs more memory than is available")
         return 2
     except BrokenPipeError:
-        return 0
+        _silence_stdout()
+        _say(f"{verb}: error: standard output was closed before the output was complete")
+        return 2
+    except OSError as exc:
+        if exc.errno in _WRITE_ERRNOS:
+            _silence_stdout()
+            _say(f"{verb}: error: cannot write the output: {exc.strerror}")
+            return 2
+        return _internal(verb, exc, raw)
+    except KeyboardInterrupt:
+        _say(f"{verb}: interrupted")
+        return 130
+    except Exception as exc:
+        return _internal(verb, exc, raw)
+
+
+#: Errors of a write to standard output (a full disk, a closed pipe, a quota).
+_WRITE_ERRNOS = frozenset({errno.ENOSPC, errno.EPIPE, errno.EDQUOT, errno.EFBIG})
+
+
+def _internal(verb: str, exc: BaseException, raw: list[str]) -> int:
+    text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+    _say(f"{verb}: internal error: {text:.300}, please report it (run with --debug for details)")
+    if "--debug" in raw:
+        _say("".join(traceback.format_exception(exc)).rstrip())
+    return 3
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -8,6 +8,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+from ltlkit.cli._atomic import write_file
 from ltlkit.errors import LtlkitError, LtlSyntaxError
 from ltlkit.formula import Formula
 from ltlkit.parser import parse, parse_many
@@ -63,64 +64,94 @@ def add_formula_options(parser: argparse.ArgumentParser) -> None:
 
 
 def report(error: LtlkitError, verb: str) -> None:
-    """Print one error paragraph on standard error."""
-    print(f"ltlkit {verb}: error: {error}", file=sys.stderr)
+    """Print one error paragraph on standard error (a closed stderr is ignored: the
+    caller's exit status says what happened)."""
+    try:
+        print(f"ltlkit {verb}: error: {error}", file=sys.stderr, flush=True)
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def read_text(name: str, what: str) -> str:
+    """The UTF-8 text of file ``name`` (``-`` for stdin); an unreadable file or a byte
+    that is not UTF-8 is an :class:`LtlkitError` naming the file (and line, column)."""
+    try:
+        data = sys.stdin.buffer.read() if name == "-" else Path(name).read_bytes()
+    except OSError as exc:
+        raise LtlkitError(f"cannot read the {what}: {exc.strerror or exc}", file=name) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = (
+            len(data[data.rfind(b"\n", 0, exc.start) + 1 : exc.start].decode("utf-8", "replace"))
+            + 1
+        )
+        raise LtlkitError(
+            f"the {what} is not UTF-8 text (byte 0x{data[exc.start]:02x})",
+            file=name,
+            line=line,
+            column=column,
+        ) from None
 
 
 def read_formulas(args: argparse.Namespace, verb: str) -> tuple[list[FormulaInput], int]:
     """All the formulas of the command line; bad lines of files are reported and skipped.
 
-    Returns the formulas and the number of bad inputs.  A bad ``-f`` formula or a
-    missing file is reported the same way; the caller decides the exit status.
+    Returns the formulas and the number of bad inputs.  A bad ``-f`` formula (named
+    ``command line``), an unreadable file or a file without formulas is reported
+    the same way; the caller decides the exit status.
     """
     out: list[FormulaInput] = []
     bad = 0
-    for i, text in enumerate([*args.formulas, *args.formula], start=1):
+    given = [*args.formulas, *args.formula]
+    for i, text in enumerate(given, start=1):
+        origin = "command line" if len(given) == 1 else f"command line (formula {i})"
         try:
-            out.append(FormulaInput(parse(text), f"formula {i}"))
+            out.append(FormulaInput(parse(text, source=origin), origin))
         except LtlSyntaxError as exc:
             report(exc, verb)
             bad += 1
     for name in args.file:
         try:
-            text = sys.stdin.read() if name == "-" else Path(name).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            report(LtlkitError(f"cannot read the formula file: {exc}", file=name), verb)
+            text = read_text(name, "formula file")
+        except LtlkitError as exc:
+            report(exc, verb)
             bad += 1
             continue
-        for line, result in parse_many(text, source=name):
+        found = parse_many(text, source=name)
+        if not found:
+            report(
+                LtlkitError("the file holds no formula (only blank lines and comments)", file=name),
+                verb,
+            )
+            bad += 1
+        for line, result in found:
             if isinstance(result, LtlSyntaxError):
                 report(result, verb)
                 bad += 1
             else:
                 out.append(FormulaInput(result, f"{name}:{line}"))
     if not out and not bad:
-        raise LtlkitError("no formula given (use FORMULA, -f FORMULA or -F FILE)")
+        raise LtlkitError(
+            "no formula given (use FORMULA, -f FORMULA or -F FILE)", file="command line"
+        )
     return out, bad
 
 
 def write_output(text_or_bytes: str | bytes, output: str | None) -> None:
-    """Write to ``output`` (creating its folder) or to standard output."""
+    """Write to ``output`` whole or not at all (see :mod:`ltlkit.cli._atomic`), or to stdout."""
+    if isinstance(text_or_bytes, str) and not text_or_bytes.endswith("\n"):
+        text_or_bytes += "\n"
     if output is None or output == "-":
         if isinstance(text_or_bytes, bytes):
+            sys.stdout.flush()
             sys.stdout.buffer.write(text_or_bytes)
+            sys.stdout.buffer.flush()
         else:
-            sys.stdout.write(
-                text_or_bytes if text_or_bytes.endswith("\n") else text_or_bytes + "\n"
-            )
+            sys.stdout.write(text_or_bytes)
         return
-    path = Path(output)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        if isinstance(text_or_bytes, bytes):
-            path.write_bytes(text_or_bytes)
-        else:
-            path.write_text(
-                text_or_bytes if text_or_bytes.endswith("\n") else text_or_bytes + "\n",
-                encoding="utf-8",
-            )
-    except OSError as exc:
-        raise LtlkitError(f"cannot write the output: {exc}", file=output) from None
+    write_file(output, text_or_bytes)
 
 
 def iter_nonempty(items: list[str]) -> Iterator[str]:
