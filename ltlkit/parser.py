@@ -12,10 +12,9 @@ Examples
 
 from __future__ import annotations
 
-import functools
 import re
 
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, Tree, v_args
 from lark.exceptions import (
     UnexpectedCharacters,
     UnexpectedEOF,
@@ -23,6 +22,7 @@ from lark.exceptions import (
     UnexpectedToken,
     VisitError,
 )
+from lark.visitors import Transformer_NonRecursive
 
 from ltlkit.errors import LtlSyntaxError
 from ltlkit.formula import (
@@ -44,8 +44,9 @@ from ltlkit.formula import (
     Xor,
     ap,
 )
+from ltlkit.grammars import load, split_lines
 
-__all__ = ["parse", "parse_many"]
+__all__ = ["parse", "parse_many", "MAX_DEPTH"]
 
 _SPLIT = re.compile(r"([FGX]+)([a-z_][A-Za-z0-9_]*)\Z")
 _PREFIX = {"F": F, "G": G, "X": X}
@@ -100,8 +101,13 @@ def _apply_prefixes(letters: str, f: Formula) -> Formula:
     return f
 
 
+def _operands(items: tuple[Formula | Token, ...]) -> list[Formula]:
+    """The operands of a flat chain ``a OP b OP c`` (every other child)."""
+    return [f for f in items[::2] if isinstance(f, Formula)]
+
+
 @v_args(inline=True)
-class _ToFormula(Transformer[Token, Formula]):
+class _ToFormula(Transformer_NonRecursive):
     """Turns the parse tree into hash-consed formulas (methods named after the aliases)."""
 
     def word(self, tok: Token) -> Formula:
@@ -140,14 +146,17 @@ class _ToFormula(Transformer[Token, Formula]):
     def prefixes(self, ops: Token, f: Formula) -> Formula:
         return _apply_prefixes(str(ops), f)
 
-    def and_(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return And(a, b)
+    def and_(self, *items: Formula | Token) -> Formula:
+        return And(*_operands(items))
 
-    def or_(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return Or(a, b)
+    def or_(self, *items: Formula | Token) -> Formula:
+        return Or(*_operands(items))
 
-    def xor(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return Xor(a, b)
+    def xor(self, *items: Formula | Token) -> Formula:
+        first, *rest = _operands(items)
+        for f in rest:
+            first = Xor(first, f)
+        return first
 
     def implies(self, a: Formula, _op: Token, b: Formula) -> Formula:
         return Implies(a, b)
@@ -168,12 +177,9 @@ class _ToFormula(Transformer[Token, Formula]):
         return M(a, b)
 
 
-@functools.cache
 def _lark() -> Lark:
-    return Lark.open(
-        "grammars/ltl.lark",
-        rel_to=__file__,
-        parser="lalr",
+    return load(
+        "ltl",
         lexer="basic",
         propagate_positions=False,
         maybe_placeholders=False,
@@ -189,11 +195,16 @@ def _describe(expected: set[str]) -> str:
     return ", ".join(names)
 
 
+def _visible(line: str) -> str:
+    """The line with every unprintable character shown as one '?' (the caret stays put)."""
+    return "".join(c if c.isprintable() else "?" for c in line)
+
+
 def _error(text: str, exc: UnexpectedInput, source: str | None, line_offset: int) -> LtlSyntaxError:
     line = getattr(exc, "line", None)
     column = getattr(exc, "column", None)
     if isinstance(exc, UnexpectedEOF) or line is None or line < 1:
-        lines = text.splitlines() or [""]
+        lines = split_lines(text)
         line = len(lines)
         column = len(lines[-1]) + 1
         what = "the formula ends too early"
@@ -203,7 +214,7 @@ def _error(text: str, exc: UnexpectedInput, source: str | None, line_offset: int
         tok = exc.token
         if tok.type == "$END":
             what = "the formula ends too early"
-            lines = text.splitlines() or [""]
+            lines = split_lines(text)
             line, column = len(lines), len(lines[-1]) + 1
         else:
             what = f"unexpected {tok!s:.20}"
@@ -217,12 +228,33 @@ def _error(text: str, exc: UnexpectedInput, source: str | None, line_offset: int
         what = f"unexpected character {char!r}"
         expected = _describe(set(exc.allowed or ()))
     assert column is not None
-    source_line = text.splitlines()[line - 1] if text.splitlines() else ""
+    lines = split_lines(text)
+    source_line = _visible(lines[line - 1] if line <= len(lines) else "")
     caret = " " * (column - 1) + "^"
     message = f"syntax error: {what}; expected {expected}\n  {source_line}\n  {caret}"
     if "(" in text and text.count("(") > text.count(")") and what.endswith("too early"):
         message = f"syntax error: unbalanced '(': a ')' is missing\n  {source_line}\n  {caret}"
     return LtlSyntaxError(message, file=source, line=line + line_offset, column=column)
+
+
+#: The deepest nesting of operators accepted (a chain of one associative operator,
+#: ``a & b & …``, is one level however long).
+MAX_DEPTH = 1000
+
+_SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+def _depth(tree: Tree[Token]) -> int:
+    """The nesting depth of a parse tree, without recursion."""
+    deepest = 0
+    stack: list[tuple[Tree[Token], int]] = [(tree, 1)]
+    while stack:
+        node, d = stack.pop()
+        deepest = max(deepest, d)
+        for child in node.children:
+            if isinstance(child, Tree):
+                stack.append((child, d + 1))
+    return deepest
 
 
 def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Formula:
@@ -248,8 +280,27 @@ def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Form
         raise LtlSyntaxError(
             "syntax error: the formula is empty", file=source, line=1 + line_offset, column=1
         )
+    bad = _SURROGATE.search(text)
+    if bad is not None:
+        lines = split_lines(text[: bad.start()])
+        raise LtlSyntaxError(
+            f"the formula holds a byte that is not UTF-8 text "
+            f"(0x{(ord(bad.group()) - 0xDC00) & 0xFF:02x})",
+            file=source,
+            line=len(lines) + line_offset,
+            column=len(lines[-1]) + 1,
+        )
     try:
         tree = _lark().parse(text)
+        depth = _depth(tree)
+        if depth > MAX_DEPTH:
+            raise LtlSyntaxError(
+                f"the formula is nested {depth} operators deep, more than {MAX_DEPTH}; "
+                "split it into several formulas",
+                file=source,
+                line=1 + line_offset,
+                column=1,
+            )
         result = _ToFormula().transform(tree)
     except UnexpectedInput as exc:
         raise _error(text, exc, source, line_offset) from None
@@ -270,12 +321,13 @@ def parse_many(
 ) -> list[tuple[int, Formula | LtlSyntaxError]]:
     """Parse one formula per line (blank lines and ``#`` comments skipped).
 
+    Lines end at ``\n`` only, as lark counts them (:func:`ltlkit.grammars.split_lines`).
     Returns ``(line number, formula)`` pairs; a bad line gives its
     :class:`LtlSyntaxError` in place of a formula, so the caller can report it and
     go on with the others.
     """
     out: list[tuple[int, Formula | LtlSyntaxError]] = []
-    for number, line in enumerate(text.splitlines(), start=1):
+    for number, line in enumerate(split_lines(text), start=1):
         body = line.strip()
         if not body or body.startswith("#"):
             continue
