@@ -116,7 +116,7 @@ def automaton_from_table(
             raise error("marked must be a list of state names", "marked")
         marks = [0] * len(names)
         for k, m in enumerate(marked):
-            if m not in names:
+            if not isinstance(m, str) or m not in names:
                 raise error(f"marked state {m!r} is not a state", f"marked[{k}]")
             marks[names[m]] = 1
     if not event_names:
@@ -187,19 +187,29 @@ def _load_json(path: Path, text: str) -> TaskInput:
         isinstance(events, list) and all(isinstance(e, str) and e for e in events)
     ):
         raise error("events must be a list of names", "events")
+    name = doc.get("name")
+    if name is not None and not (isinstance(name, str) and name.strip()):
+        raise error(f"name must be a non-empty string, not {name!r:.40}", "name")
     aut = automaton_from_table(
         initial=doc["initial"],
         transitions=doc["transitions"],
         marked=doc.get("marked"),
         states=doc.get("states"),
         events=events,
-        name=doc.get("name") or path.stem,
+        name=name or path.stem,
         error=error,
     )
     sets = _event_sets(doc["local_event_sets"], error, "local_event_sets")
     agents = doc.get("agents") or [f"agent {i + 1}" for i in range(len(sets))]
     if not isinstance(agents, list) or len(agents) != len(sets):
         raise error("agents must name one agent per local event set", "agents")
+    for k, agent in enumerate(agents):
+        if not isinstance(agent, str) or not agent.strip():
+            raise error(
+                f"an agent is named by a non-empty string, not {agent!r:.40}", f"agents[{k}]"
+            )
+    if len(set(agents)) != len(agents):
+        raise error("the agents' names must differ", "agents")
     return TaskInput(aut, sets, tuple(agents), file)
 
 
@@ -239,7 +249,17 @@ def task_from_mission(mission: Mission) -> TaskInput | None:
                 f"unknown key {key!r} in [task]; expected one of {sorted(allowed)}", f"task.{key}"
             )
     union = list(dict.fromkeys(e for s in sets for e in s))
-    events = list(task["events"]) if "events" in task else union
+    events = union
+    if "events" in task:
+        given = task["events"]
+        if not isinstance(given, (list, tuple)) or not all(
+            isinstance(e, str) and e.strip() for e in given
+        ):
+            raise mission.spec_error(
+                f'task.events must be a list of event names such as ["a", "b"], not {given!r:.60}',
+                "task.events",
+            )
+        events = list(dict.fromkeys(given))
     if ("formula" in task) == ("automaton" in task):
         raise mission.spec_error("[task] needs exactly one of formula or [task.automaton]", "task")
     notes: list[str] = []
