@@ -14,8 +14,12 @@ from ltlkit.cli._common import (
     report,
     write_output,
 )
-from ltlkit.errors import LtlkitError
-from ltlkit.translate import translate
+from ltlkit.cli._progress import Progress
+from ltlkit.errors import LimitError, LtlkitError
+
+#: Default of ``--max-states`` (the library's ``ltlkit.translate.MAX_STATES``, spelt
+#: out so that ``--help`` does not import the translator).
+MAX_STATES = 50_000
 
 __all__ = ["register", "add_translation_options", "translate_input"]
 
@@ -46,11 +50,21 @@ def add_translation_options(p: argparse.ArgumentParser) -> None:
         help="transition-based generalized Büchi (default) or state-based Büchi",
     )
     p.add_argument("--no-simplify", action="store_true", help="do not rewrite the formula first")
+    p.add_argument(
+        "--max-states",
+        type=_positive,
+        default=MAX_STATES,
+        metavar="N",
+        help=f"give up (exit 2) on a formula whose automaton passes N states "
+        f"(default {MAX_STATES})",
+    )
 
 
 def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: ignore[no-untyped-def]
     """Translate one formula with the command line's options; returns (automaton, seconds)."""
-    events = list(iter_nonempty(args.events)) or None
+    from ltlkit.translate import translate
+
+    events = command_line_events(args.events)
     start = time.perf_counter()
     try:
         aut = translate(
@@ -59,10 +73,37 @@ def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: igno
             kind=args.kind,
             events=events,
             simplify_formula=not args.no_simplify,
+            max_states=args.max_states,
         )
+    except LimitError as exc:
+        hint = ""
+        if "states" in exc.message:
+            hint = f" (--max-states, now {args.max_states})"
+        raise LimitError(f"{item.origin}: {exc.message}{hint}") from None
     except LtlkitError as exc:
         raise type(exc)(f"{item.origin}: {exc.message}") from None
     return aut, time.perf_counter() - start
+
+
+def command_line_events(values: list[str]) -> list[str] | None:
+    """The names of ``--events``; a name given twice is bad input on the command line."""
+    events = list(iter_nonempty(values))
+    seen: set[str] = set()
+    for name in events:
+        if name in seen:
+            raise LtlkitError(f"--events names {name!r} twice", file="command line")
+        seen.add(name)
+    return events or None
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, not {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
 
 
 def _render(aut, fmt: str, stats_format: str | None, seconds: float):  # type: ignore[no-untyped-def]
@@ -90,13 +131,15 @@ def _run(args: argparse.Namespace) -> int:
         args.kind = "ba"  # a never claim is a state-based Büchi automaton
     inputs, bad = read_formulas(args, "translate")
     outputs: list[str | bytes] = []
-    for item in inputs:
-        try:
-            aut, seconds = translate_input(item, args)
-            outputs.append(_render(aut, fmt, stats_format, seconds))
-        except LtlkitError as exc:
-            report(exc, "translate")
-            bad += 1
+    with Progress(len(inputs), "translate") as progress:
+        for item in inputs:
+            try:
+                aut, seconds = translate_input(item, args)
+                outputs.append(_render(aut, fmt, stats_format, seconds))
+            except LtlkitError as exc:
+                report(exc, "translate")
+                bad += 1
+            progress.advance()
     if fmt in ("svg", "png"):
         if args.output is None:
             raise LtlkitError(f"--format {fmt} writes binary images: give -o FILE (or a folder)")
