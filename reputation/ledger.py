@@ -3,35 +3,44 @@
 Reputation history must survive across missions, so the state of
 :mod:`reputation.state` and each observed :class:`Outcome` persist in a local SQLite
 file (stdlib :mod:`sqlite3`; by default beside the spec, see
-:func:`default_ledger_path`).
+:func:`default_ledger_path`; the format is :mod:`reputation.ledger_format`).
 
-- Every write is one transaction (``BEGIN IMMEDIATE`` … ``COMMIT``) in SQLite's
-  rollback-journal mode with ``synchronous = FULL``: a process killed mid-write
+- A round is an atomic read-modify-write: ``with ledger.round() as r:`` begins one
+  ``BEGIN IMMEDIATE`` transaction (the write lock is taken *before* the state is
+  read), ``r.state`` is the stored state, ``r.observe(...)`` or ``r.state = ...``
+  changes it, and leaving the block writes the state and the round's outcomes and
+  commits; an exception rolls everything back.  So two processes sharing a file
+  never lose each other's updates.  :meth:`Ledger.observe` is one such round.
+- Rollback-journal mode with ``synchronous = FULL``: a process killed mid-write
   leaves the last committed state, which the next open recovers.
-  :meth:`Ledger.observe` writes a round's outcomes and the new state together, so
-  the two never disagree.
-- The file says what it is: ``PRAGMA application_id`` is :data:`APPLICATION_ID` and
-  ``PRAGMA user_version`` the schema version (:data:`SCHEMA_VERSION`).
+- A lock held by another process for longer than the busy timeout (``timeout``,
+  :data:`DEFAULT_TIMEOUT` s) is :class:`LedgerError` "the ledger is locked by another
+  process", never "damaged".
 - A file that is not SQLite, an SQLite file of another application, a newer schema
   or damaged contents raise :class:`LedgerError` naming the file; nothing is ever
   reset or overwritten silently.  An empty or missing file becomes a new ledger.
-
-Matrices are stored as little-endian float64 blobs; the parameters are not stored
-(they are configuration, from the spec).
 """
 
 from __future__ import annotations
 
-import json
 import sqlite3
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from ltlkit.errors import LtlkitError
+from reputation.fleet import join_state
+from reputation.ledger_format import (
+    APPLICATION_ID,
+    SCHEMA,
+    SCHEMA_VERSION,
+    SQLITE_MAGIC,
+    TABLES,
+    read_state,
+    upgrade,
+    write_state,
+)
 from reputation.params import ReputationParams
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe_round
@@ -39,55 +48,20 @@ from reputation.update import Outcome, observe_round
 __all__ = [
     "Ledger",
     "LedgerError",
+    "LedgerRound",
     "OutcomeRecord",
     "APPLICATION_ID",
     "SCHEMA_VERSION",
+    "DEFAULT_TIMEOUT",
     "default_ledger_path",
 ]
 
-#: ``PRAGMA application_id`` of a ledger: the bytes "LtkR".
-APPLICATION_ID = 0x4C746B52
-#: ``PRAGMA user_version``: the schema this module reads and writes.
-SCHEMA_VERSION = 1
-
-_SQLITE_MAGIC = b"SQLite format 3\x00"
-
-_SCHEMA = """
-CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE robot (
-    idx INTEGER PRIMARY KEY,
-    name TEXT NOT NULL UNIQUE,
-    grp TEXT,
-    omega REAL NOT NULL
-);
-CREATE TABLE state (
-    id INTEGER PRIMARY KEY CHECK (id = 1),
-    t0 REAL NOT NULL,
-    clock REAL NOT NULL,
-    rounds INTEGER NOT NULL,
-    units TEXT NOT NULL,
-    drm BLOB NOT NULL,
-    gamma BLOB NOT NULL,
-    last BLOB NOT NULL,
-    psi BLOB NOT NULL,
-    psi_time BLOB NOT NULL
-);
-CREATE TABLE outcome (
-    id INTEGER PRIMARY KEY AUTOINCREMENT,
-    round INTEGER NOT NULL,
-    t REAL NOT NULL,
-    rater TEXT NOT NULL,
-    ratee TEXT NOT NULL,
-    success INTEGER NOT NULL CHECK (success IN (0, 1)),
-    task TEXT,
-    mission TEXT
-);
-"""
-_TABLES = {"meta", "robot", "state", "outcome", "sqlite_sequence"}
+#: Seconds to wait for another process's lock before giving up (SQLite's busy timeout).
+DEFAULT_TIMEOUT = 10.0
 
 
 class LedgerError(LtlkitError):
-    """A ledger file that is not one, is damaged, or is of a newer schema."""
+    """A ledger file that is not one, is damaged, is of a newer schema, or is locked."""
 
 
 @dataclass(frozen=True)
@@ -109,16 +83,52 @@ def default_ledger_path(spec: str | Path) -> Path:
     return Path(spec).with_suffix(".ledger.sqlite")
 
 
-def _blob(a: np.ndarray) -> bytes:
-    return np.ascontiguousarray(a, dtype="<f8").tobytes()
+def _locked(exc: sqlite3.Error) -> bool:
+    return isinstance(exc, sqlite3.OperationalError) and (
+        "locked" in str(exc) or "busy" in str(exc)
+    )
+
+
+class LedgerRound:
+    """The state inside one :meth:`Ledger.round` transaction (see the module docs)."""
+
+    def __init__(self, state: ReputationState | None) -> None:
+        self.state = state
+        self.loaded = state
+        self.rows: list[tuple[int, float, str, str, int, str | None, str | None]] = []
+
+    def observe(
+        self, outcomes: Iterable[Outcome], t: float, *, mission: str | None = None
+    ) -> ReputationState:
+        """Apply a collaboration round to :attr:`state` (which must exist) and queue
+        its outcomes.  A round at a time before the ledger's clock (another process
+        moved it on) is applied at the clock."""
+        if self.state is None:
+            raise LtlkitError("the ledger has no state yet: set round.state first")
+        items = tuple(outcomes)
+        when = max(float(t), self.state.clock)
+        new = observe_round(self.state, items, when)
+        if new is not self.state:
+            self.rows += [
+                (new.rounds, when, o.rater, o.ratee, int(bool(o.success)), o.task, mission)
+                for o in items
+            ]
+            self.state = new
+        return new
 
 
 class Ledger:
     """An open ledger file; use as a context manager (``with Ledger(path) as led:``)."""
 
-    def __init__(self, path: str | Path, *, create: bool = True) -> None:
+    #: How a write transaction begins; IMMEDIATE takes the write lock before reading.
+    begin = "BEGIN IMMEDIATE"
+
+    def __init__(
+        self, path: str | Path, *, create: bool = True, timeout: float | None = None
+    ) -> None:
         self.path = Path(path)
         self.file = str(path)
+        self.timeout = DEFAULT_TIMEOUT if timeout is None else float(timeout)
         if self.path.is_dir():
             raise LedgerError("the ledger path is a directory", file=self.file)
         exists = self.path.exists() and self.path.stat().st_size > 0
@@ -126,13 +136,13 @@ class Ledger:
             raise LedgerError("there is no ledger at this path", file=self.file)
         if exists:
             with open(self.path, "rb") as fh:
-                if fh.read(16) != _SQLITE_MAGIC:
+                if fh.read(16) != SQLITE_MAGIC:
                     raise LedgerError(
                         "not a reputation ledger: the file is not an SQLite database",
                         file=self.file,
                     )
         try:
-            self._db = sqlite3.connect(self.path, timeout=10.0, isolation_level=None)
+            self._db = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
         except sqlite3.Error as exc:
             raise LedgerError(f"cannot open the ledger: {exc}", file=self.file) from exc
         try:
@@ -140,31 +150,42 @@ class Ledger:
             self._check_or_create()
         except sqlite3.DatabaseError as exc:
             self._db.close()
-            raise LedgerError(f"the ledger is damaged: {exc}", file=self.file) from exc
+            raise self._error(exc, "the ledger is damaged") from exc
         except LedgerError:
             self._db.close()
             raise
 
+    def _error(self, exc: sqlite3.Error, what: str) -> LedgerError:
+        if _locked(exc):
+            return LedgerError(
+                f"the ledger is locked by another process (waited {self.timeout:g} s); "
+                "try again when it has finished",
+                file=self.file,
+            )
+        return LedgerError(f"{what}: {exc}", file=self.file)
+
     # -- opening
+
+    def _tables(self) -> set[str]:
+        return {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
 
     def _check_or_create(self) -> None:
         app = self._db.execute("PRAGMA application_id").fetchone()[0]
         version = self._db.execute("PRAGMA user_version").fetchone()[0]
-        tables = {
-            r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type='table'")
-        }
+        tables = self._tables()
         if app == 0 and version == 0 and not tables:
             with self._transaction():
-                for statement in _SCHEMA.split(";"):
-                    if statement.strip():
-                        self._db.execute(statement)
-                self._db.execute(
-                    "INSERT INTO meta VALUES ('format', 'ltlkit reputation ledger'), "
-                    "('schema_version', ?)",
-                    (str(SCHEMA_VERSION),),
-                )
-                self._db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
-                self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+                if not self._tables():  # another process may have created it meanwhile
+                    for statement in SCHEMA.split(";"):
+                        if statement.strip():
+                            self._db.execute(statement)
+                    self._db.execute(
+                        "INSERT INTO meta VALUES ('format', 'ltlkit reputation ledger'), "
+                        "('schema_version', ?)",
+                        (str(SCHEMA_VERSION),),
+                    )
+                    self._db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+                    self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
             return
         if app != APPLICATION_ID:
             raise LedgerError(
@@ -178,7 +199,7 @@ class Ledger:
                 f"({SCHEMA_VERSION}); upgrade ltlkit",
                 file=self.file,
             )
-        if version != SCHEMA_VERSION or not {"meta", "robot", "state", "outcome"} <= tables:
+        if version not in (1, SCHEMA_VERSION) or not TABLES <= tables:
             raise LedgerError(
                 f"the ledger is damaged: schema version {version}, tables "
                 f"{', '.join(sorted(tables)) or 'none'}",
@@ -187,14 +208,19 @@ class Ledger:
         check = self._db.execute("PRAGMA quick_check").fetchone()[0]
         if check != "ok":
             raise LedgerError(f"the ledger is damaged: {check}", file=self.file)
+        if version < SCHEMA_VERSION:
+            with self._transaction():
+                current = self._db.execute("PRAGMA user_version").fetchone()[0]
+                if current < SCHEMA_VERSION:
+                    upgrade(self._db, current)
 
     @contextmanager
     def _transaction(self) -> Iterator[None]:
         """One write transaction: committed whole or, on any error, rolled back whole."""
         try:
-            self._db.execute("BEGIN IMMEDIATE")
+            self._db.execute(self.begin)
         except sqlite3.Error as exc:
-            raise LedgerError(f"cannot write the ledger: {exc}", file=self.file) from exc
+            raise self._error(exc, "cannot write the ledger") from exc
         try:
             yield
             self._db.execute("COMMIT")
@@ -202,7 +228,7 @@ class Ledger:
             if self._db.in_transaction:
                 self._db.execute("ROLLBACK")
             if isinstance(exc, sqlite3.Error):
-                raise LedgerError(f"cannot write the ledger: {exc}", file=self.file) from exc
+                raise self._error(exc, "cannot write the ledger") from exc
             raise
 
     def close(self) -> None:
@@ -222,86 +248,49 @@ class Ledger:
 
     def load_state(self, params: ReputationParams | None = None) -> ReputationState | None:
         """The stored state with ``params`` (default parameters if none), or ``None``
-        if nothing has been saved yet."""
+        if nothing has been saved yet.  (Inside no transaction: to change it, use
+        :meth:`round`.)"""
         try:
-            row = self._db.execute(
-                "SELECT t0, clock, rounds, units, drm, gamma, last, psi, psi_time FROM state"
-            ).fetchone()
-            robots = self._db.execute("SELECT name, grp, omega FROM robot ORDER BY idx").fetchall()
+            return read_state(self._db, params or ReputationParams())
         except sqlite3.DatabaseError as exc:
-            raise LedgerError(f"the ledger is damaged: {exc}", file=self.file) from exc
-        if row is None:
-            return None
-        t0, clock, rounds, units, *blobs = row
-        n = len(robots)
-        try:
-            u = len(json.loads(units))
-            shapes = [(n, n), (n, n), (n, n), (u, u), (u, u)]
-            arrays = []
-            for blob, shape in zip(blobs, shapes, strict=True):
-                a = np.frombuffer(blob, dtype="<f8")
-                if a.size != shape[0] * shape[1]:
-                    raise ValueError(f"a matrix has {a.size} entries, expected {shape}")
-                arrays.append(a.reshape(shape))
-            state = ReputationState(
-                params=params or ReputationParams(),
-                robots=tuple(r[0] for r in robots),
-                groups=tuple(r[1] for r in robots),
-                drm=arrays[0],
-                gamma=arrays[1],
-                last=arrays[2],
-                omega=np.array([r[2] for r in robots], dtype=float),
-                psi=arrays[3],
-                psi_time=arrays[4],
-                t0=float(t0),
-                clock=float(clock),
-                rounds=int(rounds),
-            )
+            raise self._error(exc, "the ledger is damaged") from exc
         except (LtlkitError, ValueError, TypeError) as exc:
             raise LedgerError(f"the ledger's state is damaged: {exc}", file=self.file) from exc
-        if list(state.units) != json.loads(units):
-            raise LedgerError("the ledger's state is damaged: its groups disagree", file=self.file)
-        return state
 
     def outcomes(self) -> tuple[OutcomeRecord, ...]:
         """Every stored outcome, oldest first."""
-        rows = self._db.execute(
-            "SELECT round, t, rater, ratee, success, task, mission FROM outcome ORDER BY id"
-        ).fetchall()
+        try:
+            rows = self._db.execute(
+                "SELECT round, t, rater, ratee, success, task, mission FROM outcome ORDER BY id"
+            ).fetchall()
+        except sqlite3.DatabaseError as exc:
+            raise self._error(exc, "the ledger is damaged") from exc
         return tuple(OutcomeRecord(r[0], r[1], r[2], r[3], bool(r[4]), r[5], r[6]) for r in rows)
 
     # -- writing
 
-    def _write_state(self, state: ReputationState) -> None:
-        self._db.execute("DELETE FROM robot")
+    @contextmanager
+    def round(self, params: ReputationParams | None = None) -> Iterator[LedgerRound]:
+        """One atomic read-modify-write of the state (see the module docs)."""
+        with self._transaction():
+            current = self.load_state(params)
+            r = LedgerRound(current)
+            yield r
+            if r.state is not None and (r.state is not current or r.rows):
+                self._insert(r.rows)
+                write_state(self._db, r.state)
+
+    def _insert(self, rows: list[tuple[int, float, str, str, int, str | None, str | None]]) -> None:
         self._db.executemany(
-            "INSERT INTO robot (idx, name, grp, omega) VALUES (?, ?, ?, ?)",
-            [
-                (i, name, grp, float(om))
-                for i, (name, grp, om) in enumerate(
-                    zip(state.robots, state.groups, state.omega, strict=True)
-                )
-            ],
-        )
-        self._db.execute(
-            "INSERT OR REPLACE INTO state VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            (
-                state.t0,
-                state.clock,
-                state.rounds,
-                json.dumps(list(state.units)),
-                _blob(state.drm),
-                _blob(state.gamma),
-                _blob(state.last),
-                _blob(state.psi),
-                _blob(state.psi_time),
-            ),
+            "INSERT INTO outcome (round, t, rater, ratee, success, task, mission) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?)",
+            rows,
         )
 
     def save_state(self, state: ReputationState) -> None:
         """Replace the stored state with ``state``, in one transaction."""
         with self._transaction():
-            self._write_state(state)
+            write_state(self._db, state)
 
     def record(
         self,
@@ -312,18 +301,15 @@ class Ledger:
         mission: str | None = None,
     ) -> None:
         """Store a round's ``outcomes`` at time ``t`` and ``state``, the state after
-        them, in one transaction."""
+        them, in one transaction (blind: use :meth:`observe` or :meth:`round` to
+        build on what is stored)."""
         rows = [
             (state.rounds, float(t), o.rater, o.ratee, int(bool(o.success)), o.task, mission)
             for o in outcomes
         ]
         with self._transaction():
-            self._db.executemany(
-                "INSERT INTO outcome (round, t, rater, ratee, success, task, mission) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?)",
-                rows,
-            )
-            self._write_state(state)
+            self._insert(rows)  # type: ignore[arg-type]
+            write_state(self._db, state)
 
     def observe(
         self,
@@ -333,9 +319,12 @@ class Ledger:
         *,
         mission: str | None = None,
     ) -> ReputationState:
-        """:func:`observe_round` and :meth:`record` together; returns the new state."""
+        """One atomic round: the *stored* state (``state`` if none is; joined with
+        ``state``'s robots and parameters) after ``outcomes`` at ``t`` (or at the
+        stored clock, if another process moved it past t); returns it."""
         items = tuple(outcomes)
-        new = observe_round(state, items, t)
-        if new is not state:
-            self.record(new, items, t, mission=mission)
-        return new
+        if not items:
+            return state
+        with self.round(state.params) as r:
+            r.state = state if r.state is None else join_state(r.state, state)
+            return r.observe(items, t, mission=mission)

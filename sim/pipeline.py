@@ -45,14 +45,14 @@ class PipelineReport:
 
 
 def ledger_state(mission: Mission, ledger: Ledger) -> ReputationState:
-    """The ledger's state brought up to the spec's fleet, or the spec's (saved)."""
+    """The ledger's state brought up to the spec's fleet, or the spec's (saved), read
+    (and written) in one ledger round, so a concurrent first run cannot overwrite it."""
     params = params_from_mission(mission)
-    stored = ledger.load_state(params)
-    if stored is None:
-        state = state_from_mission(mission, params)
-        ledger.save_state(state)
-        return state
-    return merge_state(stored, mission, params)
+    with ledger.round(params) as r:
+        if r.state is None:
+            r.state = state_from_mission(mission, params)
+            return r.state
+        return merge_state(r.state, mission, params)
 
 
 def run_mission(
