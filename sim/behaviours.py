@@ -25,6 +25,7 @@ from sim.layout import Layout
 from sim.world import World
 
 __all__ = [
+    "Behaviour",
     "STANDOFF",
     "CREEP",
     "Stand",
@@ -179,3 +180,7 @@ class Push:
         bx, by, ux, uy = frame(world, self.layout, self.box)
         lx, ly = _lateral(world, i, bx, by, ux, uy, self.offset, self.speed)
         return (ux * self.speed + lx, uy * self.speed + ly)
+
+
+#: What a robot can be doing (the executor holds one per robot).
+Behaviour = Stand | Travel | Dock | Push

@@ -32,6 +32,7 @@ class RunRecord:
     failures: int
     reallocations: int
     accepted: bool | None = None
+    deadlocks: int = 0
 
     @property
     def completed(self) -> bool:
@@ -54,6 +55,11 @@ class MethodRuns:
     @property
     def incomplete(self) -> int:
         return sum(not r.completed for r in self.records)
+
+    @property
+    def never_completed(self) -> bool:
+        """No run of this method completed (``DID NOT COMPLETE`` in the tables)."""
+        return bool(self.records) and not self.times
 
     @property
     def rejected(self) -> int:

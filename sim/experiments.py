@@ -163,6 +163,7 @@ def record_of(params: RunParams, n_tasks: int, result: SimulationResult) -> RunR
         failures=int(result.failures),
         reallocations=int(result.reallocations),
         accepted=result.accepted,
+        deadlocks=int(result.deadlocks),
     )
 
 

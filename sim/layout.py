@@ -67,6 +67,10 @@ class Layout:
         """The point a box is pushed towards: beyond x3 in its lane."""
         return (self.x3 + self.box_size, self.lanes[self.lane_of[box]] if y is None else y)
 
+    def waiting_place(self, lane: int, robot: int) -> Point:
+        """Where a robot waits while its box waits for ``lane``: the lane's entrance."""
+        return (self.entry_x, self.lanes[lane])
+
     def in_lanes(self, x: float) -> bool:
         return x > self.entry_x + 1e-6
 

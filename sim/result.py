@@ -21,7 +21,9 @@ class AttemptRecord:
 
     ``result``: ``delivered``; ``stalled`` (the box did not move: the team cannot push
     it); ``broke down`` (a member's drive failed, drawn from its hidden reliability);
-    ``overdue`` (not done by t_e); ``suspended`` (its robots were called away by a
+    ``overdue`` (not done by t_e); ``withdrawn`` (not picked up within the allocation's
+    period); ``circular wait`` and ``stuck`` (a deadlock, resolved by reallocation);
+    ``suspended`` (its robots were called away by a
     forwarded task; it is resumed later); ``superseded`` (the box reached area 3
     without this team, e.g. rolling on after a release).  ``broken``: the members that broke down.
     """
@@ -77,7 +79,10 @@ class SimulationResult:
     mission was over: every box delivered and every robot back in area 1 (event ``r``);
     ``math.inf`` when some task stayed undone or the time limit was reached.
     ``successes``, ``failures`` count attempts (a failure is stalled, broke down or
-    overdue), ``reallocations`` tasks allocated again, ``forwards`` the ``FWD`` events.
+    overdue), ``reallocations`` tasks allocated again, ``forwards`` the ``FWD`` events,
+    ``withdrawals`` attempts withdrawn before the box was picked up (the periodical
+    constraint of §3.2) and ``deadlocks`` circular or unbounded waits the executor
+    broke by reallocation (attempts ``circular wait`` and ``stuck``).
     ``state`` is the reputation state after the run's outcomes, ``plan`` the first
     plan, ``monitor`` the runtime monitor's verdict (None: the mission has no task
     automaton, or monitoring was off).
@@ -95,6 +100,8 @@ class SimulationResult:
     failures: int
     reallocations: int
     forwards: int
+    withdrawals: int
+    deadlocks: int
     tasks: tuple[TaskOutcome, ...]
     robots: tuple[RobotOutcome, ...]
     attempts: tuple[AttemptRecord, ...]

@@ -37,6 +37,11 @@ key                       default    meaning
                                      2.5 mm/s, one of exactly the need creeps < 0.01 mm/s)
 ``wait_limit``            300.0      s without any event before the executor declares the
                                      longest waiting team stuck and reallocates its task
+``placement``             "plan"     the box a clear lane gets next: "plan", the one whose
+                                     job comes first in the robots' queues; "spec", the
+                                     next in spec order (can hold a robot's box back behind
+                                     its own later job: the executor then breaks the
+                                     circular wait by reallocation)
 ``opening``               "plan"     "plan": the method's plan from the start;
                                      "homologous": §4.1, box k first to robot k (k mod n),
                                      all at once, and the method allocates what is forwarded
@@ -55,10 +60,12 @@ from typing import Any
 from ltlkit.errors import SpecError
 from ltlkit.mission import Mission
 
-__all__ = ["SimSettings", "OPENINGS", "settings_from_mission"]
+__all__ = ["SimSettings", "OPENINGS", "PLACEMENTS", "settings_from_mission"]
 
 #: The ways a run can start (see the module docs).
 OPENINGS = ("plan", "homologous")
+#: The orders in which a lane's boxes are put down (see the module docs).
+PLACEMENTS = ("plan", "spec")
 
 _FLOATS: dict[str, tuple[float, bool]] = {
     # key: (lower bound, bound excluded)
@@ -98,6 +105,7 @@ class SimSettings:
     stall_time: float = 2.0
     progress: float = 0.001
     wait_limit: float = 300.0
+    placement: str = "plan"
     opening: str = "plan"
     failures: bool = True
     max_attempts: int = 50
@@ -144,6 +152,10 @@ def _validate(table: Mapping[str, Any], error: Callable[[str, str], Exception]) 
         elif key == "opening":
             if value not in OPENINGS:
                 raise error(f"'simulation.opening' must be one of {', '.join(OPENINGS)}", key)
+            out[key] = value
+        elif key == "placement":
+            if value not in PLACEMENTS:
+                raise error(f"'simulation.placement' must be one of {', '.join(PLACEMENTS)}", key)
             out[key] = value
         elif key == "failures":
             if not isinstance(value, bool):

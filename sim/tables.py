@@ -54,13 +54,15 @@ def _row(c: Comparison, m: MethodRuns) -> list[str]:
     ci = m.interval if m.times else None
     row = [
         _name(m.method),
-        str(len(m.times)) + (f"+{m.incomplete} incomplete" if m.incomplete else ""),
-        _num(ci.value if ci else None),
+        str(len(m.times)) + (f" + {m.incomplete} DID NOT COMPLETE" if m.incomplete else ""),
+        "DID NOT COMPLETE" if m.never_completed else _num(ci.value if ci else None),
         f"[{_num(ci.low)}, {_num(ci.high)}]" if ci else "-",
     ]
     if c.protocol == "trimmed":
         row.append(_num(m.trimmed))
     row += [_num(m.mean_of("failures"), 1), _num(m.mean_of("reallocations"), 1)]
+    if any(r.deadlocks for mr in c.methods for r in mr.records):
+        row.append(_num(m.mean_of("deadlocks"), 1))
     if c.paper_times:
         row.append(_num(c.paper_times.get(m.method)))
     if any(r.accepted is not None for r in m.records):
@@ -79,6 +81,8 @@ def format_comparison(c: Comparison) -> str:
     if c.protocol == "trimmed":
         head.append("drop max+min (s)")
     head += ["failures/run", "realloc/run"]
+    if any(r.deadlocks for m in c.methods for r in m.records):
+        head.append("deadlocks broken/run")
     if c.paper_times:
         head.append(f"paper (s, {c.paper_runs or '?'} runs)")
     if any(r.accepted is not None for m in c.methods for r in m.records):
@@ -93,7 +97,7 @@ def _sentences(c: Comparison) -> list[str]:
     for m in c.methods:
         if m.incomplete:
             out.append(
-                f"{_name(m.method)}: {m.incomplete} of {len(m.records)} runs did not complete "
+                f"{_name(m.method)}: {m.incomplete} of {len(m.records)} runs DID NOT COMPLETE "
                 "(a task left undone or the time limit reached); the statistics leave them out"
             )
         paper = c.paper_times.get(m.method)
@@ -168,6 +172,7 @@ def comparison_dict(c: Comparison) -> dict[str, Any]:
                 "method": m.method,
                 "runs": len(m.records),
                 "completed": len(m.times),
+                "did_not_complete": m.incomplete,
                 "mean": m.interval.value if m.times else None,
                 "ci95": [m.interval.low, m.interval.high] if len(m.times) >= 2 else None,
                 "trimmed_mean": m.trimmed,
@@ -179,6 +184,7 @@ def comparison_dict(c: Comparison) -> dict[str, Any]:
                         "successes": r.successes,
                         "failures": r.failures,
                         "reallocations": r.reallocations,
+                        "deadlocks": r.deadlocks,
                         "accepted": r.accepted,
                     }
                     for r in m.records

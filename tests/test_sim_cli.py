@@ -88,3 +88,21 @@ def test_help_ends_with_the_exit_statuses(verb: str, capsys) -> None:
     with pytest.raises(SystemExit):
         main([verb, "--help"])
     assert EXIT_STATUS_HELP in capsys.readouterr().out.replace("\n", " ")
+
+
+def test_compare_shows_a_method_that_never_completes_and_exits_1(tmp_path: Path, capsys) -> None:
+    """Issue 10, point 2: box X needs 100 N, more than the one robot has, so X stays
+    undone in every run: DID NOT COMPLETE, exit status 1."""
+    spec = tmp_path / "never.toml"
+    spec.write_text(
+        'name = "never"\n[[robots]]\nname = "A"\nthrust = 3.0\nspeed = 0.2\n'
+        '[[boxes]]\nname = "Y"\nneed = 1.0\ndistance = 0.3\n'
+        '[[boxes]]\nname = "X"\nneed = 100.0\ndistance = 0.3\n',
+        encoding="utf-8",
+    )
+    status = main(
+        ["compare", str(spec), "--runs", "2", "-m", "sequence", "-j", "1", "--no-progress"]
+    )
+    out = capsys.readouterr().out
+    assert status == 1
+    assert "DID NOT COMPLETE" in out and "2 of 2 runs DID NOT COMPLETE" in out

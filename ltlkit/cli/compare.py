@@ -35,8 +35,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "+3.57 %).  SPEC defaults to the scenario's spec in specs/.  The runs go to "
             "local worker processes, or with --scheduler to a Dask cluster (extra "
             "ltlkit[distributed]); the results are the same.  A progress bar is drawn "
-            "on standard error when it is a terminal.  Exit status 1 if the runtime "
-            "monitor rejected the trace of some run."
+            "on standard error when it is a terminal.  A run that does not complete is "
+            "counted and shown as DID NOT COMPLETE.  Exit status 1 if the runtime "
+            "monitor rejected the trace of some run, or if some method never completed."
         ),
         epilog=EXIT_STATUS_HELP,
     )
@@ -164,4 +165,5 @@ def run(args: argparse.Namespace) -> int:
         if args.format == "text" and args.output is None:
             print(f"\nbar chart written to {out}")
     rejected = sum(m.rejected for c in comparisons for m in c.methods)
-    return 1 if rejected else 0
+    never = [m.method for c in comparisons for m in c.methods if m.never_completed]
+    return 1 if rejected or never else 0

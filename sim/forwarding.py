@@ -1,0 +1,243 @@
+"""The forwarding policy: failed, overdue and deadlocked tasks are allocated again.
+
+docs/simulation.md, "Forwarding".  Failed and withdrawn tasks are forwarded
+(``FWD``) by the allocating robot, which reallocates them with the same method at
+that moment (:func:`reputation.periodic.reallocate`: away from the team that
+failed, unless only it can).  It waits until every push under way has been decided
+(the box moves, or the push has failed), at most ``stall_time``, so the tasks found
+impossible together are forwarded by one ``FWD`` (§4.1: R1 and R2 fail on D1 and D2,
+and one forward sends R2 to D1 and R1 + R3 to D2).  Forwarded tasks come first: the
+allocator sees a robot as busy only with the forwarded tasks it already holds, and a
+robot it counts on at once leaves the planned task it is doing (§4.1: R3 leaves D3
+to help with D2), to resume it after.
+
+Deadlock.  :meth:`Forwarding.find_cycle` looks for a circular wait among the jobs:
+a job waits on the jobs ahead of it in each member's queue and, while its box waits
+for its lane, on the jobs of the box that occupies the lane.  A cycle (a robot
+waiting on a box that waits on it) is broken by withdrawing the job in it that waits
+for a lane, reported ``circular wait``; a run in which no event has happened for
+``wait_limit`` while no box is being pushed withdraws the longest-waiting attempt,
+reported ``stuck``.  Both are reallocated like any failed task.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from reputation.allocators import Assignment, Plan
+from reputation.periodic import reallocate
+from sim import events as ev
+from sim.attempts import suspend, withdraw
+from sim.jobs import BoxState, Job, Phase, Source
+
+if TYPE_CHECKING:
+    from sim.executor import Executor
+
+__all__ = ["Forwarding"]
+
+
+class Forwarding:
+    """The allocating robot's pending forwards of one run."""
+
+    def __init__(self, ex: Executor) -> None:
+        self.ex = ex
+        self.pending: list[Job] = []
+        self.since = math.inf
+        self.batches = 0
+
+    def queue(self, job: Job) -> None:
+        if not self.pending:
+            self.since = self.ex.t
+        self.pending.append(job)
+
+    def discard_box(self, k: int) -> None:
+        self.pending = [j for j in self.pending if j.box != k]
+
+    def _undecided(self) -> bool:
+        return any(
+            a.phase is Phase.DOCK or (a.phase is Phase.PUSH and not a.decided)
+            for a in self.ex.attempts
+        )
+
+    def withdraw_overdue(self) -> None:
+        """Queued jobs whose t_e has passed before they started are withdrawn too."""
+        ex = self.ex
+        for job in ex.jobs:
+            if (
+                job.attempt is None
+                and job.deadline is not None
+                and ex.t > job.deadline + 1e-9
+                and any(job in ex.robots[i].queue for i in job.team)
+            ):
+                ex.drop_job(job)
+                self.queue(job)
+
+    def _commitments(self) -> list[Assignment]:
+        """The forwarded jobs still to do, with the times the allocator should expect
+        (each after its team's earlier forwarded jobs, taking its box's remaining
+        way at the team's speed); work on plan jobs can be interrupted, so it is not
+        a commitment."""
+        ex = self.ex
+        free = [ex.t] * len(ex.robots)
+        out = []
+        outstanding = {
+            id(job): job
+            for robot in ex.robots
+            for job in robot.queue
+            if job.source is Source.FORWARD
+        }
+        for job in sorted(outstanding.values(), key=lambda j: j.key):
+            start = max(ex.t, *(free[i] for i in job.team))
+            x = (
+                ex.world.box_position(job.box)[0]
+                if ex.world.present[job.box]
+                else ex.layout.spots[job.box][0]
+            )
+            speed = min(ex.robots[i].speed for i in job.team)
+            end = start + max(0.0, ex.layout.x3 - x) / speed
+            for i in job.team:
+                free[i] = end
+            out.append(replace(job.assignment, start=ex.t0 + start, end=ex.t0 + end))
+        return out
+
+    def forward(self) -> None:
+        """Reallocate the pending tasks, once every push under way is decided."""
+        ex = self.ex
+        if not self.pending:
+            return
+        if self._undecided() and ex.t < self.since + ex.settings.stall_time:
+            ex.next_check = min(ex.next_check, self.since + ex.settings.stall_time)
+            return
+        jobs, self.pending = self.pending, []
+        self.since = math.inf
+        ex.forwards += 1
+        self.batches += 1
+        ex.emit(ev.FORWARD)
+        names = [ex.box_names[j.box] for j in jobs]
+        failed = Plan(
+            method=ex.plan.method,
+            assignments=(*self._commitments(), *(j.assignment for j in jobs)),
+        )
+        new = reallocate(
+            ex.allocator,
+            ex.problem,
+            failed,
+            names,
+            ex.t0 + ex.t,
+            ex.state,
+            seed=ex.alloc_rng.randrange(2**31),
+        )
+        called: set[int] = set()
+        withdrawn = set(names)
+        order = 0
+        for a in new.assignments:
+            if a.task not in withdrawn:
+                continue
+            k = ex.box_index[a.task]
+            team = tuple(ex.index[r] for r in a.robots)
+            deadline = a.deadline - ex.t0 if ex.windowed[k] and a.deadline is not None else None
+            key = (0.0, float(self.batches), float(order))
+            ex.new_job(k, team, ex.t, key, deadline, Source.FORWARD, a)
+            order += 1
+            ex.reallocations += 1
+            ex.task_reallocations[k] += 1
+            if a.start - ex.t0 <= ex.t + ex.dt:
+                called.update(team)  # the allocator counted on them now: interrupt plan work
+        for name in new.unassigned:
+            ex.give_up(ex.box_index[name])
+        for i in sorted(called):
+            attempt = ex.robots[i].attempt
+            if attempt is not None and attempt.job.source is Source.PLAN:
+                suspend(ex, attempt)
+
+    # ------------------------------------------------------------------ deadlock
+
+    def _waits_on(self, job: Job) -> list[Job]:
+        """The jobs that must move before ``job`` can (see the module docs)."""
+        ex = self.ex
+        attempt = job.attempt
+        if attempt is not None and attempt.phase is not Phase.TRAVEL:
+            return []  # docking or pushing: bounded by the dock limit and the stall test
+        out: list[Job] = []
+        for i in job.team:  # the job just ahead in each member's queue
+            queue = ex.robots[i].queue
+            at = queue.index(job)
+            if at > 0:
+                out.append(queue[at - 1])
+        k = job.box
+        if ex.box_state[k] is BoxState.WAITING:
+            occupant = ex.occupant(ex.layout.lane_of[k])
+            if occupant is not None and occupant != k:
+                out += ex.box_jobs[occupant]
+        return out
+
+    def find_cycle(self) -> list[Job] | None:
+        """A circular wait among the queued jobs, or None (iterative depth-first)."""
+        ex = self.ex
+        done: set[int] = set()
+        for root in [j for box in ex.box_jobs for j in box]:
+            if root.id in done:
+                continue
+            path: list[Job] = [root]
+            on_path = {root.id}
+            todo = [iter(self._waits_on(root))]
+            while todo:
+                nxt = next(todo[-1], None)
+                if nxt is None:
+                    todo.pop()
+                    finished = path.pop()
+                    on_path.discard(finished.id)
+                    done.add(finished.id)
+                elif nxt.id in on_path:
+                    return path[path.index(nxt) :]
+                elif nxt.id not in done:
+                    path.append(nxt)
+                    on_path.add(nxt.id)
+                    todo.append(iter(self._waits_on(nxt)))
+        return None
+
+    def _blocking(self, jobs: list[Job]) -> Job | None:
+        """Among ``jobs``, one whose box holds back the lane of a waiting one."""
+        ex = self.ex
+        occupants = {
+            ex.occupant(ex.layout.lane_of[j.box])
+            for j in jobs
+            if ex.box_state[j.box] is BoxState.WAITING
+        }
+        for job in jobs:
+            if job.box in occupants and job.attempt is None:
+                return job
+        return None
+
+    def resolve_deadlocks(self) -> None:
+        """Break a circular wait, or an unbounded one (no event for ``wait_limit``):
+        the job of the box that holds the lane back is reallocated (it comes first
+        for its new team, which frees the lane), else the waiting job."""
+        ex = self.ex
+        blocked = any(
+            a.phase is Phase.TRAVEL and ex.box_state[a.job.box] is BoxState.WAITING
+            for a in ex.attempts
+        )
+        cycle = self.find_cycle() if blocked else None  # a cycle needs a robot kept waiting
+        if cycle is not None:
+            victim = self._blocking(cycle) or max(cycle, key=lambda j: j.key)
+            withdraw(ex, victim, "circular wait")
+            return
+        if ex.t - ex.last_event < ex.settings.wait_limit:
+            ex.next_check = min(ex.next_check, ex.last_event + ex.settings.wait_limit)
+            return
+        if any(a.phase is Phase.PUSH for a in ex.attempts):
+            return
+        travelling = [a for a in ex.attempts if a.phase is Phase.TRAVEL]
+        if travelling:
+            oldest = min(travelling, key=lambda a: a.dispatched).job
+            k = oldest.box
+            holder = None
+            if ex.box_state[k] is BoxState.WAITING:
+                occupant = ex.occupant(ex.layout.lane_of[k])
+                if occupant is not None:
+                    holder = self._blocking([*ex.box_jobs[occupant], oldest])
+            ex.last_event = ex.t
+            withdraw(ex, holder or oldest, "stuck")
