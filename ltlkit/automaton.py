@@ -22,12 +22,13 @@ import dataclasses
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Literal, NamedTuple
-
-import networkx as nx
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 from ltlkit.alphabet import Alphabet, bits
 from ltlkit.errors import AutomatonError
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 __all__ = ["Edge", "Automaton", "renumber"]
 
@@ -153,6 +154,8 @@ class Automaton:
     def to_networkx(self) -> nx.MultiDiGraph:
         """A networkx multigraph: node attrs ``initial``, ``marks``; edge attrs ``label``
         (the bitmask), ``text`` (readable) and ``marks``."""
+        import networkx as nx
+
         g = nx.MultiDiGraph(name=self.name or "", semantics=self.semantics, num_sets=self.num_sets)
         init = set(self.initial)
         for q in range(self.num_states):
@@ -163,8 +166,19 @@ class Automaton:
             )
         return g
 
+    def sccs(self) -> list[list[int]]:
+        """The strongly connected components, without networkx (:mod:`ltlkit.scc`)."""
+        from ltlkit.scc import strongly_connected_components
+
+        succ: list[list[int]] = [[] for _ in range(self.num_states)]
+        for e in self.edges:
+            succ[e.src].append(e.dst)
+        return strongly_connected_components(succ)
+
     def graph(self) -> nx.DiGraph:
         """The plain successor graph (labels dropped), for SCCs and reachability."""
+        import networkx as nx
+
         g = nx.DiGraph()
         g.add_nodes_from(range(self.num_states))
         g.add_edges_from((e.src, e.dst) for e in self.edges)

@@ -5,7 +5,7 @@ connected component reachable from an initial state has an edge and, among its
 internal edges, visits every acceptance set (Couvreur, *On-the-fly verification of
 linear temporal logic*, FM 1999, whose criterion we apply to an offline SCC
 decomposition: Tarjan, *Depth-first search and linear graph algorithms*, SIAM J.
-Comput. 1972, via networkx).  A state mark counts as a mark on every edge leaving
+Comput. 1972, ltlkit.scc).  A state mark counts as a mark on every edge leaving
 the state, as in :func:`ltlkit.lasso.accepts`.
 
 :func:`accepting_lasso` returns a word ``u·v^ω`` of the language (a
@@ -29,8 +29,6 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Callable
-
-import networkx as nx
 
 from ltlkit.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError
@@ -235,12 +233,15 @@ def _reach(aut: Automaton) -> dict[int, Edge | None]:
 
 def _accepting_sccs(aut: Automaton, parent: dict[int, Edge | None]) -> list[set[int]]:
     """The SCCs among the states of ``parent`` that have an edge and visit every set."""
-    g = nx.DiGraph()
-    g.add_nodes_from(parent)
-    g.add_edges_from((e.src, e.dst) for q in parent for e in aut.out[q])
+    from ltlkit.scc import strongly_connected_components
+
+    states = list(parent)
+    index = {q: k for k, q in enumerate(states)}
+    succ = [[index[e.dst] for e in aut.out[q] if e.dst in index] for q in states]
     want = (1 << aut.num_sets) - 1
     found: list[set[int]] = []
-    for comp in nx.strongly_connected_components(g):
+    for members in strongly_connected_components(succ):
+        comp = {states[k] for k in members}
         got, cyclic = 0, False
         for q in comp:
             for e in aut.out[q]:

@@ -11,8 +11,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import networkx as nx
-
 from ltlkit.alphabet import Alphabet
 from ltlkit.automaton import Automaton
 from ltlkit.formula import Formula, Op
@@ -59,37 +57,42 @@ def accepts(aut: Automaton, word: Lasso) -> bool:
     """
     if aut.semantics != "omega":
         raise ValueError("accepts() is for ω-automata; use accepts_finite() for finite words")
-    g = nx.DiGraph()
-    edge_marks: dict[tuple[tuple[int, int], tuple[int, int]], int] = {}
-    start = [(q, 0) for q in aut.initial]
-    g.add_nodes_from(start)
-    stack = list(start)
-    seen = set(start)
-    while stack:
-        node = stack.pop()
-        q, i = node
+    from ltlkit.scc import strongly_connected_components
+
+    number: dict[tuple[int, int], int] = {}
+    succ: list[dict[int, int]] = []  # product node -> {successor: marks}
+
+    def node(q: int, i: int) -> int:
+        key = (q, i)
+        found = number.get(key)
+        if found is None:
+            found = number[key] = len(succ)
+            succ.append({})
+            todo.append(key)
+        return found
+
+    todo: list[tuple[int, int]] = []
+    for q in aut.initial:
+        node(q, 0)
+    while todo:
+        q, i = todo.pop()
+        here = number[(q, i)]
         letter = word.letter(i)
         j = word.successor(i)
         for e in aut.successors(q, letter):
-            target = (e.dst, j)
-            key = (node, target)
-            marks = e.marks | aut.state_marks[q]
-            edge_marks[key] = edge_marks.get(key, 0) | marks
-            g.add_edge(node, target)
-            if target not in seen:
-                seen.add(target)
-                stack.append(target)
+            there = node(e.dst, j)
+            out = succ[here]
+            out[there] = out.get(there, 0) | e.marks | aut.state_marks[q]
     want = (1 << aut.num_sets) - 1
-    for comp in nx.strongly_connected_components(g):
-        some = next(iter(comp))
-        if len(comp) == 1 and not g.has_edge(some, some):
-            continue
-        got = 0
+    for comp in strongly_connected_components([list(d) for d in succ]):
+        members = set(comp)
+        cyclic, got = False, 0
         for u in comp:
-            for v in g.successors(u):
-                if v in comp:
-                    got |= edge_marks[(u, v)]
-        if got & want == want:
+            for v, marks in succ[u].items():
+                if v in members:
+                    cyclic = True
+                    got |= marks
+        if cyclic and got & want == want:
             return True
     return False
 

@@ -16,8 +16,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-import networkx as nx
-
 from ltlkit.automaton import Automaton, Edge, renumber
 
 __all__ = [
@@ -55,8 +53,7 @@ def reachable_part(aut: Automaton) -> Automaton:
 def scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
     """``(scc_of_state, accepting_scc)``: SCC index of each state and whether that SCC
     holds a cycle visiting every acceptance set (finite words: a marked state)."""
-    g = aut.graph()
-    comps = list(nx.strongly_connected_components(g))
+    comps = aut.sccs()  # without networkx: the translator's hot path
     scc_of = [0] * aut.num_states
     for i, comp in enumerate(comps):
         for q in comp:

@@ -37,10 +37,21 @@ VERB_MODULES: tuple[str, ...] = (
     "ltlkit.cli.compare",
 )
 
+#: The exit statuses, ending every ``--help`` (three lines, each kept whole).
 EXIT_STATUS_HELP = (
-    "exit status: 0 ok/holds, 1 checked and does not hold, 2 bad input or a failed write, "
-    "3 internal error (a bug: please report it; --debug shows the traceback)"
+    "exit status: 0 ok/holds, 1 checked and does not hold,\n"
+    "2 bad input or a failed write, 3 internal error (a bug: please report it;\n"
+    "--debug prints the traceback)"
 )
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, except that a newline in a description or epilog stays."""
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        return "\n".join(
+            super(_HelpFormatter, self)._fill_text(part, width, indent) for part in text.split("\n")
+        )
 
 
 def _walk(parser: argparse.ArgumentParser) -> Iterator[argparse.ArgumentParser]:
@@ -82,8 +93,9 @@ def build_parser() -> argparse.ArgumentParser:
             default=False if p is parser else argparse.SUPPRESS,
             help="on an internal error, print the traceback",
         )
+        p.formatter_class = _HelpFormatter
         if "3 internal error" not in (p.epilog or ""):
-            p.epilog = f"{p.epilog}  {EXIT_STATUS_HELP}" if p.epilog else EXIT_STATUS_HELP
+            p.epilog = f"{p.epilog}\n{EXIT_STATUS_HELP}" if p.epilog else EXIT_STATUS_HELP
     return parser
 
 

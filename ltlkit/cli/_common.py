@@ -7,11 +7,13 @@ import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ltlkit.cli._atomic import write_file
 from ltlkit.errors import LtlkitError, LtlSyntaxError
-from ltlkit.formula import Formula
-from ltlkit.parser import parse, parse_many
+
+if TYPE_CHECKING:  # the parser (and lark) is imported by the verbs that read formulas
+    from ltlkit.formula import Formula
 
 __all__ = [
     "FormulaInput",
@@ -102,6 +104,8 @@ def read_formulas(args: argparse.Namespace, verb: str) -> tuple[list[FormulaInpu
     ``command line``), an unreadable file or a file without formulas is reported
     the same way; the caller decides the exit status.
     """
+    from ltlkit.parser import parse, parse_many
+
     out: list[FormulaInput] = []
     bad = 0
     given = [*args.formulas, *args.formula]

@@ -109,7 +109,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "automaton A_S over the robots' local event sets, and independently whether A_S is "
         "bisimilar to the parallel composition of its projections.  Inputs: TOML mission specs, "
         "JSON automata, HOA files (with --local).  Several files: one line each and a summary.",
-        epilog="exit status: 0 every task decomposable, 1 some task not decomposable, 2 bad input",
+        epilog="here 0 means every task decomposable, 1 some task not decomposable.",
     )
     p.add_argument("inputs", nargs="+", metavar="SPEC", help="mission spec, JSON or HOA file(s)")
     add_task_options(p)

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from ltlkit.cli._common import add_formula_options, read_formulas
-from ltlkit.formula import Formula
-from ltlkit.printer import atom_text, to_spot, to_unicode
-from ltlkit.simplify import nnf, simplify
+
+if TYPE_CHECKING:
+    from ltlkit.formula import Formula
 
 __all__ = ["register", "tree_text"]
 
 
 def tree_text(f: Formula, indent: str = "") -> str:
     """The formula as an indented tree, one operator or atom a line."""
+    from ltlkit.printer import atom_text
+
     head = atom_text(f.name) if f.name is not None else f.op.value
     lines = [indent + head]
     lines += [tree_text(a, indent + "  ") for a in f.args]
@@ -21,6 +24,9 @@ def tree_text(f: Formula, indent: str = "") -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from ltlkit.printer import to_spot, to_unicode
+    from ltlkit.simplify import nnf, simplify
+
     inputs, bad = read_formulas(args, "parse")
     show = to_unicode if args.unicode else to_spot
     for item in inputs:

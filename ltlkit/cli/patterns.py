@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ltlkit.cli import EXIT_STATUS_HELP
 from ltlkit.errors import LtlkitError
-from ltlkit.patterns import Pattern, find, load_library
-from ltlkit.printer import to_spot, to_unicode
+
+if TYPE_CHECKING:  # the library is imported by the sub-verbs, not by --help
+    from ltlkit.patterns import Pattern
 
 __all__ = ["register"]
 
@@ -75,6 +76,8 @@ def _no_subverb(parser: argparse.ArgumentParser) -> int:
 
 
 def _record(p: Pattern) -> dict[str, Any]:
+    from ltlkit.printer import to_spot
+
     return {
         "name": p.name,
         "family": p.family,
@@ -91,6 +94,8 @@ def _record(p: Pattern) -> dict[str, Any]:
 
 
 def _list(args: argparse.Namespace) -> int:
+    from ltlkit.patterns import load_library
+
     patterns = list(load_library().values())
     if args.family is not None:
         families = sorted({p.family for p in patterns})
@@ -110,6 +115,8 @@ def _list(args: argparse.Namespace) -> int:
 
 
 def _show(args: argparse.Namespace) -> int:
+    from ltlkit.patterns import find, load_library
+
     p = find(load_library(), args.name)
     record = _record(p)
     if args.format == "json":
@@ -134,6 +141,9 @@ def _split(text: str) -> tuple[str, str]:
 
 
 def _instantiate(args: argparse.Namespace) -> int:
+    from ltlkit.patterns import find, load_library
+    from ltlkit.printer import to_spot, to_unicode
+
     p = find(load_library(), args.name)
     bare: list[str] = []
     named: dict[str, str] = {}

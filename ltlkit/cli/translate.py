@@ -167,7 +167,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "single events.  A file with bad lines reports each and translates the others.",
         epilog="stats codes: %s states, %e edges, %t transitions, %a acceptance sets, "
         "%d deterministic, %p complete, %c SCCs, %n nondeterministic states, %f formula, "
-        "%r seconds.  " + EXIT_STATUS_HELP,
+        "%r seconds.\n" + EXIT_STATUS_HELP,
     )
     add_formula_options(p)
     add_translation_options(p)

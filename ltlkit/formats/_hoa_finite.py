@@ -8,8 +8,6 @@ proposition, ``alive``, true along the word and false for ever after it (see
 
 from __future__ import annotations
 
-import networkx as nx
-
 from ltlkit.alphabet import Alphabet
 from ltlkit.automaton import Automaton, Edge
 
@@ -25,6 +23,8 @@ def decode_finite(alphabet: Alphabet, n: int, initial: tuple[int, ...], live: li
     run over letters where ``alive`` is false is accepting.  States entered only
     on such letters (the sink of the encoding) are dropped.
     """
+    import networkx as nx
+
     g = nx.DiGraph()
     g.add_nodes_from(range(n))
     for e in dead:

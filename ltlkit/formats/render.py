@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import subprocess
 
-import graphviz
-
 from ltlkit.errors import LtlkitError
 
 __all__ = ["render", "RENDER_FORMATS", "MISSING_DOT"]
@@ -30,6 +28,8 @@ def render(dot_text: str, fmt: str) -> bytes:
     if fmt not in RENDER_FORMATS:
         raise LtlkitError(f"cannot render to {fmt!r}: the image formats are "
                           f"{', '.join(RENDER_FORMATS)}")
+    import graphviz
+
     try:
         return graphviz.Source(dot_text).pipe(format=fmt)
     except graphviz.ExecutableNotFound:

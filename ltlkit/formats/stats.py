@@ -24,8 +24,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-import networkx as nx
-
 from ltlkit.alphabet import popcount
 from ltlkit.automaton import Automaton
 from ltlkit.errors import LtlkitError
@@ -72,7 +70,7 @@ def format_stats(aut: Automaton, fmt: str = DEFAULT_STATS, *, formula: object | 
         "a": lambda: str(aut.num_sets),
         "d": lambda: str(int(aut.is_deterministic)),
         "p": lambda: str(int(aut.is_complete)),
-        "c": lambda: str(nx.number_strongly_connected_components(aut.graph())),
+        "c": lambda: str(len(aut.sccs())),
         "n": lambda: str(nondeterministic_states(aut)),
         "f": lambda: need(formula, "%f", "formula"),
         "r": lambda: need(None if seconds is None else float(seconds), "%r", "time"),
