@@ -8,7 +8,7 @@ and for Valmari's algorithm alone, and prints each time with its ratio to the
 previous size beside the ratio of m·log n, so that the growth can be judged.  A second family, rings
 (one marked state, n events deep), is the worst case for signature rounds.
 
-Part 2 (:func:`bench_decomposition`) times :func:`ltlkit.decompose.decompose`
+Part 2 (:func:`bench_decomposition`) times :func:`ltlkit.decomposition.decompose`
 on generated n-robot tasks for n = 2..10: the parallel composition of n small
 random per-robot DFAs over private events and a few shared events.
 
@@ -128,9 +128,9 @@ def bench_decomposition(max_robots: int, seed: int) -> None:
     """Time ``decompose`` on generated n-robot tasks (n = 2..max_robots)."""
     print("\ndecompose, generated n-robot tasks (composition of random per-robot DFAs)")
     try:
-        from ltlkit.decompose import decompose
+        from ltlkit.decomposition import decompose
     except ImportError:
-        print("not available yet (ltlkit.decompose is missing)")
+        print("not available yet (ltlkit.decomposition is missing)")
         return
     print(f"{'robots':>6} {'states':>7} {'edges':>7} {'events':>6} {'seconds':>8}  verdict")
     for n in range(2, max_robots + 1):

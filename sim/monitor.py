@@ -1,7 +1,7 @@
 """The runtime monitor: the trace against A_S, and each robot's projection against P_i.
 
 Seed §3.1: the task automaton A_S is decomposed into subtasks P_i = P_{E_i}(A_S), one
-per robot (:func:`ltlkit.decompose.decompose`).  While a run goes on, every event is
+per robot (:func:`ltlkit.decomposition.decompose`).  While a run goes on, every event is
 fed to a :class:`TraceMonitor` for A_S and, if it is one of robot i's events E_i, to
 robot i's monitor for P_i.  Each is a deterministic finite automaton read step by
 step: an event with no transition from the current state rejects the trace there, and
@@ -203,7 +203,7 @@ def task_monitor(mission: Mission) -> TaskMonitor | None:
     Raises :class:`LtlkitError` if the task does not decompose: there are then no
     subtasks P_i whose composition is A_S to hold the robots to.
     """
-    from ltlkit.decompose import decompose
+    from ltlkit.decomposition import decompose
 
     found = task_of(mission)
     if found is None:

@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from ltlkit.decompose import DecompositionReport, decompose
+from ltlkit.decomposition import DecompositionReport, decompose
 from ltlkit.mission import Mission, load_mission
 from reputation.fleet import merge_state, params_from_mission, state_from_mission
 from reputation.ledger import Ledger

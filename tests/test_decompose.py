@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from ltlkit.alphabet import Events
 from ltlkit.automaton import Automaton, Edge
-from ltlkit.decompose import decompose
+from ltlkit.decomposition import decompose
 from ltlkit.errors import AutomatonError
 from ltlkit.taskfile import load_task
 
@@ -49,13 +49,13 @@ def test_exclusive_push_fails_dc1_and_dc3_with_witnesses() -> None:
     assert not report.decomposable and not report.bisimilar
     dc1 = report.condition("DC1")
     assert not dc1.holds and dc1.witness is not None
-    assert dc1.witness["state"] == "q0"
-    assert set(dc1.witness["events"]) == {"R1 on D1", "R2 on D1"}
+    assert dc1.witness.state_name == "q0"
+    assert set(dc1.witness.events) == {"R1 on D1", "R2 on D1"}
     dc3 = report.condition("DC3")
     assert not dc3.holds and dc3.witness is not None
     # Shortest: each robot's view allows "D1 to 3" at once (the other may have pushed).
-    assert dc3.witness["string"] == ["D1 to 3"]
-    assert report.distinguishing_string == ("D1 to 3",)
+    assert dc3.witness.string == ("D1 to 3",)
+    assert report.direct.distinguishing == ("D1 to 3",)
 
 
 def test_merged_quotient_counterexample_decomposes_with_our_projections() -> None:
@@ -86,7 +86,7 @@ def test_marking_is_checked_apart_from_dc1_dc4() -> None:
     assert not report.condition("DC4").holds
     assert not report.marking.holds and not report.decomposable
     assert report.marking.witness is not None
-    assert report.marking.witness["string"] == ["b", "a"]
+    assert report.marking.witness.string == ("b", "a")
     assert not report.bisimilar
 
 
@@ -96,7 +96,7 @@ def test_dc2_witness_names_the_state_and_events() -> None:
     report = decompose(task, [["a", "c"], ["b"]])
     dc2 = report.condition("DC2")
     assert not dc2.holds and dc2.witness is not None
-    assert dc2.witness["state"] == "0" and set(dc2.witness["events"]) == {"a", "b"}
+    assert dc2.witness.state_name == "0" and set(dc2.witness.events) == {"a", "b"}
     assert not report.decomposable and not report.bisimilar
 
 
@@ -154,9 +154,49 @@ def test_conditions_agree_with_the_direct_bisimulation_verdict(
     task, sets = case
     report = decompose(task, sets)
     dc = {c.name: c.holds for c in report.conditions}
-    # decomposition.md, "What is true": 1 and 2, with the marking checked apart (4).
+    # docs/decomposition.md, "What is true": 1 and 2, with the marking checked apart (4).
     assert report.bisimilar_determinized == (dc["DC3"] and report.marking.holds)
     assert report.bisimilar == (dc["DC3"] and dc["DC4"] and report.marking.holds)
-    assert report.decomposable == report.bisimilar
+    # Each reading's condition verdict agrees with its own direct check.
+    assert report.decomposable_observer == report.bisimilar_determinized
+    assert report.decomposable_nondeterministic == report.bisimilar
+    assert report.projection == "observer"
+    assert report.decomposable == report.decomposable_observer
+    other = decompose(task, sets, projection="nondeterministic")
+    assert other.decomposable == report.bisimilar
+    assert other.direct is other.nondeterministic_check
     if dc["DC3"]:  # DC1 and DC2 are necessary
         assert dc["DC1"] and dc["DC2"]
+
+
+def test_one_robot_owning_every_event_decomposes_under_the_observer_reading() -> None:
+    """E_2 = E: robot 2's observer P_2 is A_S itself (minimised), so P_1 ‖ P_2 ≅ A_S,
+    while robot 1's ε-closure projection is nondeterministic (state 0 has two
+    c-successors with different futures), so the nondeterministic reading says no."""
+    a, b, c = 0b001, 0b010, 0b100
+    task = Automaton(
+        alphabet=Events(("a", "b", "c")), num_states=4, initial=(0,), semantics="finite",
+        edges=(Edge(0, a, 1), Edge(0, c, 0), Edge(1, a | c, 2), Edge(2, a, 0), Edge(2, c, 3),
+               Edge(3, a, 0), Edge(3, b, 2), Edge(3, c, 3)),
+        state_marks=(0, 1, 0, 1),
+    )
+    sets = [["b", "c"], ["a", "b", "c"]]
+    report = decompose(task, sets)
+    assert report.decomposable and report.bisimilar_determinized
+    assert not report.decomposable_nondeterministic and not report.bisimilar
+    assert report.to_json()["projection"] == "observer"
+    assert "nondeterministic reading: NOT decomposable" in report.text()
+    strict = decompose(task, sets, projection="nondeterministic")
+    assert not strict.decomposable and strict.to_json()["projection"] == "nondeterministic"
+    assert not strict.condition("DC4").holds
+
+
+def test_projection_option_chooses_the_reading_of_the_exit_status(capsys) -> None:  # type: ignore[no-untyped-def]
+    from ltlkit.cli import main
+
+    path = str(SPECS / "tasks" / "observer_only.json")
+    assert main(["check", path]) == 0
+    assert "nondeterministic reading: NOT decomposable" in capsys.readouterr().out
+    assert main(["check", path, "--projection", "nondeterministic"]) == 1
+    assert main(["check", path, "--format", "json"]) == 0
+    assert '"projection": "observer"' in capsys.readouterr().out

@@ -21,6 +21,14 @@ def add_task_options(p: argparse.ArgumentParser) -> None:
         help="a robot's local event set (repeat once per robot); required for HOA files, "
         "overrides the spec's otherwise",
     )
+    p.add_argument(
+        "--projection",
+        choices=("observer", "nondeterministic"),
+        default="observer",
+        help="which reading of the projections sets the verdict and exit status: the "
+        "determinised observer P_i (default) or the ε-closure projection with DC4 "
+        "(docs/decomposition.md); the report shows both",
+    )
 
 
 def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
@@ -32,16 +40,22 @@ def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-
 
 
 def _check_one(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
-    from ltlkit.decompose import decompose
+    from ltlkit.decomposition import decompose
 
     item = load_input(path, args)
-    result = decompose(item.task, item.local_event_sets, agents=item.agents)
+    result = decompose(
+        item.task, item.local_event_sets, agents=item.agents, projection=args.projection
+    )
     repair = None
     if args.repair and not result.decomposable:
-        from ltlkit.repair import propose_repair
+        from ltlkit.decomposition import propose_repair
 
         repair = propose_repair(
-            item.task, item.local_event_sets, agents=item.agents, max_additions=args.max_additions
+            item.task,
+            item.local_event_sets,
+            agents=item.agents,
+            max_additions=args.max_additions,
+            projection=args.projection,
         )
     return item, result, repair
 

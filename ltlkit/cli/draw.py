@@ -57,11 +57,12 @@ def _draw_task(path: str, args: argparse.Namespace) -> None:
     """A_S, each P_i and their composition, with a failing witness in colour."""
     from ltlkit import formats
     from ltlkit.cli.check import load_input
-    from ltlkit.decompose import decompose
-    from ltlkit.witness import Highlight, witness_highlights
+    from ltlkit.decomposition import Highlight, decompose, witness_highlights
 
     item = load_input(path, args)
-    report = decompose(item.task, item.local_event_sets, agents=item.agents)
+    report = decompose(
+        item.task, item.local_event_sets, agents=item.agents, projection=args.projection
+    )
     marks = witness_highlights(report)
     out_dir = Path(args.output)
     can_render = shutil.which("dot") is not None and not args.dot_only

@@ -6,7 +6,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ltlkit.automaton import Automaton, Edge
-from ltlkit.decompose import DecompositionReport
+from ltlkit.decomposition.report import DecompositionReport
+from ltlkit.decomposition.witnesses import (
+    ChoiceWitness,
+    LocalDeterminismWitness,
+    OrderWitness,
+)
 
 __all__ = ["Highlight", "path_of", "witness_highlights"]
 
@@ -38,28 +43,24 @@ def path_of(aut: Automaton, start: int, string: Sequence[str]) -> Highlight:
     return Highlight(frozenset(states), tuple(edges))
 
 
-def _state(aut: Automaton, name: str) -> int | None:
-    names = [aut.state_label(q) for q in range(aut.num_states)]
-    return names.index(name) if name in names else None
-
-
 def _local_witness(report: DecompositionReport) -> Highlight | None:
     """The first failing DC1, DC2 or DC4 witness, on A_S."""
     task = report.task
     for cond in report.conditions:
-        if cond.holds or not cond.witness or cond.name not in ("DC1", "DC2", "DC4"):
-            continue
         w = cond.witness
-        q = _state(task, w["state"])
-        if q is None:
+        if cond.holds or w is None:
             continue
-        if cond.name == "DC1":
-            out = path_of(task, q, list(w["string"])[:1])
-        elif cond.name == "DC2":
-            out = path_of(task, q, [*w["events"], *w["string"]])
+        if isinstance(w, ChoiceWitness):
+            out = path_of(task, w.state, w.string[:1])
+        elif isinstance(w, OrderWitness):
+            out = path_of(task, w.state, [*w.events, *w.string])
+        elif isinstance(w, LocalDeterminismWitness):
+            if report.projection == "observer":
+                continue  # DC4 is not part of the observer reading's verdict
+            return Highlight(frozenset({w.state}))
         else:
-            return Highlight(frozenset({q}))
-        return Highlight(out.states | {q}, out.edges)
+            continue
+        return Highlight(out.states | {w.state}, out.edges)
     return None
 
 
@@ -67,9 +68,9 @@ def _global_string(report: DecompositionReport) -> list[str] | None:
     """A string of the composition that A_S does not allow or mark (DC3, marking, direct)."""
     for cond in (report.condition("DC3"), report.marking):
         if not cond.holds and cond.witness:
-            return list(cond.witness.get("string", ()))
-    if not report.bisimilar and report.distinguishing_string is not None:
-        return list(report.distinguishing_string)
+            return list(cond.witness.string)
+    if not report.direct.holds and report.direct.distinguishing is not None:
+        return list(report.direct.distinguishing)
     return None
 
 

@@ -5,7 +5,7 @@ In the spirit of Karimadini & Lin, *Communicate only when necessary* (arXiv
 observe (share) some events of others.  :func:`propose_repair` searches the
 additions by increasing number of (event, robot) pairs, events of the failing
 witnesses first, and returns the first set that works, verified by a full run of
-:func:`ltlkit.decompose.decompose`.
+:func:`ltlkit.decomposition.decompose`.
 """
 
 from __future__ import annotations
@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from ltlkit.automaton import Automaton
-from ltlkit.decompose import DecompositionReport, decompose
+from ltlkit.decomposition.checker import decompose
+from ltlkit.decomposition.report import DecompositionReport, Projection
 
 __all__ = ["RepairProposal", "propose_repair"]
 
@@ -35,7 +36,8 @@ class RepairProposal:
         return {
             "additions": [{"event": e, "agent": a} for e, a in self.additions],
             "local_event_sets": [list(s) for s in self.local_event_sets],
-            "verified": self.report.decomposable and self.report.bisimilar,
+            "verified": self.report.decomposable and self.report.direct.holds,
+            "projection": self.report.projection,
             "candidates_tried": self.candidates_tried,
         }
 
@@ -53,10 +55,9 @@ def _witness_events(report: DecompositionReport) -> list[str]:
     seen: dict[str, None] = {}
     for c in (*report.conditions, report.marking):
         if c.witness:
-            for key in ("events", "string"):
-                for e in c.witness.get(key, ()):
-                    seen.setdefault(e, None)
-    for e in report.distinguishing_string or ():
+            for e in c.witness.events_involved():
+                seen.setdefault(e, None)
+    for e in report.direct.distinguishing or ():
         seen.setdefault(e, None)
     return list(seen)
 
@@ -68,6 +69,7 @@ def propose_repair(
     agents: Sequence[str] | None = None,
     max_additions: int = 3,
     time_budget: float = 60.0,
+    projection: Projection = "observer",
 ) -> RepairProposal | None:
     """The smallest set of (event, agent) additions found that makes ``task`` decomposable.
 
@@ -81,7 +83,7 @@ def propose_repair(
         if agents is not None
         else tuple(f"agent {i + 1}" for i in range(len(local_event_sets)))
     )
-    base = decompose(task, local_event_sets, agents=names)
+    base = decompose(task, local_event_sets, agents=names, projection=projection)
     if base.decomposable:
         return RepairProposal((), tuple(map(tuple, local_event_sets)), base, 0)
     events = list(base.task.alphabet.names)
@@ -107,7 +109,7 @@ def propose_repair(
                 sets = [list(s) for s in local_event_sets]
                 for e, i in combo:
                     sets[i].append(e)
-                report = decompose(task, sets, agents=names)
+                report = decompose(task, sets, agents=names, projection=projection)
                 if report.decomposable:
                     return RepairProposal(
                         tuple((e, names[i]) for e, i in combo),
