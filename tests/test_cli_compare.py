@@ -129,7 +129,10 @@ def test_a_rejected_trace_exits_1(
         (["compare"], "give a mission spec"),
         (["compare", SEVEN, "--tasks", "x"], "--tasks takes whole numbers"),
         (["compare", SEVEN, "--tasks", "3,4"], "need --experiment c"),
-        (["compare", SEVEN, "-m", "telepathy"], "unknown method 'telepathy'"),
+        (
+            ["compare", SEVEN, "-m", "telepathy"],
+            "command line: --method: unknown allocation method 'telepathy'",
+        ),
         (["compare", SEVEN, "--runs", "0"], "at least 1"),
         (["compare", SEVEN, "--workers", "0"], "workers must be at least 1"),
         (["compare", "no/such/spec.toml"], "cannot read the mission spec"),

@@ -205,3 +205,81 @@ def test_toml_task_events_must_be_a_list_of_names(
     assert code == 2
     line = (head + sep).count("\n") + 1
     assert f"{path}:{line}: task.events must be a list of event names" in err
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["parse", "G(a & a)"],
+        ["patterns", "list"],
+        ["patterns", "instantiate", "coverage", "a", "b"],
+        ["check", str(ROOT / "specs" / "box_pushing.toml")],
+    ],
+)
+def test_every_printing_verb_takes_o(
+    argv: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(argv) == 0
+    printed = capsys.readouterr().out
+    out = tmp_path / "sub" / "out.txt"
+    assert main([*argv, "-o", str(out)]) == 0
+    assert capsys.readouterr().out == ""
+    assert out.read_text(encoding="utf-8") == printed
+
+
+def test_o_is_untouched_when_the_verb_fails(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out.txt"
+    out.write_text("kept\n", encoding="utf-8")
+    assert main(["check", str(tmp_path / "missing.json"), "-o", str(out)]) == 2
+    assert out.read_text(encoding="utf-8") == "kept\n"
+
+
+def test_reputation_o_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    spec = tmp_path / "m.toml"
+    spec.write_text((ROOT / "specs" / "box_pushing.toml").read_text(encoding="utf-8"))
+    out, plot = tmp_path / "r.txt", tmp_path / "curves.svg"
+    assert main(["reputation", str(spec), "-o", str(out), "--plot", str(plot)]) == 0
+    assert capsys.readouterr().out == ""
+    assert f"attenuation curves written to {plot}" in out.read_text(encoding="utf-8")
+    assert plot.read_bytes().startswith(b"<?xml")
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []
+    if Path("/dev/full").exists():
+        assert main(["reputation", str(spec), "--plot", "/dev/full"]) == 2
+        out_, err = capsys.readouterr()
+        assert "written" not in out_
+        assert "/dev/full: cannot write the plot: No space left on device" in err
+
+
+def test_an_unknown_method_on_the_command_line_blames_the_command_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec = tmp_path / "m.toml"
+    spec.write_text((ROOT / "specs" / "box_pushing.toml").read_text(encoding="utf-8"))
+    for verb in ("allocate", "simulate"):
+        assert main([verb, str(spec), "--method", "bogus"]) == 2
+        err = capsys.readouterr().err
+        assert "command line: --method: unknown allocation method 'bogus'" in err
+        assert "allocation.method" not in err
+
+
+def test_toml_error_at_the_end_of_the_file_has_a_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec = tmp_path / "m.toml"
+    spec.write_text('name = "x"\ndescription = "abc', encoding="utf-8")
+    assert main(["check", str(spec)]) == 2
+    assert f"{spec}:2:19: TOML syntax error: Unterminated string at the end of the file" in (
+        capsys.readouterr().err
+    )
+
+
+def test_deeply_nested_json_names_the_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "t.json"
+    path.write_text("[" * 100_000 + "]" * 100_000, encoding="utf-8")
+    assert main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}:" in err and "nested too deeply" in err

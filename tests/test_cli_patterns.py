@@ -118,6 +118,4 @@ def test_every_subverb_help_ends_with_the_exit_statuses(capsys, sub) -> None:  #
     with pytest.raises(SystemExit) as info:
         main(["patterns", sub, "--help"])
     assert info.value.code == 0
-    assert " ".join(capsys.readouterr().out.split()).endswith(
-        "3 internal error (a bug: please report it; --debug prints the traceback)"
-    )
+    assert capsys.readouterr().out.rstrip().endswith("2 bad input, 3 internal error")

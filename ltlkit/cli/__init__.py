@@ -10,6 +10,7 @@ here.  See ``docs/cli.md``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import errno
 import importlib
 import io
@@ -37,12 +38,9 @@ VERB_MODULES: tuple[str, ...] = (
     "ltlkit.cli.compare",
 )
 
-#: The exit statuses, ending every ``--help`` (three lines, each kept whole).
-EXIT_STATUS_HELP = (
-    "exit status: 0 ok/holds, 1 checked and does not hold,\n"
-    "2 bad input or a failed write, 3 internal error (a bug: please report it;\n"
-    "--debug prints the traceback)"
-)
+#: The exit statuses, ending every ``--help`` on a line of its own (a failed write
+#: counts as bad input; 3 is a bug, whose traceback ``--debug`` prints).
+EXIT_STATUS_HELP = "exit status: 0 ok, 1 checked and does not hold, 2 bad input, 3 internal error"
 
 
 class _HelpFormatter(argparse.HelpFormatter):
@@ -91,7 +89,8 @@ def build_parser() -> argparse.ArgumentParser:
             "--debug",
             action="store_true",
             default=False if p is parser else argparse.SUPPRESS,
-            help="on an internal error, print the traceback",
+            help="on an internal error (exit status 3, a bug: please report it), "
+            "print the traceback",
         )
         p.formatter_class = _HelpFormatter
         if "3 internal error" not in (p.epilog or ""):
@@ -116,6 +115,26 @@ def _silence_stdout() -> None:
         pass
 
 
+def _run_verb(args: argparse.Namespace) -> int:
+    """The verb's status; with ``capture_output`` and ``-o FILE``, what it prints goes
+    to FILE, written whole once the verb has returned (never when it raised, nor
+    when it printed nothing and found bad input)."""
+    from ltlkit.cli._common import check_command_line
+
+    check_command_line(args)
+    output = getattr(args, "output", None)
+    if not getattr(args, "capture_output", False) or output in (None, "-"):
+        return int(args.func(args))
+    from ltlkit.cli._atomic import write_file
+
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        status = int(args.func(args))
+    if buffer.getvalue() or status != 2:  # bad input and nothing to show: keep the file
+        write_file(output, buffer.getvalue())
+    return status
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status (also used by ``python -m ltlkit``).
 
@@ -125,6 +144,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     raw = list(sys.argv[1:] if argv is None else argv)
     verb = "ltlkit"
+    args: argparse.Namespace | None = None
     try:
         parser = build_parser()
         args = parser.parse_args(raw)
@@ -132,14 +152,19 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_help()
             return 2
         verb = f"ltlkit {args.verb}"
-        status = int(args.func(args))
+        status = _run_verb(args)
         sys.stdout.flush()
         return status
     except LtlkitError as exc:
+        spec = getattr(args, "spec", None)
+        if exc.file is None and isinstance(spec, str):
+            exc.file = spec  # a mistake found in the spec's contents names the spec
         _say(f"{verb}: error: {exc}")
         return 2
     except RecursionError:
-        _say(f"{verb}: error: the input is nested too deeply to process")
+        spec = getattr(args, "spec", None)
+        where = f"{spec}: " if isinstance(spec, str) else ""
+        _say(f"{verb}: error: {where}the input is nested too deeply to process")
         return 2
     except MemoryError:
         _say(f"{verb}: error: the input needs more memory than is available")

@@ -61,8 +61,18 @@ def _copy_into(source: Path, target: Path) -> None:
 
 
 @contextlib.contextmanager
-def replacing(target: str | Path, what: str = "the output") -> Iterator[Path]:
+def replacing(
+    target: str | Path,
+    what: str = "the output",
+    *,
+    default_suffix: str = "",
+    make_folder: bool = True,
+) -> Iterator[Path]:
     """A temporary path to write; renamed onto ``target`` when the block completes.
+
+    The temporary file ends with the target's suffix (``default_suffix`` when the
+    target has none: writers such as matplotlib append one to a bare name).  The
+    target's folder is created unless ``make_folder`` is false.
 
     Raises :class:`LtlkitError` (naming ``target``) when the folder cannot be
     created or the file cannot be written or renamed; the target is untouched then.
@@ -72,11 +82,11 @@ def replacing(target: str | Path, what: str = "the output") -> Iterator[Path]:
     if path.is_dir():
         raise LtlkitError(f"cannot write {what}: it is a folder", file=str(path))
     try:
-        if not special:
+        if not special and make_folder:
             path.parent.mkdir(parents=True, exist_ok=True)
         fd, name = tempfile.mkstemp(
-            prefix=f".{path.name}.",
-            suffix=f".part{path.suffix}",
+            prefix=f".{path.name.replace('.', '-')}-part-",
+            suffix=path.suffix or default_suffix,
             dir=None if special else path.parent,
         )
         os.close(fd)
@@ -92,6 +102,10 @@ def replacing(target: str | Path, what: str = "the output") -> Iterator[Path]:
             os.replace(temp, path)
     except OSError as exc:
         raise _error(what, path, exc) from None
+    except LtlkitError as exc:
+        if exc.file == str(temp):  # the writer's message names the file the user gave
+            exc.file = str(path)
+        raise
     finally:
         with contextlib.suppress(OSError):
             temp.unlink()
@@ -121,7 +135,7 @@ def replacing_dir(target: str | Path, what: str = "the frames") -> Iterator[Path
     path = Path(target)
     try:
         path.mkdir(parents=True, exist_ok=True)
-        temp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent))
+        temp = Path(tempfile.mkdtemp(prefix=f".{path.name}-part-", dir=path.parent))
     except OSError as exc:
         raise _error(what, path, exc) from None
     try:

@@ -19,6 +19,8 @@ __all__ = [
     "FormulaInput",
     "METHODS_TEXT",
     "add_method_option",
+    "add_output_option",
+    "read_text",
     "add_formula_options",
     "read_formulas",
     "write_output",
@@ -28,6 +30,39 @@ __all__ = [
 #: The allocation methods, for help texts (``reputation.METHODS`` is the source;
 #: spelt out here so that ``--help`` does not import the reputation stage).
 METHODS_TEXT = "reputation, sequence, simultaneous, random, auction, optimal"
+
+
+def add_output_option(parser: argparse.ArgumentParser) -> None:
+    """``-o/--output FILE`` for a verb that prints its report: :func:`ltlkit.cli.main`
+    collects what the verb prints and writes it to FILE whole, only if the verb ends
+    without an error (see :mod:`ltlkit.cli._atomic`)."""
+    parser.add_argument(
+        "-o", "--output", metavar="FILE", default=None, help="write the output to FILE"
+    )
+    parser.set_defaults(capture_output=True)
+
+
+def method_name(text: str) -> str:
+    """A ``--method`` value; an unknown one is a mistake on the command line, not in the spec."""
+    if text not in METHODS_TEXT.split(", "):
+        raise LtlkitError(
+            f"--method: unknown allocation method {text!r}; choose one of {METHODS_TEXT}",
+            file="command line",
+        )
+    return text
+
+
+def method_names(values: list[str]) -> list[str] | None:
+    """The methods of a repeatable, comma-separated ``--method`` (None: none given)."""
+    names = [method_name(name) for name in iter_nonempty(values)]
+    return names or None
+
+
+def check_command_line(args: argparse.Namespace) -> None:
+    """Checks of option values shared by several verbs, before the verb runs."""
+    method = getattr(args, "method", None)
+    if isinstance(method, str):
+        method_name(method)
 
 
 def add_method_option(parser: argparse.ArgumentParser) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ltlkit.cli import EXIT_STATUS_HELP
-from ltlkit.cli._common import add_method_option
+from ltlkit.cli._common import add_method_option, add_output_option
 
 __all__ = ["register"]
 
@@ -25,7 +25,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("spec", metavar="SPEC", help="mission spec file (TOML)")
     add_method_option(p)
     p.add_argument("--db", metavar="FILE", default=None, help="reputation ledger (SQLite)")
-    p.add_argument("--seed", metavar="S", type=int, default=None, help="seed of the random method")
+    p.add_argument(
+        "--seed",
+        metavar="S",
+        type=int,
+        default=None,
+        help="seed of the random method (default 0, or the spec's [allocation] seed)",
+    )
+    add_output_option(p)
     p.set_defaults(func=run)
 
 

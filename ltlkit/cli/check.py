@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from ltlkit.cli._common import iter_nonempty, report
+from ltlkit.cli._common import add_output_option, iter_nonempty, report
 from ltlkit.errors import LtlkitError
 
 __all__ = ["register", "add_task_options", "load_input"]
@@ -129,6 +129,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     add_task_options(p)
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--verbose", action="store_true", help="full report for every file")
+    add_output_option(p)
     p.add_argument(
         "--repair",
         action="store_true",

@@ -13,7 +13,8 @@ import argparse
 import json
 
 from ltlkit.cli import EXIT_STATUS_HELP
-from ltlkit.cli._common import METHODS_TEXT, iter_nonempty, write_output
+from ltlkit.cli._atomic import replacing
+from ltlkit.cli._common import METHODS_TEXT, iter_nonempty, method_names, write_output
 from ltlkit.errors import LtlkitError
 
 __all__ = ["register", "run"]
@@ -58,8 +59,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="seeded runs per method (default 30)",
     )
     p.add_argument(
+        "--method",
         "--methods",
         "-m",
+        dest="methods",
         metavar="M,...",
         action="append",
         default=[],
@@ -123,7 +126,7 @@ def run(args: argparse.Namespace) -> int:
     from sim.plots import plot_comparisons
     from sim.tables import comparison_dict, format_comparisons
 
-    methods = list(iter_nonempty(args.methods)) or None
+    methods = method_names(args.methods)
     counts = _task_counts(args.tasks)
     if args.experiment is not None:
         comparisons = run_experiment(
@@ -161,9 +164,10 @@ def run(args: argparse.Namespace) -> int:
         text = format_comparisons(comparisons)
     write_output(text, args.output)
     if args.plot:
-        out = plot_comparisons(comparisons, args.plot)
+        with replacing(args.plot, "the plot", default_suffix=".png") as temp:
+            plot_comparisons(comparisons, temp)
         if args.format == "text" and args.output is None:
-            print(f"\nbar chart written to {out}")
+            print(f"\nbar chart written to {args.plot}")
     rejected = sum(m.rejected for c in comparisons for m in c.methods)
     never = [m.method for c in comparisons for m in c.methods if m.never_completed]
     return 1 if rejected or never else 0

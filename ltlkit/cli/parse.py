@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from ltlkit.cli._common import add_formula_options, read_formulas
+from ltlkit.cli._common import add_formula_options, add_output_option, read_formulas
 
 if TYPE_CHECKING:
     from ltlkit.formula import Formula
@@ -55,4 +55,5 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--simplify", action="store_true", help="apply the simplification rules")
     p.add_argument("--unicode", action="store_true", help="print with Unicode operators")
     p.add_argument("--tree", action="store_true", help="print the syntax tree")
+    add_output_option(p)
     p.set_defaults(func=_run)

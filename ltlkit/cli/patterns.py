@@ -11,6 +11,7 @@ import json
 from typing import TYPE_CHECKING, Any
 
 from ltlkit.cli import EXIT_STATUS_HELP
+from ltlkit.cli._common import add_output_option
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:  # the library is imported by the sub-verbs, not by --help
@@ -39,6 +40,7 @@ def register(subparsers: Any) -> None:
     )
     p_list.add_argument("--family", help="only the patterns of this family")
     p_list.add_argument("--format", choices=("text", "json"), default="text")
+    add_output_option(p_list)
     p_list.set_defaults(func=_list)
 
     p_show = sub.add_parser(
@@ -49,6 +51,7 @@ def register(subparsers: Any) -> None:
     )
     p_show.add_argument("name", metavar="NAME")
     p_show.add_argument("--format", choices=("text", "json"), default="text")
+    add_output_option(p_show)
     p_show.set_defaults(func=_show)
 
     p_inst = sub.add_parser(
@@ -67,6 +70,7 @@ def register(subparsers: Any) -> None:
         help="a parameter by name (repeatable)",
     )
     p_inst.add_argument("--unicode", action="store_true", help="print with Unicode operators")
+    add_output_option(p_inst)
     p_inst.set_defaults(func=_instantiate)
 
 

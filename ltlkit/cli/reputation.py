@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 
 from ltlkit.cli import EXIT_STATUS_HELP
+from ltlkit.cli._atomic import replacing
+from ltlkit.cli._common import add_output_option
 
 __all__ = ["register"]
 
@@ -27,6 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--plot", metavar="FILE", default=None, help="write the curves (.png, .svg, .pdf)"
     )
     p.add_argument("--time", metavar="T", type=float, default=None, help="evaluate Ψ at time T (s)")
+    add_output_option(p)
     p.set_defaults(func=run)
 
 
@@ -37,5 +40,7 @@ def run(args: argparse.Namespace) -> int:
     state = reputation_spec(args.spec, db=args.db)
     print(format_state(state, args.time))
     if args.plot:
-        print(f"\nattenuation curves written to {plot_attenuation(args.plot, state.params)}")
+        with replacing(args.plot, "the plot", default_suffix=".png", make_folder=False) as temp:
+            plot_attenuation(temp, state.params)
+        print(f"\nattenuation curves written to {args.plot}")
     return 0

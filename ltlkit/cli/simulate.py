@@ -7,6 +7,7 @@ import argparse
 import json
 
 from ltlkit.cli import EXIT_STATUS_HELP
+from ltlkit.cli._atomic import replacing, replacing_dir
 from ltlkit.cli._common import add_method_option, write_output
 
 __all__ = ["register"]
@@ -86,10 +87,12 @@ def _pictures(args: argparse.Namespace, result) -> list[str]:  # type: ignore[no
         from sim.render import render_frames, render_gif
 
         if args.frames:
-            paths = render_frames(result, args.frames, limit=args.max_frames)
+            with replacing_dir(args.frames) as folder:
+                paths = render_frames(result, folder, limit=args.max_frames)
             lines.append(f"wrote {len(paths)} frames to {args.frames}")
         if args.gif:
-            render_gif(result, args.gif, limit=args.max_frames)
+            with replacing(args.gif, "the GIF", default_suffix=".gif") as temp:
+                render_gif(result, temp, limit=args.max_frames)
             lines.append(f"wrote {args.gif}")
     return lines
 
