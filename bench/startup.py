@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -34,13 +35,20 @@ def _one_core() -> list[str]:
     return ["taskset", "-c", str(core)] if which("taskset") else []
 
 
-def _wall(argv: list[str], runs: int) -> float:
-    times = []
+def _cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _wall(argv: list[str], runs: int) -> tuple[float, float]:
+    """Median wall time and median CPU time (user + system) of ``runs`` processes."""
+    walls, cpus = [], []
     for _ in range(runs):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), _cpu()
         subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        walls.append(time.perf_counter() - start)
+        cpus.append(_cpu() - cpu)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def main() -> None:
@@ -52,14 +60,19 @@ def main() -> None:
     py = [*pin, sys.executable]
     cli = [*py, "-m", "ltlkit"]
     _wall([*cli, "translate", "a"], 1)  # warm the parser cache and the OS file cache
-    print(f"startup, wall median of {args.runs} runs{' on one core' if pin else ''}:")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(
+        f"startup, medians of {args.runs} runs{' on one core' if pin else ''} "
+        f"(load average {load:.1f} on {os.cpu_count()} CPUs):"
+    )
     rows = [
         ("python -c pass", [*py, "-c", "pass"]),
         ("ltlkit --help", [*cli, "--help"]),
         ("ltlkit translate a", [*cli, "translate", "a"]),
     ]
     for label, argv in rows:
-        print(f"  {label:<22} {_wall(argv, args.runs):6.3f} s")
+        wall, cpu = _wall(argv, args.runs)
+        print(f"  {label:<22} {wall:6.3f} s wall  {cpu:6.3f} s CPU")
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "random.ltl"
         with path.open("w", encoding="utf-8") as fh:
@@ -68,16 +81,10 @@ def main() -> None:
                 stdout=fh,
                 check=True,
             )
-        start = time.perf_counter()
-        subprocess.run(
-            [*cli, "translate", "-F", str(path), "--stats", "%s"],
-            stdout=subprocess.DEVNULL,
-            check=True,
-        )
-        wall = time.perf_counter() - start
+        wall, cpu = _wall([*cli, "translate", "-F", str(path), "--stats", "%s"], 1)
     print(
         f"throughput: {args.count} random formulas (size 15, 4 atoms, seed 0) in one "
-        f"process: {wall:.2f} s ({args.count / wall:.0f} formulas/s)"
+        f"process: {wall:.2f} s wall, {cpu:.2f} s CPU ({args.count / wall:.0f} formulas/s)"
     )
 
 

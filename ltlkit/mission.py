@@ -176,6 +176,10 @@ def parse_mission(text: str, *, file: str | None = None) -> Mission:
         line = int(m.group(1)) if m else None
         column = int(m.group(2)) if m else None
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", message)
+        if m is None and "end of document" in message:  # tomllib gives no position there
+            lines = text.split("\n")
+            line, column = len(lines), len(lines[-1]) + 1
+            message = re.sub(r"\s*\(at end of document\)", " at the end of the file", message)
         raise SpecError(
             f"TOML syntax error: {message}", file=file, line=line, column=column
         ) from exc

@@ -159,6 +159,12 @@ def _load_json(path: Path, text: str) -> TaskInput:
         raise SpecError(
             f"JSON syntax error: {exc.msg}", file=file, line=exc.lineno, column=exc.colno
         ) from None
+    except RecursionError:
+        raise SpecError(
+            "the JSON text is nested too deeply (a task file holds one flat object)",
+            file=file,
+            line=1,
+        ) from None
 
     def error(message: str, key: str) -> SpecError:
         top = key.split("[")[0]
