@@ -39,6 +39,11 @@ __all__ = [
 
 Matrix = tuple[tuple[float, ...], ...]
 
+#: A robot's speed, m/s: slower robots make runs of millions of physics steps.
+SPEED_RANGE = (0.001, 100.0)
+#: The longest moving distance of a box, m.
+MAX_DISTANCE = 1000.0
+
 
 # --------------------------------------------------------------------------- values
 
@@ -381,7 +386,9 @@ class _Reader:
         return RobotSpec(
             name=self.name(t["name"], f"{path}.name"),
             thrust=self.number(t["thrust"], f"{path}.thrust", low=0.0),
-            speed=self.number(t.get("speed", 1.0), f"{path}.speed", low=0.0, low_open=True),
+            speed=self.number(
+                t.get("speed", 1.0), f"{path}.speed", low=SPEED_RANGE[0], high=SPEED_RANGE[1]
+            ),
             reliability=self.number(
                 t.get("reliability", 1.0), f"{path}.reliability", low=0.0, high=1.0
             ),
@@ -409,7 +416,7 @@ class _Reader:
                 )
         distance = None
         if "distance" in t:
-            distance = self.number(t["distance"], f"{path}.distance", low=0.0)
+            distance = self.number(t["distance"], f"{path}.distance", low=0.0, high=MAX_DISTANCE)
         return BoxSpec(
             name=self.name(t["name"], f"{path}.name"),
             need=self.number(t["need"], f"{path}.need", low=0.0),
@@ -436,7 +443,9 @@ class _Reader:
             allocator=allocator,
             interval=self.number(t.get("interval", 30.0), "allocation.interval", low=0.0),
             window=window,
-            distance=self.number(t.get("distance", 1.0), "allocation.distance", low=0.0),
+            distance=self.number(
+                t.get("distance", 1.0), "allocation.distance", low=0.0, high=MAX_DISTANCE
+            ),
             seed=self.integer(t["seed"], "allocation.seed") if "seed" in t else None,
         )
 

@@ -48,6 +48,11 @@ key                       default    meaning
 ``failures``              true       draw breakdowns from the robots' hidden reliabilities
 ``max_attempts``          50         attempts of one task before it is given up
 ========================  =========  ======================================================
+
+Every number must lie in a sensible range (``dt`` from 0.001 to 0.5 s, sizes up to
+10 m, ``max_time`` up to 10⁶ s and at most :data:`MAX_STEPS` steps of ``dt``): a
+value outside is a :class:`SpecError` naming the key, never a run that does not
+end.  A run that reaches ``max_time`` stops there and is reported as incomplete.
 """
 
 from __future__ import annotations
@@ -60,7 +65,7 @@ from typing import Any
 from ltlkit.errors import SpecError
 from ltlkit.mission import Mission
 
-__all__ = ["SimSettings", "OPENINGS", "PLACEMENTS", "settings_from_mission"]
+__all__ = ["SimSettings", "OPENINGS", "PLACEMENTS", "MAX_STEPS", "settings_from_mission"]
 
 #: The ways a run can start (see the module docs).
 OPENINGS = ("plan", "homologous")
@@ -69,7 +74,7 @@ PLACEMENTS = ("plan", "spec")
 
 _FLOATS: dict[str, tuple[float, bool]] = {
     # key: (lower bound, bound excluded)
-    "dt": (0.0, True),
+    "dt": (0.001, False),
     "max_time": (0.0, True),
     "robot_radius": (0.0, True),
     "robot_mass": (0.0, True),
@@ -83,6 +88,25 @@ _FLOATS: dict[str, tuple[float, bool]] = {
     "progress": (0.0, True),
     "wait_limit": (0.0, True),
 }
+#: Upper bounds of the sensible ranges (issue 12: a step of 10 µs or a world of
+#: kilometres runs for hours; such a spec is a mistake, said so at once).
+_HIGH: dict[str, float] = {
+    "dt": 0.5,  # s: coarser steps let a robot pass through a box
+    "max_time": 1e6,  # s of simulated time (11.6 days)
+    "robot_radius": 10.0,  # m
+    "robot_mass": 1e4,  # kg
+    "box_size": 10.0,  # m
+    "box_mass": 1e5,  # kg
+    "approach": 1000.0,  # m
+    "lane": 100.0,  # m
+    "accel_time": 100.0,  # s
+    "no_load": 1000.0,
+    "stall_time": 1000.0,  # s
+    "progress": 1.0,  # m
+    "wait_limit": 1e5,  # s
+}
+#: At most this many physics steps in one run (``max_time / dt``).
+MAX_STEPS = 20_000_000
 _INTS = {"iterations": 1, "lanes": 1, "max_attempts": 1}
 
 
@@ -142,8 +166,14 @@ def _validate(table: Mapping[str, Any], error: Callable[[str, str], Exception]) 
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise error(f"'simulation.{key}' must be a number", key)
             x = float(value)
-            if not math.isfinite(x) or x < low or (open_ and x == low):
-                raise error(f"'simulation.{key}' must be a finite number above {low:g}", key)
+            high = _HIGH[key]
+            if not math.isfinite(x) or x < low or (open_ and x == low) or x > high:
+                side = "above" if open_ else "at least"
+                raise error(
+                    f"'simulation.{key}' must be a number {side} {low:g} and at most "
+                    f"{high:g}, not {value}",
+                    key,
+                )
             out[key] = x
         elif key in _INTS:
             if isinstance(value, bool) or not isinstance(value, int) or value < _INTS[key]:
@@ -161,6 +191,13 @@ def _validate(table: Mapping[str, Any], error: Callable[[str, str], Exception]) 
             if not isinstance(value, bool):
                 raise error("'simulation.failures' must be true or false", key)
             out[key] = value
+    steps = out.get("max_time", None)
+    if steps is not None and steps / out.get("dt", 0.05) > MAX_STEPS:
+        raise error(
+            f"'simulation.max_time' / 'simulation.dt' is {steps / out.get('dt', 0.05):.3g} "
+            f"physics steps, more than {MAX_STEPS:,}: raise dt or lower max_time",
+            "max_time",
+        )
     return out
 
 

@@ -225,3 +225,39 @@ def test_locator_finds_the_line_of_every_key(doc):
     for path, line in expected.items():
         assert source.line_of(path) == line, path
         assert source.line_of(path + ".missing") == line  # falls back to the ancestor
+
+
+@pytest.mark.parametrize(
+    ("extra", "key"),
+    [
+        ("\n[simulation]\ndt = 0.00001\n", "simulation.dt"),
+        ("\n[simulation]\ndt = 2.0\n", "simulation.dt"),
+        ("\n[simulation]\napproach = 1e9\n", "simulation.approach"),
+        ("\n[simulation]\ndt = 0.001\nmax_time = 900000.0\n", "simulation.max_time"),
+    ],
+)
+def test_simulation_values_outside_their_sensible_range(extra: str, key: str) -> None:
+    from sim.settings import settings_from_mission
+
+    mission = parse_mission(BASE + extra, file="m.toml")
+    with pytest.raises(SpecError) as info:
+        settings_from_mission(mission)
+    err = info.value
+    assert err.key == key and err.file == "m.toml"
+    assert err.line == (BASE + extra).splitlines().index(
+        next(x for x in extra.splitlines() if x.startswith(key.split(".")[1]))
+    ) + 1
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "key"),
+    [
+        ("thrust = 2.0\n", "thrust = 2.0\nspeed = 0.000001\n", "robots[0].speed"),
+        ("thrust = 2.0\n", "thrust = 2.0\nspeed = 1e6\n", "robots[0].speed"),
+        ("need = 6\n", "need = 6\ndistance = 1e7\n", "boxes[1].distance"),
+    ],
+)
+def test_speeds_and_distances_outside_their_sensible_range(old: str, new: str, key: str) -> None:
+    with pytest.raises(SpecError) as info:
+        parse_mission(BASE.replace(old, new, 1), file="m.toml")
+    assert info.value.key == key and info.value.line is not None
