@@ -1,7 +1,7 @@
 """Time calibration (eq. 11, 12) and group calibration (eq. 13), as pure functions.
 
 Each function accepts floats or numpy arrays (broadcast together) and returns the
-same kind.  Every result is clamped to [0, 1] (design.md: "every update clamps").
+same kind.  Every result is clamped to [0, 1] (every update clamps).
 A negative elapsed time Δ is read as 0: the state knows nothing before its last
 collaboration.
 
@@ -9,17 +9,19 @@ The sign of eq. 11
 ------------------
 The paper writes the penalty as ``− k2·e^{−kΔ}·(Δ/T)·r⁻·(S − 1)``; with S = 0 on a
 failure that is ``+ k2·…``, i.e. a failure *adds* reputation.  That contradicts the
-stated intent (k2 "the reputation penalty coefficient"), so, as design.md decides,
+stated intent (k2 "the reputation penalty coefficient"), so (``docs/reputation.md``)
 the failure term here is subtracted: ``− k2·e^{−kΔ}·(Δ/T)·r⁻·(1 − S)``.
 
 k0 and continuity
 -----------------
-design.md uses eq. 11 as written both between collaborations (pure decay) and at an
-outcome.  At Δ = 0 it gives ``k0·γ(t_ab)``, so it is continuous only for k0 = 1 (the
-paper's "generally, k0 is 1" and the default): with k0 < 1 each evaluation weighs
-the history by k0 once, and γ just after a collaboration is k0 times the value
-stored at it.  This is kept as the paper's formula; the properties "a success never
-lowers γ" etc. compare evaluations from the same reference time.
+The ``paper`` dynamics uses eq. 11 as written both between collaborations (pure
+decay) and at an outcome; the ``calibrated`` one uses only :func:`decay_factor`, the
+freshness of a pair's information, and moves the DRM instead of γ. At Δ = 0 eq. 11
+gives ``k0·γ(t_ab)``, so it is continuous only for k0 = 1 (the paper's "generally,
+k0 is 1" and the default): with k0 < 1 each evaluation weighs the history by k0
+once, and γ just after a collaboration is k0 times the value stored at it. This is
+kept as the paper's formula; the properties "a success never lowers γ" etc. compare
+evaluations from the same reference time.
 """
 
 from __future__ import annotations
@@ -101,10 +103,10 @@ def group_calibration(
     """τ(l_a, l_b) of eq. 13.
 
     1 within a group; across groups ``m0 / (1 + m1·sqrt((Ω_Da + Ω_Db)/2))`` with Ω_D
-    a group's reputation (the mean individual reputation of its members, design.md);
+    a group's reputation (the mean individual reputation of its members);
     where a group reputation is NULL (``known`` false) the newcomer value
     ``params.newcomer_tau`` ∈ [0.5, 0.8] (Characteristic 4).  τ falls as the group
-    reputations rise: that is the paper's formula, kept as design.md says.
+    reputations rise: that is the paper's formula, kept as written.
     """
     same = np.asarray(same_group, dtype=bool)
     mean = (np.asarray(omega_a, dtype=float) + np.asarray(omega_b, dtype=float)) / 2

@@ -4,7 +4,7 @@ The bids come from a bid function ``bid(robot, task) -> float`` or from a bid
 matrix, robots × tasks, as in eq. 16 (in the problem's ``bids`` when the allocator
 has neither).  Ties go to the first robot in fleet order.  With eq. 16 the winners
 of tasks 01-07 are R5, R6, R1, R7, R4, R2, R3; columns 08-14 repeat 01-07
-(design.md, defect 6), and so do the winners.  A winner that cannot move the box
+(a defect of the paper), and so do the winners.  A winner that cannot move the box
 alone delegates it (:mod:`.schedule`).
 """
 

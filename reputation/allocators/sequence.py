@@ -2,7 +2,7 @@
 
 Task N (counting from 1) goes to robot N mod n, where remainder 0 is the last
 robot: §4.1 lists the remainders 1, 2, …, 6, 0 for tasks assigned to R1, …, R7.
-(§4.1 writes "N mod 3" for its seven robots; design.md, defect 5: read N mod 7, i.e.
+(§4.1 writes "N mod 3" for its seven robots; a defect of the paper: read N mod 7, i.e.
 mod the number of robots.)  One assignment is issued per ``interval``: task N is
 issued at (N − 1)·interval after the plan's time (30 s in §4.2); simultaneous
 allocation is the same with interval 0.  A robot asked for a box it cannot move
