@@ -7,7 +7,7 @@ line with a caret under the offending character, and what was expected.
 Examples
 --------
 >>> str(parse('□(◇ "R1 to D1" ∧ ◇b)'))
-'G(b & F"R1 to D1")'
+'G(F"R1 to D1" & Fb)'
 """
 
 from __future__ import annotations
