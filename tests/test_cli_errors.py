@@ -283,3 +283,37 @@ def test_deeply_nested_json_names_the_file(
     assert main(["check", str(path)]) == 2
     err = capsys.readouterr().err
     assert f"{path}:" in err and "nested too deeply" in err
+
+
+def test_max_states_names_the_formula_the_limit_and_the_option(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    code, out, err = run(
+        capsys, "translate", "G(a -> X(b U c)) & G(b -> XF(a & c))", "--max-states", "2"
+    )
+    assert code == 2 and out == ""
+    assert "command line: the automaton of G(" in err
+    assert "exceeds 2 states" in err and "(--max-states, now 2)" in err
+    code, _, _ = run(capsys, "translate", "G(a -> X(b U c))", "--max-states", "100")
+    assert code == 0
+
+
+def test_progress_is_drawn_only_on_a_terminal(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import io
+
+    path = tmp_path / "f.ltl"
+    path.write_text("Fa\nGb\nF(a & Gb)\n", encoding="utf-8")
+    assert main(["translate", "-F", str(path), "--stats", "%s"]) == 0
+    assert capsys.readouterr().err == ""  # captured stderr is no terminal
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(["translate", "-F", str(path), "--stats", "%s"]) == 0
+    assert "translate 3/3 100%" in terminal.getvalue()
+    assert terminal.getvalue().endswith("\r\x1b[K")  # the line is cleared at the end
