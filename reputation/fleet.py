@@ -98,6 +98,7 @@ def join_state(
     opinion[:n_old, :n_old] = state.opinion
     omega = np.concatenate([state.omega, fleet.omega[new]])
     prior = np.concatenate([state.prior, fleet.prior[new]])
+    evidence = np.concatenate([state.evidence, np.zeros((len(new), 2))])
     probe = ReputationState.initial(robots, groups=groups, drm=drm, params=params, t0=state.t0)
     units = probe.units
     psi = group_means(drm, probe.unit_of, len(units))
@@ -114,6 +115,7 @@ def join_state(
         last=last,
         omega=omega,
         prior=prior,
+        evidence=evidence,
         opinion=opinion,
         psi=psi,
         psi_time=psi_time,
@@ -123,10 +125,10 @@ def join_state(
 
 
 def problem_from_mission(mission: Mission, *, time: float = 0.0) -> Problem:
-    """Boxes as tasks (distance: the box's, else ``[allocation] distance``), robots
-    free at ``time``, the allocating robot, bid matrix and default window.  Spec
-    times are counted from the mission's start, so windows are shifted by ``time``
-    (the ledger's clock when the mission starts)."""
+    """Boxes as tasks (distance: the box's, else ``[allocation] distance``), robots free at
+    ``time`` (with their hidden reliability, for the oracle only), the allocating robot,
+    bid matrix and default window. Spec times are counted from the mission's start, so
+    windows are shifted by ``time`` (the ledger's clock when the mission starts)."""
     default = mission.allocation.distance
     return Problem(
         tasks=tuple(
@@ -139,7 +141,13 @@ def problem_from_mission(mission: Mission, *, time: float = 0.0) -> Problem:
             for b in mission.boxes
         ),
         robots=tuple(
-            Robot(name=r.name, thrust=r.thrust, speed=r.speed, available=time)
+            Robot(
+                name=r.name,
+                thrust=r.thrust,
+                speed=r.speed,
+                available=time,
+                reliability=r.reliability,
+            )
             for r in mission.robots
         ),
         allocator=mission.allocation.allocator,

@@ -4,10 +4,11 @@
 schema version (:data:`SCHEMA_VERSION`).  Matrices are little-endian float64 blobs;
 the parameters are not stored (they are configuration, from the spec).
 
-Version 2 adds each robot's initial reputation Ω⁰ (``robot.prior``) and the opinions
-Γ'(i, j) (``state.opinion``) of the calibrated dynamics.  A version-1 ledger is
-upgraded in place, in one transaction, when it is opened: Ω⁰ := its stored Ω (the
-oldest value it has), no opinions yet (``docs/reputation.md``).
+Version 2 adds each robot's initial reputation Ω⁰ (``robot.prior``), the opinions
+Γ'(i, j) of the calibrated dynamics (``state.opinion``) and the beta baseline's
+evidence (``state.evidence``).  A version-1 ledger is upgraded in place, in one
+transaction, when it is opened: Ω⁰ := its stored Ω (the oldest value it has), no
+opinions and no evidence yet (``docs/reputation.md``).
 """
 
 from __future__ import annotations
@@ -59,7 +60,8 @@ CREATE TABLE state (
     last BLOB NOT NULL,
     psi BLOB NOT NULL,
     psi_time BLOB NOT NULL,
-    opinion BLOB
+    opinion BLOB,
+    evidence BLOB
 );
 CREATE TABLE outcome (
     id INTEGER PRIMARY KEY AUTOINCREMENT,
@@ -86,6 +88,7 @@ def upgrade(db: sqlite3.Connection, version: int) -> None:
         db.execute("ALTER TABLE robot ADD COLUMN prior REAL")
         db.execute("UPDATE robot SET prior = omega")
         db.execute("ALTER TABLE state ADD COLUMN opinion BLOB")
+        db.execute("ALTER TABLE state ADD COLUMN evidence BLOB")
         db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
         db.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'", (str(SCHEMA_VERSION),))
 
@@ -94,7 +97,8 @@ def read_state(db: sqlite3.Connection, params: ReputationParams) -> ReputationSt
     """The stored state, ``None`` if nothing was saved; ``ValueError``/``LtlkitError``
     if the rows do not make a state (the caller names the file)."""
     row = db.execute(
-        "SELECT t0, clock, rounds, units, drm, gamma, last, psi, psi_time, opinion FROM state"
+        "SELECT t0, clock, rounds, units, drm, gamma, last, psi, psi_time, opinion, evidence "
+        "FROM state"
     ).fetchone()
     robots = db.execute("SELECT name, grp, omega, prior FROM robot ORDER BY idx").fetchall()
     if row is None:
@@ -103,9 +107,11 @@ def read_state(db: sqlite3.Connection, params: ReputationParams) -> ReputationSt
     n = len(robots)
     names = json.loads(units)
     u = len(names)
-    shapes = [(n, n), (n, n), (n, n), (u, u), (u, u), (n, n)]
+    shapes = [(n, n), (n, n), (n, n), (u, u), (u, u), (n, n), (n, 2)]
     if blobs[5] is None:  # upgraded from version 1: no opinions yet
         blobs[5] = np.full(n * n, np.nan).astype("<f8").tobytes()
+    if blobs[6] is None:  # nor evidence
+        blobs[6] = np.zeros(n * 2).astype("<f8").tobytes()
     arrays: list[np.ndarray] = []
     for blob, shape in zip(blobs, shapes, strict=True):
         a = np.frombuffer(blob, dtype="<f8")
@@ -125,6 +131,7 @@ def read_state(db: sqlite3.Connection, params: ReputationParams) -> ReputationSt
         psi=arrays[3],
         psi_time=arrays[4],
         opinion=arrays[5],
+        evidence=arrays[6],
         prior=prior,
         t0=float(t0),
         clock=float(clock),
@@ -148,7 +155,7 @@ def write_state(db: sqlite3.Connection, state: ReputationState) -> None:
         ],
     )
     db.execute(
-        "INSERT OR REPLACE INTO state VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        "INSERT OR REPLACE INTO state VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
         (
             state.t0,
             state.clock,
@@ -160,5 +167,6 @@ def write_state(db: sqlite3.Connection, state: ReputationState) -> None:
             _blob(state.psi),
             _blob(state.psi_time),
             _blob(state.opinion),
+            _blob(state.evidence),
         ),
     )

@@ -12,6 +12,9 @@ never tuned.  Times are in seconds, so k is in 1/s.
 ``"calibrated"`` (the default: γ is the freshness of a pair's information, outcomes
 move the DRM, Ω is a confidence-weighted mean with the prior's weight ``w0``) or
 ``"paper"`` (the literal reading, whose products collapse every reputation towards 0).
+``forgetting`` is the factor λ per second of age of the beta baseline's evidence
+(Jøsang & Ismail 2002; chosen once: 0.999, a half-life of about 11.5 minutes, the
+length of a seven-robot mission).
 
 Table 1's eight group types are :data:`GROUP_TYPES`, each with its m0/m1 ranges;
 ``ReputationParams.for_group_type("honesty")`` takes the middle of the ranges.
@@ -94,6 +97,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool, bool, str]] = {
     "drm_success": (0.0, 1.0, False, False, "DRM step after a success (§4.1)"),
     "drm_failure": (0.0, 1.0, False, False, "DRM step down after a failure (§4.1)"),
     "w0": (0.0, None, True, False, "weight of the initial Ω in the calibrated eq. 8"),
+    "forgetting": (0.0, 1.0, True, False, "beta baseline: evidence kept per second of age"),
 }
 
 
@@ -120,6 +124,7 @@ class ReputationParams:
     drm_success: float = 0.01
     drm_failure: float = 0.05
     w0: float = 1.0
+    forgetting: float = 0.999
     dynamics: str = "calibrated"
 
     def __post_init__(self) -> None:

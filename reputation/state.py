@@ -4,7 +4,9 @@ Per ordered robot pair (i, j), i rating j: DRM[i][j] (eq. 10, diagonal 1), the t
 calibration γ_ij stored at its reference time (used by the ``paper`` dynamics), the
 last collaboration time t_ij (NaN: never) and i's latest opinion Γ'(i, j) of j (the
 ``calibrated`` eq. 8; NaN: none).  Per robot: the individual reputation Ω_j (state,
-``docs/reputation.md``), its initial value Ω_j⁰ (eq. 17) and its group.  Per ordered
+``docs/reputation.md``), its initial value Ω_j⁰ (eq. 17), its group, and the beta
+baseline's evidence (successes r_j, failures s_j, forgotten by λ per second) at
+``clock``.  Per ordered
 group pair: Ψ(D_a, D_b) and the time it was last reset.
 
 Groups and "units": Ψ and τ work on groups.  A robot without a group (``None``, the
@@ -67,6 +69,7 @@ class ReputationState:
     # None: filled in by __post_init__ (no opinions yet; the prior is Ω)
     opinion: FloatArray = None  # type: ignore[assignment]
     prior: FloatArray = None  # type: ignore[assignment]
+    evidence: FloatArray = None  # type: ignore[assignment]
     t0: float = 0.0
     clock: float = 0.0
     rounds: int = 0
@@ -91,6 +94,8 @@ class ReputationState:
             object.__setattr__(self, "opinion", np.full((n, n), np.nan))
         if self.prior is None:
             object.__setattr__(self, "prior", np.array(self.omega, dtype=float))
+        if self.evidence is None:
+            object.__setattr__(self, "evidence", np.zeros((n, 2)))
         for name, shape in (
             ("drm", (n, n)),
             ("gamma", (n, n)),
@@ -100,6 +105,7 @@ class ReputationState:
             ("psi_time", (u, u)),
             ("opinion", (n, n)),
             ("prior", (n,)),
+            ("evidence", (n, 2)),
         ):
             object.__setattr__(self, name, _frozen(getattr(self, name), shape, name))
         for name in ("drm", "gamma", "omega", "psi", "prior", "opinion"):
@@ -107,6 +113,8 @@ class ReputationState:
             a = a[~np.isnan(a)] if name == "opinion" else a
             if not np.all((a >= 0.0) & (a <= 1.0)):
                 raise LtlkitError(f"reputation state: every {name} value must lie in [0, 1]")
+        if not np.all(np.isfinite(self.evidence) & (self.evidence >= 0.0)):
+            raise LtlkitError("reputation state: beta evidence must be finite and >= 0")
         if not np.all(np.diag(self.drm) == 1.0):
             raise LtlkitError("reputation state: the DRM diagonal must be 1 (eq. 10)")
         if not (math.isfinite(self.t0) and math.isfinite(self.clock) and self.clock >= self.t0):
@@ -233,7 +241,17 @@ class ReputationState:
         if not isinstance(other, ReputationState):
             return NotImplemented
         scalars = ("params", "robots", "groups", "t0", "clock", "rounds")
-        arrays = ("drm", "gamma", "last", "omega", "psi", "psi_time", "opinion", "prior")
+        arrays = (
+            "drm",
+            "gamma",
+            "last",
+            "omega",
+            "psi",
+            "psi_time",
+            "opinion",
+            "prior",
+            "evidence",
+        )
         return all(getattr(self, s) == getattr(other, s) for s in scalars) and all(
             np.array_equal(getattr(self, a), getattr(other, a), equal_nan=True) for a in arrays
         )

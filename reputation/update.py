@@ -29,6 +29,11 @@ i ≠ j that have rated j:
   outcome with j (DRM updated, γ_ij = 1, the previous Ω_j); a confidence-weighted mean
   in which freshness weighs an opinion and does not lower it.
 
+Both dynamics also keep the beta baseline's evidence (Jøsang & Ismail 2002): the
+counts r_j, s_j are forgotten by λ^Δt (``params.forgetting``), then each robot rated
+in the round adds one observation, its mean S over the round's ratings (a task seen by
+several raters is one piece of evidence, not several).
+
 S clamps to [0, 1] and ρ is one offset (``params.rho``, default 0).  Robots not rated
 keep their Ω; one never rated keeps its initial value (eq. 17).  Times must not go
 backwards: ``t`` must be at least ``state.clock``.
@@ -87,7 +92,7 @@ def observe_round(state: ReputationState, outcomes: Iterable[Outcome], t: float)
         if i == j:
             raise LtlkitError(f"robot '{o.rater}' cannot rate itself: DRM[i][i] is fixed at 1")
         pairs.append((i, j, bool(o.success)))
-    mid = _pairs_and_groups(state, pairs, t)
+    mid = replace(_pairs_and_groups(state, pairs, t), evidence=_evidence(state, pairs, t))
     if state.params.calibrated:
         new = _calibrated_omega(state, mid, pairs, t)
     else:
@@ -123,6 +128,19 @@ def _pairs_and_groups(
         psi[a, b] = _pair_mean(drm, members[a], members[b])  # eq. 9 reset
         psi_time[a, b] = t
     return replace(state, drm=drm, gamma=gamma, last=last, psi=psi, psi_time=psi_time, clock=t)
+
+
+def _evidence(state: ReputationState, pairs: list[tuple[int, int, bool]], t: float) -> np.ndarray:
+    """The beta baseline's (r, s) per robot at t: forgotten, plus this round's."""
+    out = state.evidence * state.params.forgetting ** (t - state.clock)
+    n = len(state.robots)
+    hits = np.bincount([j for _, j, _ in pairs], minlength=n).astype(float)
+    wins = np.bincount([j for _, j, _ in pairs], [float(s) for *_, s in pairs], minlength=n)
+    rated = hits > 0
+    share = np.divide(wins, hits, out=np.zeros(n), where=rated)
+    out[rated, 0] += share[rated]
+    out[rated, 1] += 1.0 - share[rated]
+    return out
 
 
 def _paper_omega(

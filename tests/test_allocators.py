@@ -17,9 +17,9 @@ from reputation.allocators import (
     METHODS,
     AuctionAllocator,
     OptimalAllocator,
+    PaperReputationAllocator,
     Problem,
     RandomAllocator,
-    ReputationAllocator,
     Robot,
     SequenceAllocator,
     Task,
@@ -64,9 +64,10 @@ def test_sequence_n_mod_7_for_seven_robots():
 
 
 def test_three_robot_story_of_section_4_1():
-    """R2 (the commander) pushes D1, R1 + R3 push D2 (7 N > 6 N), then R3 pushes D3."""
+    """R2 (the commander) pushes D1, R1 + R3 push D2 (7 N > 6 N), then R3 pushes D3:
+    the paper's rule (highest Γ among the earliest free), in either dynamics."""
     _, problem, state = _mission("three_robots.toml")
-    plan = ReputationAllocator().allocate(problem, state)
+    plan = PaperReputationAllocator().allocate(problem, state)
     by = plan.by_task
     assert by["D1"].robots == ("R2",)
     assert by["D2"].robots == ("R1", "R3") and by["D2"].is_coalition
@@ -201,9 +202,9 @@ def test_every_plan_is_feasible(problem, method, seed):
 
 @settings(max_examples=40, deadline=None)
 @given(problems(windows=False), st.integers(0, 3))
-def test_reputation_picks_the_highest_gamma_among_free_capable_robots(problem, seed):
+def test_reputation_paper_picks_the_highest_gamma_among_free_capable_robots(problem, seed):
     state = _state_for(problem, seed)
-    plan = ReputationAllocator().allocate(problem, state)
+    plan = PaperReputationAllocator().allocate(problem, state)
     names = [r.name for r in problem.robots]
     commander = names[int(np.argmax(state.omega))]
     row = overall_row(state, commander, problem.time)

@@ -1,5 +1,6 @@
-"""Allocators behind one interface (:class:`Allocator`): the paper's reputation
-method and the methods it is compared with (§4), plus an optimal baseline."""
+"""Allocators behind one interface (:class:`Allocator`): reputation by expected
+completion and the paper's own rule, the methods the paper compares with (§4), and
+baselines: the beta reputation system, an oracle, a greedy control, an optimum."""
 
 from __future__ import annotations
 
@@ -10,8 +11,15 @@ from typing import Any
 from ltlkit.errors import LtlkitError
 from reputation.allocators.auction import AuctionAllocator, auction_winners
 from reputation.allocators.base import Allocator, Assignment, Plan, Problem, Robot, Task
-from reputation.allocators.by_reputation import ReputationAllocator
+from reputation.allocators.by_reputation import PaperReputationAllocator
 from reputation.allocators.coalition import can_move, minimal_coalition
+from reputation.allocators.expected import (
+    BetaAllocator,
+    ExpectedCompletionAllocator,
+    OracleAllocator,
+    ReputationAllocator,
+)
+from reputation.allocators.greedy import GreedyAllocator
 from reputation.allocators.optimal import OptimalAllocator
 from reputation.allocators.schedule import Schedule
 from reputation.allocators.sequence import SequenceAllocator, SimultaneousAllocator, sequence_robot
@@ -27,6 +35,11 @@ __all__ = [
     "Task",
     "Schedule",
     "ReputationAllocator",
+    "PaperReputationAllocator",
+    "ExpectedCompletionAllocator",
+    "BetaAllocator",
+    "OracleAllocator",
+    "GreedyAllocator",
     "SequenceAllocator",
     "SimultaneousAllocator",
     "RandomAllocator",
@@ -41,10 +54,15 @@ __all__ = [
     "can_move",
 ]
 
-#: Method name → a factory taking the method's options (``interval`` for sequence).
+#: Method name → a factory taking the method's options (``interval`` for sequence,
+#: ``reallocation_delay`` for the expected-completion methods).
 METHODS: Mapping[str, Callable[..., Allocator]] = MappingProxyType(
     {
-        "reputation": lambda **_: ReputationAllocator(),
+        "reputation": lambda reallocation_delay=None, **_: ReputationAllocator(reallocation_delay),
+        "reputation-paper": lambda **_: PaperReputationAllocator(),
+        "beta": lambda reallocation_delay=None, **_: BetaAllocator(reallocation_delay),
+        "oracle": lambda reallocation_delay=None, **_: OracleAllocator(reallocation_delay),
+        "greedy": lambda **_: GreedyAllocator(),
         "sequence": lambda interval=30.0, **_: SequenceAllocator(interval=interval),
         "simultaneous": lambda **_: SimultaneousAllocator(),
         "random": lambda **_: RandomAllocator(),

@@ -7,7 +7,8 @@ than the needed thrust of the box"), and may carry a periodical constraint
 available.  An :class:`Allocator` turns a :class:`Problem` and, if it uses one, a
 reputation state into a :class:`Plan`: per task one robot or a coalition, a start
 time, the expected end (start + distance / speed of the slowest member) and the
-score the method chose it by.  Robots' reliabilities are hidden from allocators.
+score the method chose it by.  A robot's hidden ``reliability`` travels in the
+problem for the ``oracle`` method alone (an upper bound); no other method reads it.
 """
 
 from __future__ import annotations
@@ -41,16 +42,20 @@ class Task:
 
 @dataclass(frozen=True, kw_only=True)
 class Robot:
-    """A robot: ``thrust`` in N, ``speed`` in m/s, free from time ``available``."""
+    """A robot: ``thrust`` in N, ``speed`` in m/s, free from time ``available``;
+    ``reliability`` (hidden: only the ``oracle`` method reads it)."""
 
     name: str
     thrust: float
     speed: float = 1.0
     available: float = 0.0
+    reliability: float | None = None
 
     def __post_init__(self) -> None:
         if self.thrust < 0 or self.speed <= 0:
             raise SpecError(f"robot '{self.name}': need thrust >= 0 and speed > 0", key=self.name)
+        if self.reliability is not None and not 0.0 <= self.reliability <= 1.0:
+            raise SpecError(f"robot '{self.name}': reliability must lie in [0, 1]", key=self.name)
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -1,4 +1,4 @@
-"""Allocation by reputation (§3.2, §4.1): the paper's method.
+"""Allocation by reputation as the paper does it (§3.2, §4.1): ``reputation-paper``.
 
 The allocating robot i (the commander: R2 in the three-robot story, by default the
 robot with the highest individual reputation Ω) gives each task, in order, to the
@@ -8,8 +8,10 @@ minimal coalition with the highest mean Γ (:mod:`.coalition`).  Γ is evaluated
 at the plan's time: the commander decides with the reputation it has then.
 
 The allocating robot may take a task itself; its Γ(i, i) uses Θ(i, i) = DRM[i][i] = 1
-(eq. 10).  In the three-robot data this reproduces §4.1's story: R2 takes D1, D2
-(6 N) goes to R1 + R3 (7 N) because R2 is busy, and D3 waits for R3.
+(eq. 10) in the ``paper`` dynamics and Ω_i in the calibrated one.  In the three-robot
+data this reproduces §4.1's story: R2 takes D1, D2 (6 N) goes to R1 + R3 (7 N)
+because R2 is busy, and D3 waits for R3.  The method ``reputation``
+(:mod:`.expected`) may instead wait for a busy reliable robot.
 """
 
 from __future__ import annotations
@@ -26,12 +28,12 @@ from reputation.allocators.schedule import Schedule
 from reputation.queries import overall_block
 from reputation.state import ReputationState
 
-__all__ = ["ReputationAllocator", "gamma_scores", "default_allocator"]
+__all__ = ["PaperReputationAllocator", "gamma_scores", "default_allocator", "fleet_index"]
 
 FloatArray = NDArray[np.float64]
 
 
-def _fleet_index(problem: Problem, state: ReputationState) -> NDArray[np.intp]:
+def fleet_index(problem: Problem, state: ReputationState) -> NDArray[np.intp]:
     missing = [r.name for r in problem.robots if r.name not in state.robots]
     if missing:
         raise LtlkitError(f"robots not in the reputation state: {', '.join(missing)}")
@@ -45,7 +47,7 @@ def gamma_scores(
     ``None`` without a state.  Rows are computed once and kept for the call."""
     if state is None:
         return None
-    index = _fleet_index(problem, state)
+    index = fleet_index(problem, state)
     cols = None if np.array_equal(index, np.arange(len(state.robots))) else index
     rows: dict[int, FloatArray] = {}
 
@@ -63,21 +65,22 @@ def default_allocator(problem: Problem, state: ReputationState) -> int:
     responsible for sending arranged commands"); ties go to the first."""
     if problem.allocator is not None:
         return [r.name for r in problem.robots].index(problem.allocator)
-    omega = state.omega[_fleet_index(problem, state)]
+    omega = state.omega[fleet_index(problem, state)]
     return int(np.argmax(omega))
 
 
 @dataclass(frozen=True)
-class ReputationAllocator:
-    """Each task to the capable robot (or minimal coalition) of highest Γ."""
+class PaperReputationAllocator:
+    """Each task to the capable robot (or minimal coalition) of highest Γ among the
+    earliest free."""
 
-    name: str = "reputation"
+    name: str = "reputation-paper"
 
     def allocate(
         self, problem: Problem, state: ReputationState | None = None, *, seed: int | None = None
     ) -> Plan:
         if state is None:
-            raise LtlkitError("the reputation method needs a reputation state")
+            raise LtlkitError(f"the {self.name} method needs a reputation state")
         scores = gamma_scores(problem, state)
         assert scores is not None
         row = scores(default_allocator(problem, state))
