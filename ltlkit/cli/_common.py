@@ -29,7 +29,10 @@ __all__ = [
 
 #: The allocation methods, for help texts (``reputation.METHODS`` is the source;
 #: spelt out here so that ``--help`` does not import the reputation stage).
-METHODS_TEXT = "reputation, sequence, simultaneous, random, auction, optimal"
+METHODS_TEXT = (
+    "reputation, reputation-paper, beta, oracle, greedy, sequence, simultaneous, random, auction, "
+    "optimal"
+)
 
 
 def add_output_option(parser: argparse.ArgumentParser) -> None:
