@@ -24,6 +24,7 @@ from reputation.fleet import (
 )
 from reputation.ledger import Ledger, default_ledger_path
 from reputation.queries import group_matrix
+from reputation.ranking import Ranking
 from reputation.state import ReputationState
 
 __all__ = [
@@ -33,6 +34,8 @@ __all__ = [
     "format_plan",
     "format_state",
     "format_table",
+    "format_ranking",
+    "hidden_reliabilities",
 ]
 
 
@@ -91,6 +94,40 @@ def reputation_spec(spec: str | Path, *, db: str | Path | None = None) -> Reputa
     the spec's fleet, or the spec's initial state."""
     mission = load_mission(spec)
     return _state(mission, db, spec)[0]
+
+
+def hidden_reliabilities(mission: Mission, state: ReputationState) -> list[float] | None:
+    """The spec's hidden reliabilities in state order, or ``None`` when the spec gives
+    none (every robot at the default 1.0) or the ledger has robots the spec lacks."""
+    given = {r.name: r.reliability for r in mission.robots}
+    if all(v == 1.0 for v in given.values()) or not set(state.robots) <= set(given):
+        return None
+    return [given[name] for name in state.robots]
+
+
+def format_ranking(ranking: Ranking, dynamics: str) -> str:
+    """The learned ranking (mean Γ over raters) beside Ω, the beta E and, when the
+    spec gives them, the hidden reliabilities and their rank."""
+    header = ["rank", "robot", "mean Γ", "Ω", "beta E"]
+    rel_rank: list[str] = []
+    if ranking.reliability is not None:
+        header += ["reliability", "its rank"]
+        order = sorted(range(len(ranking.robots)), key=lambda k: -ranking.reliability[k])  # type: ignore[index]
+        rel_rank = [""] * len(order)
+        for pos, k in enumerate(order, start=1):
+            rel_rank[k] = str(pos)
+    rows = []
+    for k, name in enumerate(ranking.robots):
+        row = [str(k + 1), name, f"{ranking.standing[k]:.3f}", f"{ranking.omega[k]:.3f}"]
+        row.append(f"{ranking.beta[k]:.3f}")
+        if ranking.reliability is not None:
+            row += [f"{ranking.reliability[k]:.2f}", rel_rank[k]]
+        rows.append(row)
+    title = f"learned ranking ({dynamics} dynamics; mean Γ over the other robots, eq. 6)"
+    text = title + "\n" + format_table(header, rows, left=2)
+    if ranking.rho is not None:
+        text += f"\nSpearman ρ(mean Γ, hidden reliability) = {ranking.rho:.3f}"
+    return text
 
 
 def format_table(header: Sequence[str], rows: Sequence[Sequence[str]], *, left: int = 1) -> str:

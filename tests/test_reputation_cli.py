@@ -94,3 +94,58 @@ def test_help_ends_with_exit_statuses(capsys):
     with pytest.raises(SystemExit):
         main(["reputation", "--help"])
     assert EXIT_STATUS_HELP in capsys.readouterr().out
+
+
+def _ranking(out: str) -> list[list[str]]:
+    block = out.split("learned ranking", 1)[1].splitlines()
+    return [line.split() for line in block[3:] if line and line[0].isdigit()]
+
+
+def test_the_learned_ranking_stands_beside_the_hidden_reliabilities(seven, capsys):
+    """After outcomes drawn against the reliabilities' order, the ranking follows them."""
+    mission = load_mission(seven)
+    state = state_from_mission(mission, params_from_mission(mission))
+    names = mission.robot_names()
+    with Ledger(seven.with_suffix(".ledger.sqlite")) as ledger:
+        ledger.save_state(state)
+        t = 0.0
+        for _ in range(40):  # R4 fails every time, R1 always succeeds, for commander R5
+            t += 30.0
+            ledger.observe(state, [Outcome("R5", "R4", False), Outcome("R5", "R1", True)], t)
+    assert main(["reputation", str(seven)]) == 0
+    out = capsys.readouterr().out
+    rows = _ranking(out)
+    assert sorted(r[1] for r in rows) == sorted(names)
+    assert rows[0][1] == "R1" and rows[-1][1] == "R4"
+    rel = {r.name: r.reliability for r in mission.robots}
+    assert [float(r[5]) for r in rows] == [rel[r[1]] for r in rows]
+    assert "Spearman ρ(mean Γ, hidden reliability) =" in out
+
+
+def test_no_reliability_column_when_the_spec_gives_none(tmp_path, capsys):
+    spec = tmp_path / "m.toml"
+    spec.write_text(
+        '[[robots]]\nname = "A"\nthrust = 3.0\n[[robots]]\nname = "B"\nthrust = 3.0\n'
+        '[[boxes]]\nname = "D1"\nneed = 1.0\n'
+    )
+    assert main(["reputation", str(spec), "--db", str(tmp_path / "l.sqlite")]) == 0
+    out = capsys.readouterr().out
+    assert "learned ranking" in out and "reliability" not in out and "Spearman" not in out
+
+
+def test_a_bad_db_is_one_clear_paragraph(seven, tmp_path, capsys):
+    bad = tmp_path / "notes.sqlite"
+    bad.write_text("not a ledger\n" * 40)
+    assert main(["reputation", str(seven), "--db", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert str(bad) in err and "not an SQLite database" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_a_bad_dynamics_names_the_file_and_key(seven, capsys):
+    text = seven.read_text().replace("[reputation]\n", '[reputation]\ndynamics = "literal"\n')
+    seven.write_text(text)
+    assert main(["reputation", str(seven)]) == 2
+    err = capsys.readouterr().err
+    assert str(seven) in err and "reputation.dynamics" in err and "calibrated" in err
+    assert "Traceback" not in err

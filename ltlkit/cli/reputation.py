@@ -1,4 +1,5 @@
-"""``ltlkit reputation SPEC [--db FILE] [--plot FILE]``: print DRM, Ω and Ψ tables."""
+"""``ltlkit reputation SPEC [--db FILE] [--plot FILE]``: print DRM, Ω and Ψ tables and
+the learned ranking beside the hidden reliabilities."""
 
 from __future__ import annotations
 
@@ -18,8 +19,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description=(
             "Print the direct reputation matrix (DRM), the individual reputations Ω "
             "and the group reputations Ψ of the mission spec SPEC, from its ledger "
-            "(--db, default beside SPEC) or, if none, from the spec.  --plot FILE "
-            "draws Characteristic 2's attenuation curves (k = 0.1 ... 0.4)."
+            "(--db, default beside SPEC) or, if none, from the spec, and the learned "
+            "ranking (mean Γ over the other robots, Ω, the beta baseline's E) beside "
+            "the hidden reliabilities when the spec gives them, with Spearman's ρ.  "
+            "--plot FILE draws Characteristic 2's attenuation curves (k = 0.1 ... 0.4)."
         ),
         epilog=EXIT_STATUS_HELP,
     )
@@ -34,11 +37,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ltlkit.mission import load_mission
     from reputation.plot import plot_attenuation
-    from reputation.report import format_state, reputation_spec
+    from reputation.ranking import learned_ranking
+    from reputation.report import (
+        format_ranking,
+        format_state,
+        hidden_reliabilities,
+        reputation_spec,
+    )
 
     state = reputation_spec(args.spec, db=args.db)
     print(format_state(state, args.time))
+    reliability = hidden_reliabilities(load_mission(args.spec), state)
+    ranking = learned_ranking(state, args.time, reliability)
+    print("\n" + format_ranking(ranking, state.params.dynamics))
     if args.plot:
         with replacing(args.plot, "the plot", default_suffix=".png", make_folder=False) as temp:
             plot_attenuation(temp, state.params)
