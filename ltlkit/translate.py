@@ -31,18 +31,23 @@ from typing import Literal
 
 from ltlkit.alphabet import Alphabet, Events, Propositional, bits, label_of_formula
 from ltlkit.automaton import Automaton, Edge
+from ltlkit.degeneralize import degeneralize
 from ltlkit.errors import LimitError
-from ltlkit.formula import TRUE, And, Formula, Op
+from ltlkit.formula import TRUE, And, Formula, Not, Op
 from ltlkit.implication import Implication
 from ltlkit.parser import parse
 from ltlkit.printer import to_spot
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import is_gf, nnf, simplify
+from ltlkit.wdba import included, is_syntactic_obligation, minimize_wdba
 
 __all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
 
 #: Default bound on TGBA states before the translation gives up with a LimitError.
 MAX_STATES = 50_000
+
+#: Largest subset construction tried when looking for a weak deterministic automaton.
+WDBA_MAX_STATES = 256
 
 # A transition of the alternating automaton: (label, target states, fulfilled eventualities),
 # the last two as bitsets over the indices of :class:`_Builder`'s states.
@@ -298,8 +303,10 @@ def translate_tgba(
     alphabet: Alphabet,
     *,
     max_states: int = MAX_STATES,
+    names: bool = True,
 ) -> Automaton:
-    """The TGBA of an NNF ``formula`` over ``alphabet``, before reduction."""
+    """The TGBA of an NNF ``formula`` over ``alphabet``, before reduction (its states
+    named by their obligations unless ``names`` is false)."""
     builder = _Builder(alphabet, implication=Implication(alphabet))
     # One initial state: the conjunction of obligations of the formula, or, for a
     # disjunction, the formula itself as a state (its transitions are δ(formula)).
@@ -337,7 +344,7 @@ def translate_tgba(
         initial=(0,),
         edges=tuple(edges),
         num_sets=len(ev_bits),
-        state_names=tuple(builder.name(s) for s in order),
+        state_names=tuple(builder.name(s) for s in order) if names else None,
         name=to_spot(formula),
     )
 
@@ -383,16 +390,54 @@ def translate(
         g = nnf(f)
         if simplify_formula:
             g = simplify(g)
-        tgba = translate_tgba(g, sigma, max_states=max_states)
-        tgba = reduce_automaton(tgba).replace(name=to_spot(f))
+        tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
         if kind == "tgba":
-            return tgba
-        from ltlkit.degeneralize import degeneralize
-
-        ba = reduce_automaton(degeneralize(tgba), keep_acceptance=True)
-        return ba.replace(name=to_spot(f))
+            best = tgba
+        else:
+            best = reduce_automaton(degeneralize(tgba), keep_acceptance=True)
+        weak = _obligation(f, tgba, kind, best, simplify_formula, max_states)
+        return (weak or best).replace(name=to_spot(f))
     except RecursionError:
         raise LimitError(
             f"the formula is nested too deeply to translate ({f.size} nodes); "
             "flatten it or split it into several formulas"
         ) from None
+
+
+def _better(new: Automaton, old: Automaton) -> bool:
+    """Fewer states, or as many and deterministic where the other is not."""
+    if new.num_states != old.num_states:
+        return new.num_states < old.num_states
+    return new.is_deterministic and not old.is_deterministic
+
+
+def _obligation(
+    f: Formula,
+    tgba: Automaton,
+    kind: str,
+    best: Automaton,
+    simplify_formula: bool,
+    max_states: int,
+) -> Automaton | None:
+    """The minimal weak deterministic automaton of ``f`` (:mod:`ltlkit.wdba`) as a
+    TGBA or BA, when ``f`` is an obligation property and it beats ``best``."""
+    candidate = minimize_wdba(tgba, max_states=min(max_states, WDBA_MAX_STATES))
+    if candidate is None:
+        return None
+    if kind == "tgba":
+        shaped = reduce_automaton(candidate)
+    else:
+        shaped = reduce_automaton(degeneralize(candidate), keep_acceptance=True)
+    if not _better(shaped, best):
+        return None
+    if is_syntactic_obligation(nnf(f)):
+        return shaped  # the subset construction is exact (Dax et al.), no check needed
+    if not included(tgba, candidate):
+        return None
+    g = nnf(Not(f))
+    if simplify_formula:
+        g = simplify(g)
+    negative = reduce_automaton(
+        translate_tgba(g, tgba.alphabet, max_states=max_states, names=False)
+    )
+    return shaped if included(candidate, negative, disjoint=True) else None

@@ -257,7 +257,7 @@ def test_exact_constructions_are_never_refuted(f: Formula, events: tuple[str, ..
     [
         ("G(Fa & Fb)", "translation"),
         ("G!a", "translation"),
-        ("Fa | Gb", "product of parts"),
+        ("Fa | Gb", "translation"),  # an obligation: the translator gives its minimal WDBA
         ("GF(a & Xb)", "product of parts"),
         ("G(a -> F(b & Xc))", "breakpoint"),
     ],

@@ -1,0 +1,139 @@
+"""The minimal weak deterministic Büchi automaton (ltlkit.wdba) against the automaton it came from.
+
+Definitions checked: the candidate is deterministic; when :func:`equivalent` accepts
+it, it accepts exactly the words the original automaton accepts (the lasso
+oracle, independent of the emptiness check) in both alphabets; on syntactic
+obligation formulas (Boolean combinations of syntactic safety and guarantee
+formulas, which WDBAs recognise) the candidate is always equivalent; it is
+minimal on known cases; and a language that no WDBA recognises (``GF a``) is
+refused.
+"""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ltlkit.alphabet import Events, Propositional
+from ltlkit.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
+from ltlkit.lasso import accepts
+from ltlkit.parser import parse
+from ltlkit.reduce import reduce_automaton
+from ltlkit.simplify import nnf
+from ltlkit.translate import translate_tgba
+from ltlkit.wdba import equivalent, minimize_wdba, powerset
+from tests.formula_strategies import lassos, nested_formulas
+
+SETTINGS = settings(
+    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+ATOMS = ("a", "b", "c")
+
+
+def _alphabet(kind: str) -> Propositional | Events:
+    return Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
+
+
+def _tgba(f: Formula, sigma: Propositional | Events):  # type: ignore[no-untyped-def]
+    return reduce_automaton(translate_tgba(nnf(f), sigma))
+
+
+def _literals() -> st.SearchStrategy[Formula]:
+    return st.sampled_from([ap(a) for a in ATOMS] + [Not(ap(a)) for a in ATOMS])
+
+
+def _fragment(ops_1: tuple, ops_2: tuple) -> st.SearchStrategy[Formula]:  # type: ignore[type-arg]
+    def extend(children: st.SearchStrategy[Formula]) -> st.SearchStrategy[Formula]:
+        one = st.tuples(st.sampled_from(ops_1), children).map(lambda t: t[0](t[1]))
+        two = st.tuples(st.sampled_from(ops_2), children, children).map(
+            lambda t: t[0](t[1], t[2])
+        )
+        return one | two
+
+    return st.recursive(_literals(), extend, max_leaves=5)
+
+
+#: Syntactic safety (G, R, W, X over literals) and guarantee (F, U, M, X) formulas.
+SAFETY = _fragment((X, G), (And, Or, R, W))
+GUARANTEE = _fragment((X, F), (And, Or, U, M))
+OBLIGATION = st.recursive(
+    SAFETY | GUARANTEE,
+    lambda c: st.tuples(st.sampled_from((And, Or)), c, c).map(lambda t: t[0](t[1], t[2])),
+    max_leaves=3,
+)
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]),
+       st.data())
+def test_an_accepted_candidate_accepts_the_words_of_the_original(
+    f: Formula, kind: str, data: st.DataObject
+) -> None:
+    sigma = _alphabet(kind)
+    aut = _tgba(f, sigma)
+    candidate = minimize_wdba(aut)
+    if candidate is None:
+        return
+    assert candidate.is_deterministic
+    if not equivalent(candidate, aut, _tgba(Not(f), sigma)):
+        return
+    for _ in range(20):
+        w = data.draw(lassos(sigma))
+        assert accepts(candidate, w) == accepts(aut, w), (str(f), w.text(sigma))
+
+
+@SETTINGS
+@given(OBLIGATION, st.sampled_from(["propositional", "events"]), st.data())
+def test_an_obligation_always_has_an_equivalent_wdba(
+    f: Formula, kind: str, data: st.DataObject
+) -> None:
+    sigma = _alphabet(kind)
+    aut = _tgba(f, sigma)
+    candidate = minimize_wdba(aut, max_states=4096)
+    assert candidate is not None
+    assert equivalent(candidate, aut, _tgba(Not(f), sigma)), str(f)
+    for _ in range(10):
+        w = data.draw(lassos(sigma))
+        assert accepts(candidate, w) == accepts(aut, w), (str(f), w.text(sigma))
+
+
+def test_minimal_sizes_of_known_obligations() -> None:
+    sigma = Propositional(("p0", "p1"))
+    for text, states in [("Fp0", 2), ("Gp0", 1), ("Fp0 -> (!p1 U p0)", 3),
+                         ("p0 U p1", 2), ("G(p0 -> G!p1)", 2), ("true", 1)]:
+        candidate = minimize_wdba(_tgba(parse(text), sigma))
+        assert candidate is not None
+        assert candidate.num_states == states, text
+
+
+def test_gf_is_not_an_obligation() -> None:
+    sigma = Propositional(("a",))
+    f = parse("GFa")
+    aut = _tgba(f, sigma)
+    candidate = minimize_wdba(aut)
+    assert candidate is not None
+    assert not equivalent(candidate, aut, _tgba(Not(f), sigma))
+
+
+def test_the_subset_construction_is_complete_and_deterministic() -> None:
+    sigma = Propositional(("a", "b"))
+    built = powerset(_tgba(parse("F(a & XFb) | G(a U b)"), sigma), 100)
+    assert built is not None
+    sets, det = built
+    assert frozenset() in sets or all(sets)
+    for row in det:
+        labels = [label for label, _ in row]
+        assert sum(x.bit_count() for x in labels) == sigma.num_letters
+        union = 0
+        for x in labels:
+            union |= x
+        assert union == sigma.full
+
+
+def test_too_large_a_subset_construction_gives_up() -> None:
+    sigma = Propositional(("a", "b"))
+    assert powerset(_tgba(parse("F(a & XXXb)"), sigma), 2) is None
