@@ -39,6 +39,7 @@ from ltlkit.parser import parse
 from ltlkit.printer import to_spot
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import is_gf, nnf, simplify
+from ltlkit.simulation import simulation_reduce
 from ltlkit.wdba import included, is_syntactic_obligation, minimize_wdba
 
 __all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
@@ -390,11 +391,13 @@ def translate(
         g = nnf(f)
         if simplify_formula:
             g = simplify(g)
-        tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
+        tgba = simulation_reduce(reduce_automaton(translate_tgba(g, sigma, max_states=max_states)))
         if kind == "tgba":
             best = tgba
         else:
-            best = reduce_automaton(degeneralize(tgba), keep_acceptance=True)
+            best = simulation_reduce(
+                reduce_automaton(degeneralize(tgba), keep_acceptance=True), keep_acceptance=True
+            )
         weak = _obligation(f, tgba, kind, best, simplify_formula, max_states)
         return (weak or best).replace(name=to_spot(f))
     except RecursionError:
@@ -427,7 +430,9 @@ def _obligation(
     if kind == "tgba":
         shaped = reduce_automaton(candidate)
     else:
-        shaped = reduce_automaton(degeneralize(candidate), keep_acceptance=True)
+        shaped = simulation_reduce(
+            reduce_automaton(degeneralize(candidate), keep_acceptance=True), keep_acceptance=True
+        )
     if not _better(shaped, best):
         return None
     if is_syntactic_obligation(nnf(f)):
