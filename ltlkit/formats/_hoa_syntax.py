@@ -10,12 +10,11 @@ into an :class:`~ltlkit.automaton.Automaton` is the job of
 
 from __future__ import annotations
 
-import functools
-
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ltlkit.errors import FormatError
+from ltlkit.grammars import load
 
 __all__ = ["parse_automata", "position", "unquote"]
 
@@ -55,16 +54,11 @@ _HEADER_KEYWORDS = {"STATES", "START", "AP", "ALIAS", "ACCEPTANCE", "ACCNAME", "
                     "PROPERTIES", "HEADERNAME"}
 
 
-@functools.cache
 def _lark() -> Lark:
-    return Lark.open(
-        "../grammars/hoa.lark",
-        rel_to=__file__,
-        parser="lalr",
-        lexer="contextual",
-        propagate_positions=True,
-        maybe_placeholders=False,
+    parser: Lark = load(
+        "hoa", lexer="contextual", propagate_positions=True, maybe_placeholders=False
     )
+    return parser
 
 
 def position(text: str, offset: int) -> tuple[int, int]:

@@ -258,14 +258,16 @@ _JSON_ATOM = st.one_of(
     st.floats(allow_nan=True),
     st.sampled_from(["q0", "q1", "a", "b", "", "R1"]),
 )
-_JSON_VALUE = st.recursive(
-    _JSON_ATOM,
-    lambda inner: (
-        st.lists(inner, max_size=4)
-        | st.dictionaries(st.sampled_from(["a", "q0", "x"]), inner, max_size=3)
-    ),
-    max_leaves=8,
-)
+
+
+def _json_nest(inner: st.SearchStrategy[object]) -> st.SearchStrategy[object]:
+    return st.one_of(
+        st.lists(inner, max_size=4),
+        st.dictionaries(st.sampled_from(["a", "q0", "x"]), inner, max_size=3),
+    )
+
+
+_JSON_VALUE = st.recursive(_JSON_ATOM, _json_nest, max_leaves=8)
 _GOOD_TASK = {
     "name": "t",
     "events": ["a", "b"],
