@@ -367,8 +367,18 @@ KINDS: tuple[Kind, ...] = (
         ),
     ),
     Kind("hoa", HOA, ".hoa", (("check", "{}", "--local", "a,b", "--local", "b,c"),)),
-    Kind("toml", SPECS, ".toml", (("check", "{}"),)),
-    Kind("json", JSON_TASKS, ".json", (("check", "{}", "--format", "json"),)),
+    Kind(
+        "toml",
+        SPECS,
+        ".toml",
+        (("check", "{}"), ("allocate", "{}", "--db", "{dir}/ledger.sqlite")),
+    ),
+    Kind(
+        "json",
+        JSON_TASKS,
+        ".json",
+        (("check", "{}", "--format", "json"), ("draw", "{}", "-o", "{dir}/out", "--dot-only")),
+    ),
     Kind("simulate", SIM_SPECS, ".toml", (("simulate", "{}", "--no-failures"),)),
 )
 
@@ -384,7 +394,10 @@ def run_kind(kind: Kind, text: str, folder: Path) -> list[tuple[list[str], Outco
     for command in kind.commands:
         uses_file = kind.suffix is not None or "{file}" in command
         value = str(path) if uses_file else text
-        argv = [c.replace("{file}", str(path)).replace("{}", value) for c in command]
+        argv = [
+            c.replace("{file}", str(path)).replace("{dir}", str(folder)).replace("{}", value)
+            for c in command
+        ]
         outcome = run_cli(argv)
         names = (str(path), "command line")
         results.append((argv, outcome, contract_broken(outcome, names)))
