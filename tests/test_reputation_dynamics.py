@@ -9,9 +9,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from reputation.learning import learning_run
 from reputation.observers import collaboration_outcomes
 from reputation.params import ReputationParams
-from reputation.queries import direct, gamma, individual, overall, overall_matrix
+from reputation.queries import direct, gamma, individual, overall
+from reputation.ranking import spearman
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe, observe_round
 
@@ -49,15 +51,13 @@ def test_the_paper_reading_collapses():
 
 
 @settings(max_examples=40, deadline=None)
-@given(
-    st.lists(st.floats(0.45, 1.0), min_size=2, max_size=2),
-    st.floats(0.45, 1.0),
-    st.sampled_from([("G", "G"), (None, None)]),
-)
-def test_no_collapse_after_20_successes_40_s_apart(omega, drm, groups):
+@given(st.lists(st.floats(0.45, 1.0), min_size=2, max_size=2), st.floats(0.45, 1.0))
+def test_no_collapse_after_20_successes_40_s_apart(omega, drm):
     """Starts within the range of the paper's values (eqs. 15, 17, 18: 0.46-0.9), in
-    one group (Table 2's G) or none.  (Across two groups τ ≈ 0.42 scales Θ down, and
-    Γ may end just under 0.5: eq. 13 as written.)"""
+    Table 2's single group G.  (Without a group or across groups eq. 13's τ ≈ 0.42
+    scales Θ down: from Ω = DRM = 0.5, Γ ends at 0.497; from the paper's R1, R2 at
+    0.606, test_no_collapse_figures_beside_the_paper.)"""
+    groups = ("G", "G")
     start = ReputationState.initial(
         ["R1", "R2"], omega=omega, drm=[[1.0, drm], [drm, 1.0]], groups=groups, params=CAL
     )
@@ -214,28 +214,9 @@ def test_the_paper_reading_prefers_itself():
 
 
 def _learning(seed, dynamics, checkpoints=(50, 100, 300)):
-    """7 robots, hidden reliabilities evenly spread over [0.3, 0.95] in a random order,
-    equal priors; random single-robot outcomes for random commanders, 5-60 s apart.
-    Returns the Spearman correlation of the mean Γ over raters with the reliabilities."""
-    from scipy.stats import spearmanr
-
-    rng = np.random.default_rng(seed)
-    names = [f"R{i + 1}" for i in range(7)]
-    reliability = rng.permutation(np.linspace(0.3, 0.95, 7))
-    state = ReputationState.initial(
-        names, groups=["G"] * 7, params=ReputationParams(dynamics=dynamics)
-    )
-    t, out = 0.0, {}
-    for k in range(1, max(checkpoints) + 1):
-        t += rng.uniform(5.0, 60.0)
-        j, c = int(rng.integers(7)), int(rng.integers(7))
-        ok = bool(rng.random() < reliability[j])
-        state = observe_round(state, collaboration_outcomes(state, names[c], (names[j],), ok), t)
-        if k in checkpoints:
-            g = overall_matrix(state, t)
-            np.fill_diagonal(g, np.nan)
-            out[k] = float(spearmanr(np.nanmean(g, axis=0), reliability).statistic)
-    return out
+    """Spearman of the mean Γ over raters (reputation.learning: 7 robots, reliabilities
+    evenly spread over [0.3, 0.95], equal priors, random single-robot outcomes)."""
+    return {k: v[0] for k, v in learning_run(seed, dynamics, checkpoints).items()}
 
 
 def test_calibrated_learns_the_ranking():
@@ -253,3 +234,14 @@ def test_calibrated_learns_the_ranking():
 def test_the_paper_reading_does_not_learn():
     runs = [_learning(seed, "paper", (300,))[300] for seed in range(20)]
     assert np.median(runs) < 0.8
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.floats(0.0, 1.0), min_size=2, max_size=9), st.data())
+def test_spearman_is_the_correlation_of_the_ranks(x, data):
+    from scipy.stats import spearmanr
+
+    y = data.draw(st.lists(st.floats(0.0, 1.0), min_size=len(x), max_size=len(x)))
+    expected = spearmanr(x, y).statistic
+    got = spearman(x, y)
+    assert (np.isnan(got) and np.isnan(expected)) or got == pytest.approx(expected)
