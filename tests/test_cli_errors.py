@@ -317,3 +317,18 @@ def test_progress_is_drawn_only_on_a_terminal(
     assert main(["translate", "-F", str(path), "--stats", "%s"]) == 0
     assert "translate 3/3 100%" in terminal.getvalue()
     assert terminal.getvalue().endswith("\r\x1b[K")  # the line is cleared at the end
+
+
+def test_later_stages_name_the_spec(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    spec = tmp_path / "x.toml"
+    spec.write_text((ROOT / "specs" / "exclusive_push.toml").read_text(encoding="utf-8"))
+    assert main(["simulate", str(spec)]) == 2
+    assert f"{spec}: the task of mission" in capsys.readouterr().err
+    seven = tmp_path / "g.toml"
+    seven.write_text((ROOT / "specs" / "seven_robots.toml").read_text(encoding="utf-8"))
+    db = str(tmp_path / "l.sqlite")
+    assert main(["reputation", str(seven), "--db", db]) == 0
+    capsys.readouterr()
+    seven.write_text(seven.read_text(encoding="utf-8").replace('group = "G"', 'group = "H"', 1))
+    assert main(["reputation", str(seven), "--db", db]) == 2
+    assert f"{seven}: robot 'R1' is in group 'G' in the ledger" in capsys.readouterr().err
