@@ -60,7 +60,6 @@ def join(ex: Executor, robot: RobotState, job: Job) -> None:
     robot.attempt = attempt
     robot.going_home = False
     robot.at_home = False
-    robot.active = True
     _head_for(ex, robot, job)
 
 
@@ -78,7 +77,7 @@ def _head_for(ex: Executor, robot: RobotState, job: Job) -> None:
         target = ex.layout.waiting_place(lane, robot.index)
     start = ex.world.robot_position(robot.index)
     points = ex.layout.route(start, target, lane=lane)
-    robot.behaviour = Travel(points, robot.speed, _brake(ex, robot))
+    robot.follow(Travel(points, robot.speed, _brake(ex, robot)))
 
 
 def _way(ex: Executor, robot: RobotState, job: Job) -> float:
@@ -103,11 +102,10 @@ def go_home(ex: Executor, robot: RobotState) -> None:
     if robot.going_home or robot.at_home:
         return
     start = ex.world.robot_position(robot.index)
-    robot.behaviour = Travel(
-        ex.layout.route(start, robot.home, lane=None), robot.speed, _brake(ex, robot)
+    robot.follow(
+        Travel(ex.layout.route(start, robot.home, lane=None), robot.speed, _brake(ex, robot))
     )
     robot.going_home = True
-    robot.active = True
 
 
 def _release(ex: Executor, attempt: Attempt) -> None:
@@ -116,7 +114,7 @@ def _release(ex: Executor, attempt: Attempt) -> None:
     for i in attempt.joined:
         robot = ex.robots[i]
         robot.attempt = None
-        robot.behaviour = Stand()
+        robot.follow(Stand())
     if attempt in ex.attempts:
         ex.attempts.remove(attempt)
     attempt.job.attempt = None
@@ -216,8 +214,8 @@ def _start_push(ex: Executor, attempt: Attempt) -> None:
                 attempt.breaks[i] = where * remaining
     speed = min(ex.robots[i].speed for i in job.team)
     for i in job.team:
-        ex.robots[i].behaviour = Push(
-            ex.layout, k, attempt.offsets[i], speed, ex.dt / ex.settings.accel_time
+        ex.robots[i].follow(
+            Push(ex.layout, k, attempt.offsets[i], speed, ex.dt / ex.settings.accel_time)
         )
 
 
@@ -247,20 +245,26 @@ def advance(ex: Executor, attempt: Attempt) -> None:
         if len(attempt.joined) < len(job.team):
             return
         arrived = True
+        here = world.box_position(k)
+        moved = here != attempt.placed_at
         for i in job.team:
-            behaviour = ex.robots[i].behaviour
+            robot = ex.robots[i]
+            behaviour = robot.behaviour
             if not isinstance(behaviour, Travel):
                 return
-            if behaviour.k == len(behaviour.points) - 1:
-                behaviour.retarget(place(world, ex.layout, k, attempt.offsets[i]))
+            if behaviour.k == len(behaviour.points) - 1 and (moved or not behaviour.final):
+                behaviour.final = True
+                if behaviour.retarget(place(world, ex.layout, k, attempt.offsets[i])):
+                    robot.moving = True
             arrived = arrived and behaviour.arrived
+        attempt.placed_at = here
         if arrived:
             ex.emit(ev.reached(ex.team_label(job), ex.box_names[k]))
             attempt.phase = Phase.DOCK
             attempt.reached = t
             speed = min(ex.robots[i].speed for i in job.team)
             for i in job.team:
-                ex.robots[i].behaviour = Dock(ex.layout, k, attempt.offsets[i], speed)
+                ex.robots[i].follow(Dock(ex.layout, k, attempt.offsets[i], speed))
     elif phase is Phase.DOCK:
         if all(_touching(ex.robots[i]) for i in job.team):
             _start_push(ex, attempt)
@@ -298,7 +302,7 @@ def _deliver(ex: Executor, attempt: Attempt) -> None:
     k = job.box
     ex.emit(ev.delivered(ex.box_names[k]))
     ex.world.remove_box(k)
-    ex.box_state[k] = BoxState.DELIVERED
+    ex.set_box(k, BoxState.DELIVERED)
     ex.delivered_at[k] = ex.t
     ex.delivered_by[k] = tuple(ex.names[i] for i in job.team)
     end(ex, attempt, "delivered")
@@ -329,7 +333,7 @@ def _settle_box(ex: Executor, k: int) -> None:
     """Box k entered area 3 outside a push: the task is done (no one is rated)."""
     ex.emit(ev.delivered(ex.box_names[k]))
     ex.world.remove_box(k)
-    ex.box_state[k] = BoxState.DELIVERED
+    ex.set_box(k, BoxState.DELIVERED)
     ex.delivered_at[k] = ex.t
     ex.delivered_by[k] = ex.last_team[k]
     ex.forwarding.discard_box(k)

@@ -107,10 +107,18 @@ class Travel:
     brake: float
     k: int = 0
     arrived: bool = False
+    #: the last point has been set to the place behind the box (see the executor)
+    final: bool = False
     effort = 1.0
 
-    def retarget(self, target: Point) -> None:
+    def retarget(self, target: Point) -> bool:
+        """Move the last point to ``target``; True if the robot must move on again."""
+        old = self.points[-1]
         self.points[-1] = target
+        if self.arrived and math.hypot(target[0] - old[0], target[1] - old[1]) >= ARRIVE / 10:
+            self.arrived = False
+            return True
+        return False
 
     def velocity(self, world: World, i: int) -> Point:
         x, y = world.robot_position(i)

@@ -38,7 +38,7 @@ from sim.assembly import assemble
 from sim.attempts import advance, go_home, join, watch_boxes
 from sim.behaviours import Stand, Travel
 from sim.forwarding import Forwarding
-from sim.jobs import Attempt, BoxState, Job, RobotState, Source
+from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
 from sim.layout import Layout
 from sim.monitor import TaskMonitor
 from sim.rating import rate
@@ -46,7 +46,11 @@ from sim.result import AttemptRecord, Frame, SimulationResult
 from sim.settings import SimSettings
 from sim.world import World
 
-__all__ = ["Executor", "max_time_bound", "commander_of"]
+__all__ = ["Executor", "max_time_bound", "commander_of", "PARK_SPEED"]
+
+#: m/s under which a robot holding still (standing, or arrived at its place) is parked:
+#: its drive is set to zero and it is not driven again until its behaviour changes.
+PARK_SPEED = 1e-4
 
 
 class Executor:
@@ -122,6 +126,7 @@ class Executor:
         self.frames: list[Frame] = []
         self.frame_every = max(1, round(frame_interval / self.dt)) if frame_interval else 0
         self.box_state = [BoxState.WAITING] * m
+        self.open_boxes = m
         self.delivered_at: list[float | None] = [None] * m
         self.delivered_by: list[tuple[str, ...]] = [()] * m
         self.task_attempts = [0] * m
@@ -255,12 +260,17 @@ class Executor:
             spot = self.layout.spots[k]
             if self.t == 0.0 or self.world.spot_clear(spot):
                 self.world.place_box(k, spot)
-                self.box_state[k] = BoxState.PRESENT
+                self.set_box(k, BoxState.PRESENT)
                 self.dirty = True
+
+    def set_box(self, k: int, state: BoxState) -> None:
+        closed = (BoxState.DELIVERED, BoxState.UNDONE)
+        self.open_boxes += (self.box_state[k] in closed) - (state in closed)
+        self.box_state[k] = state
 
     def give_up(self, k: int) -> None:
         """Task k stays undone; its box is taken out of the world (freeing its lane)."""
-        self.box_state[k] = BoxState.UNDONE
+        self.set_box(k, BoxState.UNDONE)
         self.world.remove_box(k)
         self.dirty = True
 
@@ -282,7 +292,7 @@ class Executor:
 
     def _settled(self) -> bool:
         return (
-            all(s in (BoxState.DELIVERED, BoxState.UNDONE) for s in self.box_state)
+            self.open_boxes == 0
             and not self.forwarding.pending
             and not self.attempts
             and all(not r.queue and r.at_home for r in self.robots)
@@ -300,23 +310,66 @@ class Executor:
         for job in self.jobs:
             if job.deadline is not None and job.attempt is None:
                 self.next_check = min(self.next_check, job.deadline + self.dt)
-        for attempt in self.attempts:
-            if attempt.pickup_by is not None:
-                self.next_check = min(self.next_check, attempt.pickup_by + self.dt)
+        present = self.world.present
+        for attempt in list(self.attempts):
+            if attempt.phase is Phase.TRAVEL and not present[attempt.job.box]:
+                advance(self, attempt)  # waiting for its box: only its deadlines can pass
+                for t_e in (attempt.pickup_by, attempt.deadline, attempt.job.deadline):
+                    if t_e is not None:
+                        self.next_check = min(self.next_check, t_e + self.dt)
 
     def _update(self) -> None:
-        for attempt in list(self.attempts):
-            advance(self, attempt)
-        watch_boxes(self)
+        """After a step: advance the attempts (those waiting for their box only at
+        housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
         world = self.world
+        present = world.present
+        for attempt in list(self.attempts):
+            if attempt.phase is not Phase.TRAVEL or present[attempt.job.box]:
+                advance(self, attempt)
+        watch_boxes(self)
         for robot in self.robots:
-            if robot.going_home and isinstance(robot.behaviour, Travel) and robot.behaviour.arrived:
+            if not robot.moving:
+                continue
+            behaviour = robot.behaviour
+            if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
                 robot.going_home = False
                 robot.at_home = True
-                robot.behaviour = Stand()
+                behaviour = Stand()
+                robot.follow(behaviour)
                 self.dirty = True
-            if robot.at_home and robot.active and world.stopped(robot.index):
-                robot.active = False
+            holding = isinstance(behaviour, Stand) or (
+                isinstance(behaviour, Travel) and behaviour.arrived
+            )
+            if holding and world.robot_speed(robot.index) < PARK_SPEED:
+                world.drive(robot.index, 0.0, 0.0)
+                robot.moving = False
+
+    def _at_rest(self) -> bool:
+        """Nothing moves and nothing is due before ``next_check``: no robot is driven,
+        no box is pushed or loose (every attempt is travelling and its robots parked)."""
+        if self.dirty or self.watch or self.world.touched:
+            return False
+        if any(r.moving for r in self.robots):
+            return False
+        return all(a.phase is Phase.TRAVEL for a in self.attempts)
+
+    def _skip(self) -> None:
+        """Jump over the steps at which nothing can happen, to the step before
+        ``next_check`` (the world is at rest: stepping it would change nothing that
+        the executor looks at), recording the frames that fall in between."""
+        until = min(self.next_check, self.max_time)
+        if not math.isfinite(until):
+            return
+        last = math.ceil(until / self.dt - 1e-9) - 1
+        if last <= self.step_count:
+            return
+        if self.frame_every:
+            r, b = self.world.snapshot()
+            first = self.step_count + 1
+            for n in range(first + (-first) % self.frame_every, last + 1, self.frame_every):
+                self.frames.append(Frame(n * self.dt, r, b))
+        self.step_count = last
+        self.t = last * self.dt
 
     def run(self) -> SimulationResult:
         world = self.world
@@ -333,8 +386,10 @@ class Executor:
                 break
             if self.t >= self.max_time:
                 break
+            if self._at_rest():
+                self._skip()
             for robot in robots:
-                if robot.active:
+                if robot.moving:
                     behaviour = robot.behaviour
                     vx, vy = behaviour.velocity(world, robot.index)
                     world.drive(robot.index, vx, vy, behaviour.effort)

@@ -103,6 +103,8 @@ class Attempt:
     breaks: dict[int, float] = field(default_factory=dict)
     broken: list[int] = field(default_factory=list)
     box_seen: bool = False
+    #: where the box was when the members' places were last computed
+    placed_at: tuple[float, float] | None = None
 
 
 @dataclass(eq=False)
@@ -119,11 +121,17 @@ class RobotState:
     queue: list[Job] = field(default_factory=list)
     attempt: Attempt | None = None
     behaviour: Behaviour = field(default_factory=Stand)
+    #: driven every step (False: at rest and holding still, skipped until it moves on)
+    moving: bool = False
     going_home: bool = False
     at_home: bool = True
-    active: bool = False
     attempts: int = 0
     successes: int = 0
     failures: int = 0
     breakdowns: int = 0
     suspended: int = 0
+
+    def follow(self, behaviour: Behaviour) -> None:
+        """Do ``behaviour`` from the next step on."""
+        self.behaviour = behaviour
+        self.moving = True

@@ -166,13 +166,15 @@ class FakeResult:
     failures: int
     reallocations: int
     accepted: bool | None
+    deadlocks: int = 0
 
 
 def test_record_of_reads_a_simulation_result() -> None:
     p = RunParams(spec_text="", spec_file=None, method="auction", seed=3)
-    r = record_of(p, 14, FakeResult(512.5, 14, 1, 2, False))  # type: ignore[arg-type]
+    r = record_of(p, 14, FakeResult(512.5, 14, 1, 2, False, 1))  # type: ignore[arg-type]
     assert r == RunRecord(method="auction", seed=3, n_tasks=14, completion_time=512.5,
-                          successes=14, failures=1, reallocations=2, accepted=False)  # fmt: skip
+                          successes=14, failures=1, reallocations=2, accepted=False,
+                          deadlocks=1)  # fmt: skip
 
 
 # ------------------------------------------------------------------------------ report
@@ -274,8 +276,18 @@ def test_report_names_incomplete_runs() -> None:
                    methods=(records("random", [100.0, math.inf, 110.0, 120.0]),
                             records("reputation", [90.0, 95.0, 99.0, 97.0])))  # fmt: skip
     text = format_comparison(c)
-    assert "3+1 incomplete" in text
-    assert "random: 1 of 4 runs did not complete" in text
+    assert "3 + 1 DID NOT COMPLETE" in text
+    assert "random: 1 of 4 runs DID NOT COMPLETE" in text
+
+
+def test_a_method_that_never_completes_is_shown_so() -> None:
+    c = Comparison(mission="m", title="t", n_tasks=14, seeds=(0, 1, 2),
+                   methods=(records("random", [math.inf] * 3),
+                            records("reputation", [90.0, 95.0, 99.0])))  # fmt: skip
+    assert c.methods[0].never_completed and not c.methods[1].never_completed
+    row = next(line for line in format_comparison(c).splitlines() if line.startswith("random"))
+    assert row.split()[1:6] == ["0", "+", "3", "DID", "NOT"]
+    assert "DID NOT COMPLETE" in row.split("COMPLETE", 1)[1]
 
 
 def test_real_runs_agree_across_serial_pool_and_dask() -> None:
