@@ -52,13 +52,12 @@ def _state(
 ) -> tuple[ReputationState, Path]:
     params = params_from_mission(mission)
     path = Path(db) if db is not None else default_ledger_path(spec)
-    with Ledger(path) as ledger:
-        stored = ledger.load_state(params)
-        if stored is None:
-            state = state_from_mission(mission, params)
-            ledger.save_state(state)
+    with Ledger(path) as ledger, ledger.round(params) as r:  # one atomic read (and write)
+        if r.state is None:
+            r.state = state_from_mission(mission, params)
+            state = r.state
         else:
-            state = merge_state(stored, mission, params)
+            state = merge_state(r.state, mission, params)
     return state, path
 
 
