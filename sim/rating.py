@@ -1,10 +1,13 @@
 """Who rates whom after an attempt (seed §4.1; docs/simulation.md, "Reputation").
 
 The one place where the executor turns an attempt's outcome into reputation
-observations: the allocating robot rates each member other than itself, and the
-members of a coalition rate each other; ``ok`` says, per member, whether it did its
-part (it did not break down, and the task was not overdue).  The executor calls
-:func:`rate` and keeps the returned state.
+observations, by the rule of :func:`reputation.collaboration_outcomes`: the allocating
+robot rates each member other than itself, the members of a coalition rate each other,
+and a commander that acted alone is rated by its group (or the fleet); each pair once.
+``ok`` says, per member, whether it did its part (it did not break down, and the task
+was not overdue).  With a ledger the round is one atomic read-modify-write of the stored
+state (:meth:`reputation.ledger.Ledger.observe`).  The executor calls :func:`rate` and
+keeps the returned state.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from reputation.ledger import Ledger
+from reputation.observers import collaboration_outcomes
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe_round
 
@@ -19,12 +23,14 @@ __all__ = ["observations", "rate"]
 
 
 def observations(
-    commander: str, team: Sequence[str], ok: Mapping[str, bool], task: str
-) -> list[Outcome]:
-    """The outcomes of one attempt: commander → each other member, member → member."""
-    outcomes = [Outcome(commander, m, ok[m], task) for m in team if m != commander]
-    outcomes += [Outcome(a, b, ok[b], task) for a in team for b in team if a != b]
-    return outcomes
+    state: ReputationState,
+    commander: str,
+    team: Sequence[str],
+    ok: Mapping[str, bool],
+    task: str,
+) -> tuple[Outcome, ...]:
+    """The outcomes of one attempt (:func:`reputation.collaboration_outcomes`)."""
+    return collaboration_outcomes(state, commander, team, ok, task)
 
 
 def rate(
@@ -40,7 +46,7 @@ def rate(
 ) -> ReputationState:
     """``state`` after the attempt's observations at ``now`` (written to ``ledger`` too
     when one is given); unchanged when there is nobody to rate."""
-    outcomes = observations(commander, team, ok, task)
+    outcomes = observations(state, commander, team, ok, task)
     if not outcomes:
         return state
     if ledger is not None:

@@ -86,9 +86,11 @@ def test_an_overdue_task_is_withdrawn_and_finally_given_up() -> None:
     assert r.undone == ("X",) and not r.completed and math.isinf(r.completion_time)
     assert r.reallocations == 2 and r.events()[-1] == "r"
     # A (highest Ω) allocates: the attempts alternate A, B, A (away from the team that
-    # failed); A does not rate itself, and rates B's overdue attempt a failure
+    # failed); A rates B's overdue attempt a failure, and B (A's fleet: no groups) rates
+    # A's two solo attempts (reputation.observers)
     assert [a.team for a in r.attempts] == [("A",), ("B",), ("A",)]
-    assert r.state.rounds == 1 and r.state.drm[0, 1] == pytest.approx(0.5 - 0.05)
+    assert r.state.rounds == 3 and r.state.drm[0, 1] == pytest.approx(0.5 - 0.05)
+    assert r.state.drm[1, 0] == pytest.approx(0.5 - 2 * 0.05)
 
 
 def test_an_explicit_window_is_a_deadline_from_the_mission_start() -> None:
