@@ -87,3 +87,12 @@ def test_no_cache_folder_still_parses(tmp_path: Path, monkeypatch: pytest.Monkey
         assert grammars.load("ltl", lexer="basic").parse("<> a").data == "eventually"
     finally:
         grammars.load.cache_clear()
+
+
+def test_the_lazy_formats_package_exports_functions() -> None:
+    import ltlkit.formats.render  # noqa: F401 - importing the module must not shadow the function
+    from ltlkit import formats
+
+    assert callable(formats.render) and formats.render.__module__ == "ltlkit.formats.render"
+    assert callable(formats.to_hoa) and callable(formats.from_hoa)
+    assert set(formats.__all__) <= set(dir(formats))

@@ -16,7 +16,6 @@ import importlib
 import io
 import os
 import sys
-import traceback
 from collections.abc import Iterator, Sequence
 
 from ltlkit import __version__
@@ -194,6 +193,8 @@ def _internal(verb: str, exc: BaseException, raw: list[str]) -> int:
     text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
     _say(f"{verb}: internal error: {text:.300}, please report it (run with --debug for details)")
     if "--debug" in raw:
+        import traceback
+
         _say("".join(traceback.format_exception(exc)).rstrip())
     return 3
 

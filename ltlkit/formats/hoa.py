@@ -51,12 +51,14 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 from ltlkit.alphabet import Alphabet, Cube, bits
 from ltlkit.automaton import Automaton
 from ltlkit.errors import FormatError
-from ltlkit.formats._hoa_read import STRUCTURAL_PROPERTIES, Semantics, build
-from ltlkit.formats._hoa_syntax import parse_automata
+
+if TYPE_CHECKING:  # the reader (and lark) is imported by from_hoa, not by to_hoa
+    from ltlkit.formats._hoa_read import Semantics
 
 __all__ = ["to_hoa", "from_hoa", "from_hoa_many", "hoa_string", "cube_order"]
 
@@ -147,8 +149,11 @@ def to_hoa(aut: Automaton) -> str:
         props.append("deterministic")
     if not finite and alphabet.kind == "propositional" and aut.is_complete:
         props.append("complete")
-    props += sorted(p for p in aut.properties
-                    if _IDENTIFIER.match(p) and p not in STRUCTURAL_PROPERTIES)
+    if aut.properties:
+        from ltlkit.formats._hoa_read import STRUCTURAL_PROPERTIES
+
+        props += sorted(p for p in aut.properties
+                        if _IDENTIFIER.match(p) and p not in STRUCTURAL_PROPERTIES)
     lines.append("properties: " + " ".join(props))
     semantics = [s for s, on in (("events", alphabet.kind == "events"), ("finite", finite)) if on]
     if semantics:
@@ -198,6 +203,9 @@ def from_hoa_many(text: str, *, source: str | None = None,
         line and column.
     """
     _check_semantics(semantics)
+    from ltlkit.formats._hoa_read import build
+    from ltlkit.formats._hoa_syntax import parse_automata
+
     return [build(tree, source=source, semantics=semantics)
             for tree in parse_automata(text, source)]
 
@@ -211,6 +219,9 @@ def from_hoa(text: str, *, source: str | None = None, semantics: Semantics = Non
         Also when the text holds no automaton or more than one.
     """
     _check_semantics(semantics)
+    from ltlkit.formats._hoa_read import build
+    from ltlkit.formats._hoa_syntax import parse_automata
+
     trees = parse_automata(text, source)
     if len(trees) != 1:
         if not trees:
