@@ -179,7 +179,8 @@ def format_state(state: ReputationState, t: float | None = None) -> str:
     )
     return "\n\n".join(
         [
-            f"reputation state at t = {when:g} s after {state.rounds} rounds",
+            f"reputation state at t = {when:g} s after {state.rounds} rounds "
+            f"({state.params.dynamics} dynamics)",
             "DRM (row rates column, eq. 10)\n" + _matrix(state.robots, state.drm),
             "individual reputation Ω (eq. 8)\n" + omega,
             f"group reputation Ψ at t = {when:g} s (eq. 9)\n"

@@ -126,3 +126,24 @@ def test_spec_errors_carry_the_line():
     with pytest.raises(SpecError) as info:  # alpha 0.2 + 1/3 + 1/3 != 1
         params_from_mission(mission)
     assert info.value.line == 3
+
+
+@pytest.mark.parametrize("value", ["literal", "Paper", 3, True])
+def test_dynamics_must_be_calibrated_or_paper(value):
+    text = f'name = "m"\n[reputation]\ndynamics = {value!r}\n[[robots]]\nname = "R1"\nthrust = 1\n'
+    text = text.replace("True", "true").replace("'", '"')
+    mission = parse_mission(text, file="m.toml")
+    with pytest.raises(SpecError) as info:
+        params_from_mission(mission)
+    err = info.value
+    assert (err.file, err.line, err.key) == ("m.toml", 3, "reputation.dynamics")
+    assert "'calibrated'" in err.message and "'paper'" in err.message
+
+
+def test_dynamics_round_trips_and_the_new_ranges_hold():
+    p = ReputationParams(dynamics="paper", w0=2.0, forgetting=0.9)
+    assert ReputationParams.from_mapping(p.to_mapping()) == p and not p.calibrated
+    for key, bad in (("w0", 0.0), ("forgetting", 0.0), ("forgetting", 1.5)):
+        with pytest.raises(SpecError) as info:
+            ReputationParams(**{key: bad})
+        assert info.value.key == key
