@@ -315,7 +315,7 @@ def test_progress_is_drawn_only_on_a_terminal(
     terminal = Terminal()
     monkeypatch.setattr(sys, "stderr", terminal)
     assert main(["translate", "-F", str(path), "--stats", "%s"]) == 0
-    assert "translate 3/3 100%" in terminal.getvalue()
+    assert "translate |" + "#" * 28 + "| 3/3 100%" in terminal.getvalue()
     assert terminal.getvalue().endswith("\r\x1b[K")  # the line is cleared at the end
 
 

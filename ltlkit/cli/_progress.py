@@ -1,4 +1,4 @@
-"""A one-line progress count on standard error, drawn only when it is a terminal.
+"""A one-line progress bar on standard error, drawn only when it is a terminal.
 
 Used by verbs that work through many inputs (``translate -F FILE``): piped or
 captured stderr (CI logs, tests, ``2> file``) stays clean.  See ``docs/cli.md``.
@@ -12,9 +12,11 @@ from types import TracebackType
 
 __all__ = ["Progress"]
 
+_WIDTH = 28
+
 
 class Progress:
-    """``label 412/1000 41%`` redrawn at most every ``interval`` seconds."""
+    """``label |###.....| 412/1000 41%`` redrawn at most every ``interval`` seconds."""
 
     def __init__(self, total: int, label: str, *, interval: float = 0.1) -> None:
         self.total = total
@@ -34,7 +36,10 @@ class Progress:
         now = time.monotonic()
         if self.enabled and (now - self._last >= self.interval or self.done == self.total):
             self._last = now
-            self._write(f"\r{self.label} {self.done}/{self.total} {self.done / self.total:4.0%}")
+            frac = self.done / self.total
+            filled = round(frac * _WIDTH)
+            bar = "#" * filled + "." * (_WIDTH - filled)
+            self._write(f"\r{self.label} |{bar}| {self.done}/{self.total} {frac:4.0%}")
 
     def _write(self, text: str) -> None:
         try:
