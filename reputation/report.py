@@ -108,19 +108,17 @@ def format_ranking(ranking: Ranking, dynamics: str) -> str:
     """The learned ranking (mean Γ over raters) beside Ω, the beta E and, when the
     spec gives them, the hidden reliabilities and their rank."""
     header = ["rank", "robot", "mean Γ", "Ω", "beta E"]
-    rel_rank: list[str] = []
-    if ranking.reliability is not None:
+    reliability = ranking.reliability
+    if reliability is not None:
         header += ["reliability", "its rank"]
-        order = sorted(range(len(ranking.robots)), key=lambda k: -ranking.reliability[k])  # type: ignore[index]
-        rel_rank = [""] * len(order)
-        for pos, k in enumerate(order, start=1):
-            rel_rank[k] = str(pos)
+        by_reliability = sorted(range(len(reliability)), key=lambda k: -reliability[k])
+        place = {k: pos for pos, k in enumerate(by_reliability, start=1)}
     rows = []
     for k, name in enumerate(ranking.robots):
         row = [str(k + 1), name, f"{ranking.standing[k]:.3f}", f"{ranking.omega[k]:.3f}"]
         row.append(f"{ranking.beta[k]:.3f}")
-        if ranking.reliability is not None:
-            row += [f"{ranking.reliability[k]:.2f}", rel_rank[k]]
+        if reliability is not None:
+            row += [f"{reliability[k]:.2f}", str(place[k])]
         rows.append(row)
     title = f"learned ranking ({dynamics} dynamics; mean Γ over the other robots, eq. 6)"
     text = title + "\n" + format_table(header, rows, left=2)
