@@ -124,7 +124,7 @@ def test_group_calibration(p, oa, ob, same, known):
 @settings(max_examples=50, deadline=None)
 @given(params(), unit, unit, unit)
 def test_group_calibration_falls_as_group_reputations_rise(p, oa, ob, more):
-    # the paper's formula, kept (design.md): τ is non-increasing in Ω_D
+    # the paper's formula, kept (docs/reputation.md): τ is non-increasing in Ω_D
     low = group_calibration(False, oa, ob, p)
     high = group_calibration(False, max(oa, more), ob, p)
     assert high <= low + 1e-12

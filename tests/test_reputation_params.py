@@ -1,4 +1,4 @@
-"""ReputationParams: Table 2 / design.md defaults, validation naming the parameter,
+"""ReputationParams: Table 2 / docs/reputation.md defaults, validation naming the parameter,
 Table 1 presets."""
 
 from __future__ import annotations

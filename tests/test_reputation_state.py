@@ -250,7 +250,7 @@ def test_observe_follows_eqs_8_9_10_11(state, data):
         a, b = state.index(o.rater), state.index(o.ratee)
         drm[a, b] = min(1, max(0, drm[a, b] + (p.drm_success if o.success else -p.drm_failure)))
     assert np.allclose(new.drm, drm)
-    # Ψ reset to the mean DRM over member pairs (design.md, eq. 9)
+    # Ψ reset to the mean DRM over member pairs (eq. 9, docs/reputation.md)
     for o in outcomes:
         ua = state.unit_of[state.index(o.rater)]
         ub = state.unit_of[state.index(o.ratee)]
