@@ -114,6 +114,19 @@ def _silence_stdout() -> None:
         pass
 
 
+def _locate(exc: LtlkitError, spec: str) -> None:
+    """A mistake found in a spec's contents by a later stage names the spec, and the
+    line of its key when the key is written in the spec."""
+    exc.file = spec
+    if exc.key and exc.line is None and spec.endswith(".toml"):
+        try:
+            from ltlkit.mission import load_mission
+
+            exc.line = load_mission(spec).source.line_of(exc.key)
+        except (LtlkitError, OSError):
+            pass
+
+
 def _run_verb(args: argparse.Namespace) -> int:
     """The verb's status; with ``capture_output`` and ``-o FILE``, what it prints goes
     to FILE, written whole once the verb has returned (never when it raised, nor
@@ -157,7 +170,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except LtlkitError as exc:
         spec = getattr(args, "spec", None)
         if exc.file is None and isinstance(spec, str):
-            exc.file = spec  # a mistake found in the spec's contents names the spec
+            _locate(exc, spec)
         _say(f"{verb}: error: {exc}")
         return 2
     except RecursionError:
