@@ -295,6 +295,25 @@ class LedgerMachine(RuleBasedStateMachine):
             for o in items
         ]
 
+    @precondition(lambda self: self.saved is not None)
+    @rule(ok=st.booleans(), dt=st.floats(0.0, 30.0))
+    def round_observe(self, ok, dt):
+        """An explicit round: read the stored state, observe, write, all in one."""
+        t = self.state.clock + dt
+        with self.ledger.round(self.params) as r:
+            assert r.state == self.saved
+            self.state = r.observe([Outcome("A", "C", ok, "R")], t, mission="rd")
+        self.saved = self.state
+        self.records.append(OutcomeRecord(self.state.rounds, t, "A", "C", ok, "R", "rd"))
+
+    @rule()
+    def aborted_round(self):
+        with pytest.raises(KeyError):
+            with self.ledger.round(self.params) as r:
+                if r.state is not None:
+                    r.observe([Outcome("B", "A", True)], r.state.clock + 1.0)
+                raise KeyError("the mission stopped")
+
     @rule()
     def save(self):
         self.ledger.save_state(self.state)
