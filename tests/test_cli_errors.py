@@ -332,3 +332,14 @@ def test_later_stages_name_the_spec(tmp_path: Path, capsys: pytest.CaptureFixtur
     seven.write_text(seven.read_text(encoding="utf-8").replace('group = "G"', 'group = "H"', 1))
     assert main(["reputation", str(seven), "--db", db]) == 2
     assert f"{seven}: robot 'R1' is in group 'G' in the ledger" in capsys.readouterr().err
+
+
+def test_standard_input_is_named(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import io
+
+    monkeypatch.setattr(sys, "stdin", io.StringIO("F a\na U\n"))
+    code, out, err = run(capsys, "translate", "-F", "-", "--stats", "%s")
+    assert code == 2 and out.split() == ["2"]
+    assert "standard input:2:4: syntax error" in err

@@ -112,11 +112,20 @@ def report(error: LtlkitError, verb: str) -> None:
         pass
 
 
+#: How messages name the standard input (``-F -``).
+STDIN = "standard input"
+
+
 def read_text(name: str, what: str) -> str:
     """The UTF-8 text of file ``name`` (``-`` for stdin); an unreadable file or a byte
     that is not UTF-8 is an :class:`LtlkitError` naming the file (and line, column)."""
     try:
-        data = sys.stdin.buffer.read() if name == "-" else Path(name).read_bytes()
+        if name != "-":
+            data = Path(name).read_bytes()
+        elif hasattr(sys.stdin, "buffer"):
+            data = sys.stdin.buffer.read()
+        else:  # a text stream put in place of stdin (tests, embedding)
+            return sys.stdin.read()
     except OSError as exc:
         raise LtlkitError(f"cannot read the {what}: {exc.strerror or exc}", file=name) from None
     try:
@@ -154,10 +163,12 @@ def read_formulas(args: argparse.Namespace, verb: str) -> tuple[list[FormulaInpu
         except LtlSyntaxError as exc:
             report(exc, verb)
             bad += 1
-    for name in args.file:
+    for given_name in args.file:
+        name = STDIN if given_name == "-" else given_name
         try:
-            text = read_text(name, "formula file")
+            text = read_text(given_name, "formula file")
         except LtlkitError as exc:
+            exc.file = name
             report(exc, verb)
             bad += 1
             continue
