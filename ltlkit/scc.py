@@ -8,7 +8,7 @@ more than the translation itself (see ``docs/cli.md``, startup).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 __all__ = ["strongly_connected_components"]
 
@@ -32,38 +32,36 @@ def strongly_connected_components(successors: Sequence[Sequence[int]]) -> list[l
     for root in range(n):
         if index[root] >= 0:
             continue
-        work: list[tuple[int, int]] = [(root, 0)]
         index[root] = low[root] = counter
         counter += 1
         stack.append(root)
         on_stack[root] = True
+        work: list[tuple[int, Iterator[int]]] = [(root, iter(successors[root]))]
         while work:
-            q, i = work[-1]
-            succ = successors[q]
-            if i < len(succ):
-                work[-1] = (q, i + 1)
-                r = succ[i]
+            q, it = work[-1]
+            for r in it:  # resumes where this state's successors were left
                 if index[r] < 0:
                     index[r] = low[r] = counter
                     counter += 1
                     stack.append(r)
                     on_stack[r] = True
-                    work.append((r, 0))
-                elif on_stack[r] and index[r] < low[q]:
+                    work.append((r, iter(successors[r])))
+                    break
+                if on_stack[r] and index[r] < low[q]:
                     low[q] = index[r]
-                continue
-            work.pop()
-            if work:
-                parent = work[-1][0]
-                if low[q] < low[parent]:
-                    low[parent] = low[q]
-            if low[q] == index[q]:
-                comp = []
-                while True:
-                    r = stack.pop()
-                    on_stack[r] = False
-                    comp.append(r)
-                    if r == q:
-                        break
-                out.append(comp)
+            else:
+                work.pop()
+                if work:
+                    p = work[-1][0]
+                    if low[q] < low[p]:
+                        low[p] = low[q]
+                if low[q] == index[q]:
+                    comp: list[int] = []
+                    while True:
+                        r = stack.pop()
+                        on_stack[r] = False
+                        comp.append(r)
+                        if r == q:
+                            break
+                    out.append(comp)
     return out
