@@ -343,3 +343,18 @@ def test_standard_input_is_named(
     code, out, err = run(capsys, "translate", "-F", "-", "--stats", "%s")
     assert code == 2 and out.split() == ["2"]
     assert "standard input:2:4: syntax error" in err
+
+
+def test_every_verb_takes_o_and_seed_defaults_to_0() -> None:
+    leaves = 0
+    for name, p in _parsers(build_parser()):
+        if any(isinstance(a, argparse._SubParsersAction) for a in p._actions):
+            continue
+        options = {s: a for a in p._actions for s in a.option_strings}
+        assert "-o" in options and "--output" in options, name
+        if "--seed" in options:
+            assert "default 0" in (options["--seed"].help or ""), name
+        if "--methods" in options:
+            assert "--method" in options, name
+        leaves += 1
+    assert leaves >= 11
