@@ -29,7 +29,7 @@ from sim.result import AttemptRecord
 if TYPE_CHECKING:
     from sim.executor import Executor
 
-__all__ = ["DOCK_LIMIT", "join", "go_home", "advance", "end", "suspend", "withdraw"]
+__all__ = ["DOCK_LIMIT", "join", "go_home", "stand_by", "advance", "end", "suspend", "withdraw"]
 
 #: s a team may spend docking before the attempt counts as stalled.
 DOCK_LIMIT = 20.0
@@ -51,6 +51,7 @@ def join(ex: Executor, robot: RobotState, job: Job) -> None:
         job.announced.add(robot.index)
         ex.emit(ev.received(robot.index))
     attempt.joined.append(robot.index)
+    robot.standby = None
     if job.deadline is None and ex.window is not None:
         # §3.2: the allocation is valid from t_b (taken up) to t_e: the way to the box
         # at the robot's speed, plus the window for waiting (for its lane, its team)
@@ -106,6 +107,19 @@ def go_home(ex: Executor, robot: RobotState) -> None:
         Travel(ex.layout.route(start, robot.home, lane=None), robot.speed, _brake(ex, robot))
     )
     robot.going_home = True
+    robot.standby = None
+
+
+def stand_by(ex: Executor, robot: RobotState, lane: int) -> None:
+    """Wait, without taking a job up, at the robot's place in front of ``lane``."""
+    if robot.standby == lane:
+        return
+    start = ex.world.robot_position(robot.index)
+    target = ex.layout.waiting_place(lane, robot.index)
+    robot.follow(Travel(ex.layout.route(start, target, lane=None), robot.speed, _brake(ex, robot)))
+    robot.standby = lane
+    robot.going_home = False
+    robot.at_home = False
 
 
 def _release(ex: Executor, attempt: Attempt) -> None:

@@ -35,7 +35,7 @@ from reputation.ledger import Ledger
 from reputation.state import ReputationState
 from sim import events as ev
 from sim.assembly import assemble
-from sim.attempts import advance, go_home, join, watch_boxes
+from sim.attempts import advance, go_home, join, stand_by, watch_boxes
 from sim.behaviours import Stand, Travel
 from sim.forwarding import Forwarding
 from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
@@ -277,15 +277,30 @@ class Executor:
     # ------------------------------------------------------------------ dispatching
 
     def _dispatch(self) -> None:
+        """Every robot without an attempt takes the first job of its queue that is due
+        and whose box is in the world; a robot whose due jobs all wait for their lanes
+        stands by near the first one's lane, one with nothing due goes home.  So a
+        robot never waits on a box that a lane holds back (docs/simulation.md)."""
+        present = self.world.present
         for robot in self.robots:
             if robot.attempt is not None:
                 continue
-            job = robot.queue[0] if robot.queue else None
-            if job is not None and self.t + 1e-9 >= job.start:
-                join(self, robot, job)
-            else:
-                if job is not None:
+            chosen = None
+            waiting = None
+            for job in robot.queue:
+                if self.t + 1e-9 < job.start:
                     self.next_check = min(self.next_check, job.start)
+                    continue
+                if present[job.box]:
+                    chosen = job
+                    break
+                if waiting is None:
+                    waiting = job
+            if chosen is not None:
+                join(self, robot, chosen)
+            elif waiting is not None:
+                stand_by(self, robot, self.layout.lane_of[waiting.box])
+            else:
                 go_home(self, robot)
 
     # ------------------------------------------------------------------ the run

@@ -11,11 +11,12 @@ allocator sees a robot as busy only with the forwarded tasks it already holds, a
 robot it counts on at once leaves the planned task it is doing (§4.1: R3 leaves D3
 to help with D2), to resume it after.
 
-Deadlock.  :meth:`Forwarding.find_cycle` looks for a circular wait among the jobs:
-a job waits on the jobs ahead of it in each member's queue and, while its box waits
-for its lane, on the jobs of the box that occupies the lane.  A cycle (a robot
-waiting on a box that waits on it) is broken by withdrawing the job in it that waits
-for a lane, reported ``circular wait``; a run in which no event has happened for
+Deadlock.  A robot takes up only jobs whose box is in the world
+(:mod:`sim.executor`), so it never waits on a lane; it can wait for the members of
+its team.  :meth:`Forwarding.find_cycle` looks for a circular wait among the
+attempts (a team waiting for a member held by an attempt that waits for it, or
+longer chains): the cycle is broken by withdrawing the job in it that comes last,
+reported ``circular wait``; a run in which no event has happened for
 ``wait_limit`` while no box is being pushed withdraws the longest-waiting attempt,
 reported ``stuck``.  Both are reallocated like any failed task.
 """
@@ -30,7 +31,7 @@ from reputation.allocators import Assignment, Plan
 from reputation.periodic import reallocate
 from sim import events as ev
 from sim.attempts import suspend, withdraw
-from sim.jobs import BoxState, Job, Phase, Source
+from sim.jobs import Attempt, Job, Phase, Source
 
 if TYPE_CHECKING:
     from sim.executor import Executor
@@ -154,76 +155,52 @@ class Forwarding:
 
     # ------------------------------------------------------------------ deadlock
 
-    def _waits_on(self, job: Job) -> list[Job]:
-        """The jobs that must move before ``job`` can (see the module docs)."""
-        ex = self.ex
-        attempt = job.attempt
-        if attempt is not None and attempt.phase is not Phase.TRAVEL:
+    def _waits_on(self, attempt: Attempt) -> list[Attempt]:
+        """The attempts that hold members ``attempt`` still waits for."""
+        if attempt.phase is not Phase.TRAVEL:
             return []  # docking or pushing: bounded by the dock limit and the stall test
-        out: list[Job] = []
-        for i in job.team:  # the job just ahead in each member's queue
-            queue = ex.robots[i].queue
-            at = queue.index(job)
-            if at > 0:
-                out.append(queue[at - 1])
-        k = job.box
-        if ex.box_state[k] is BoxState.WAITING:
-            occupant = ex.occupant(ex.layout.lane_of[k])
-            if occupant is not None and occupant != k:
-                out += ex.box_jobs[occupant]
+        out: list[Attempt] = []
+        for i in attempt.job.team:
+            other = self.ex.robots[i].attempt
+            if other is not None and other is not attempt:
+                out.append(other)
         return out
 
-    def find_cycle(self) -> list[Job] | None:
-        """A circular wait among the queued jobs, or None (iterative depth-first)."""
-        ex = self.ex
+    def find_cycle(self) -> list[Attempt] | None:
+        """A circular wait among the attempts under way, or None (iterative DFS)."""
         done: set[int] = set()
-        for root in [j for box in ex.box_jobs for j in box]:
-            if root.id in done:
+        for root in self.ex.attempts:
+            if id(root) in done:
                 continue
-            path: list[Job] = [root]
-            on_path = {root.id}
+            path: list[Attempt] = [root]
+            on_path = {id(root)}
             todo = [iter(self._waits_on(root))]
             while todo:
                 nxt = next(todo[-1], None)
                 if nxt is None:
                     todo.pop()
                     finished = path.pop()
-                    on_path.discard(finished.id)
-                    done.add(finished.id)
-                elif nxt.id in on_path:
+                    on_path.discard(id(finished))
+                    done.add(id(finished))
+                elif id(nxt) in on_path:
                     return path[path.index(nxt) :]
-                elif nxt.id not in done:
+                elif id(nxt) not in done:
                     path.append(nxt)
-                    on_path.add(nxt.id)
+                    on_path.add(id(nxt))
                     todo.append(iter(self._waits_on(nxt)))
         return None
 
-    def _blocking(self, jobs: list[Job]) -> Job | None:
-        """Among ``jobs``, one whose box holds back the lane of a waiting one."""
-        ex = self.ex
-        occupants = {
-            ex.occupant(ex.layout.lane_of[j.box])
-            for j in jobs
-            if ex.box_state[j.box] is BoxState.WAITING
-        }
-        for job in jobs:
-            if job.box in occupants and job.attempt is None:
-                return job
-        return None
-
     def resolve_deadlocks(self) -> None:
-        """Break a circular wait, or an unbounded one (no event for ``wait_limit``):
-        the job of the box that holds the lane back is reallocated (it comes first
-        for its new team, which frees the lane), else the waiting job."""
+        """Break a circular wait (the job of the cycle that comes last is reallocated),
+        or an unbounded one: no event for ``wait_limit`` while no box is pushed (the
+        attempt that has waited longest is reallocated)."""
         ex = self.ex
-        blocked = any(
-            a.phase is Phase.TRAVEL and ex.box_state[a.job.box] is BoxState.WAITING
-            for a in ex.attempts
+        short = any(
+            a.phase is Phase.TRAVEL and len(a.joined) < len(a.job.team) for a in ex.attempts
         )
-        cycle = self.find_cycle() if blocked else None  # a cycle needs a robot kept waiting
+        cycle = self.find_cycle() if short else None  # a cycle needs a team kept waiting
         if cycle is not None:
-            victim = self._blocking(cycle) or max(cycle, key=lambda j: j.key)
-            withdraw(ex, victim, "circular wait")
+            withdraw(ex, max(cycle, key=lambda a: a.job.key).job, "circular wait")
             return
         if ex.t - ex.last_event < ex.settings.wait_limit:
             ex.next_check = min(ex.next_check, ex.last_event + ex.settings.wait_limit)
@@ -232,12 +209,5 @@ class Forwarding:
             return
         travelling = [a for a in ex.attempts if a.phase is Phase.TRAVEL]
         if travelling:
-            oldest = min(travelling, key=lambda a: a.dispatched).job
-            k = oldest.box
-            holder = None
-            if ex.box_state[k] is BoxState.WAITING:
-                occupant = ex.occupant(ex.layout.lane_of[k])
-                if occupant is not None:
-                    holder = self._blocking([*ex.box_jobs[occupant], oldest])
             ex.last_event = ex.t
-            withdraw(ex, holder or oldest, "stuck")
+            withdraw(ex, min(travelling, key=lambda a: a.dispatched).job, "stuck")

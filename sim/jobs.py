@@ -125,6 +125,8 @@ class RobotState:
     moving: bool = False
     going_home: bool = False
     at_home: bool = True
+    #: the lane it stands by at (its due jobs' boxes wait for their lanes), or None
+    standby: int | None = None
     attempts: int = 0
     successes: int = 0
     failures: int = 0

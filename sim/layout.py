@@ -68,8 +68,12 @@ class Layout:
         return (self.x3 + self.box_size, self.lanes[self.lane_of[box]] if y is None else y)
 
     def waiting_place(self, lane: int, robot: int) -> Point:
-        """Where a robot waits while its box waits for ``lane``: the lane's entrance."""
-        return (self.entry_x, self.lanes[lane])
+        """Where a robot stands by while its box waits for ``lane``: off the corridor
+        in front of area 2 (so robots passing along it are not blocked), one of three
+        places across the lane's line by the robot's index (robots collide)."""
+        r = self.robot_radius
+        x = max(self.area1.x1 + 2 * r, self.entry_x - 3 * r)
+        return (x, self.lanes[lane] + ((robot % 3) - 1) * 2.5 * r)
 
     def in_lanes(self, x: float) -> bool:
         return x > self.entry_x + 1e-6

@@ -23,7 +23,7 @@ from sim.monitor import task_monitor
 from sim.result import SimulationResult
 from sim.settings import SimSettings, settings_from_mission
 
-__all__ = ["simulate", "homologous_plan"]
+__all__ = ["simulate", "prepare", "homologous_plan"]
 
 
 def homologous_plan(mission: Mission, time: float = 0.0) -> Plan:
@@ -61,6 +61,37 @@ def simulate(
     settings: SimSettings | None = None,
 ) -> SimulationResult:
     """Run ``mission`` once: allocate with ``method``, execute in pymunk, monitor.
+
+    The parameters are those of :func:`prepare`, which builds the run; this runs it.
+    """
+    return prepare(
+        mission,
+        method=method,
+        seed=seed,
+        state=state,
+        ledger=ledger,
+        failures=failures,
+        max_time=max_time,
+        frame_interval=frame_interval,
+        monitor=monitor,
+        settings=settings,
+    ).run()
+
+
+def prepare(
+    mission: Mission | str | os.PathLike[str],
+    *,
+    method: str | None = None,
+    seed: int = 0,
+    state: ReputationState | None = None,
+    ledger: Ledger | None = None,
+    failures: bool | None = None,
+    max_time: float | None = None,
+    frame_interval: float | None = None,
+    monitor: bool = True,
+    settings: SimSettings | None = None,
+) -> Executor:
+    """The run of ``mission``, allocated with ``method`` and ready to :meth:`~Executor.run`.
 
     Parameters
     ----------
@@ -135,7 +166,7 @@ def simulate(
     ]
     layout = make_layout(mission.robots, mission.boxes, distances, config)
     checker = task_monitor(mission) if monitor else None
-    executor = Executor(
+    return Executor(
         mission,
         method=name,
         seed=seed,
@@ -152,4 +183,3 @@ def simulate(
         monitor=checker,
         frame_interval=frame_interval,
     )
-    return executor.run()

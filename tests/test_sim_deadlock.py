@@ -2,8 +2,9 @@
 
 Scenario (c) with N = 9 used to deadlock under ``optimal`` (O8 queued before O2 on
 S2, O8 behind O2 in the same lane).  Now a lane puts down the box the plan needs
-first, a task not picked up within its period is withdrawn (§3.2), a circular wait
-is broken by reallocation and so is a wait with no event for ``wait_limit``.
+first, a robot takes up only jobs whose box is in the world, a task not picked up
+within its period is withdrawn (§3.2), and a circular wait is broken by reallocation,
+as is a wait with no event for ``wait_limit``.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from ltlkit.mission import parse_mission
 from reputation.allocators import METHODS
 from sim import settings_from_mission, simulate
 from sim.experiments import build_mission
+from sim.jobs import BoxState
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 
@@ -33,29 +35,21 @@ def test_scenario_c_with_nine_tasks_completes_under_every_method(nine, method: s
     assert [r.completed for r in done] == [True] * 10, [r.undone for r in done]
 
 
-def test_a_circular_wait_is_broken_by_reallocation(nine) -> None:
-    """Put down in spec order, lane 2 holds O8 back behind O2, which S2 is to do
-    after O8: the executor finds the cycle and reallocates O2 (the box holding the
-    lane), reported as a ``circular wait``; the run completes."""
+def test_a_lane_never_holds_a_robot_back(nine) -> None:
+    """Even with the boxes put down in spec order (O8 behind O2, which S2 is to do
+    after O8), a robot takes up only jobs whose box is in the world: no one takes O8
+    up before O2 is delivered, nothing waits in a cycle, no deadlock needs breaking."""
     spec_order = replace(settings_from_mission(nine), placement="spec")
     for seed in range(3):
         r = simulate(nine, method="optimal", seed=seed, settings=spec_order)
-        assert r.completed and r.deadlocks >= 1
-        first = next(a for a in r.attempts if a.result == "circular wait")
-        assert (first.task, first.team) == ("O2", ("S2",))
-        assert r.tasks[1].reallocations >= 1
+        assert r.completed and r.deadlocks == 0
+        at = {e: t for t, e in r.trace}
+        assert all(a.dispatched >= at["O2 to 3"] for a in r.attempts if a.task == "O8")
+        assert r.plan.assignments[7].robots == ("S2",)  # O8 was S2's first job
 
 
-def test_a_wait_without_events_is_broken_after_wait_limit() -> None:
-    """P (first in the one lane) may start only at 500 s; B waits for Q behind it.
-    After 60 s without an event the executor reallocates P, reported ``stuck``; B
-    leaves Q to push P (forwarded tasks come first) and then does Q."""
-    m = parse_mission(
-        """name = "t"
+PAIRS = """name = "pairs"
 [simulation]
-lanes = 1
-placement = "spec"
-wait_limit = 60.0
 failures = false
 [[robots]]
 name = "A"
@@ -65,59 +59,106 @@ speed = 0.2
 name = "B"
 thrust = 3.0
 speed = 0.2
+[[robots]]
+name = "C"
+thrust = 3.0
+speed = 0.2
 [[boxes]]
-name = "P"
-need = 1.0
-distance = 0.5
-window = [500.0, 2000.0]
+name = "X"
+need = 4.0
+distance = 0.3
 [[boxes]]
-name = "Q"
-need = 1.0
-distance = 0.5
-""",
-        file="t.toml",
-    )
-    r = simulate(m, method="simultaneous", seed=0)
-    assert r.completed and r.deadlocks == 1 and r.completion_time < 200.0
-    stuck = [a for a in r.attempts if a.result == "stuck"]
-    assert [(a.task, a.ended) for a in stuck] == [("P", pytest.approx(60.0, abs=0.1))]
-    assert r.events()[1] == "FWD"
-    # without the watchdog (a limit beyond P's start), B waits for P until 500 s
-    late = simulate(m, method="simultaneous", seed=0, settings=replace(
-        settings_from_mission(m), wait_limit=1000.0))  # fmt: skip
-    assert late.completed and late.deadlocks == 0 and late.completion_time > 500.0
+name = "Y"
+need = 4.0
+distance = 0.3
+[[boxes]]
+name = "Z"
+need = 4.0
+distance = 0.3
+"""
+
+
+def test_a_circular_wait_is_broken_by_reallocation() -> None:
+    """Three pairs in a ring: A waits for B on X, B for C on Y, C for A on Z (a state
+    the dispatcher reaches only with unlucky timing, set up here by hand).  The
+    executor finds the cycle, withdraws the job that comes last (Z) as a ``circular
+    wait`` and reallocates it; every box is delivered."""
+    from reputation.allocators import Assignment
+    from sim.attempts import join
+    from sim.jobs import Source
+    from sim.runner import prepare
+
+    ex = prepare(parse_mission(PAIRS, file="pairs.toml"), method="simultaneous", seed=0)
+    for job in list(ex.jobs):
+        ex.drop_job(job)
+    ring = {0: (0, 1), 1: (1, 2), 2: (2, 0)}  # box: team
+    for k, team in ring.items():
+        names = tuple(ex.names[i] for i in team)
+        a = Assignment(task=ex.box_names[k], robots=names, start=0.0, end=1.5)
+        ex.new_job(k, team, 0.0, (1.0, 0.0, float(k)), None, Source.PLAN, a)
+        ex.world.place_box(k, ex.layout.spots[k])
+        ex.set_box(k, BoxState.PRESENT)
+    for k, (first, _) in ring.items():
+        join(ex, ex.robots[first], ex.box_jobs[k][0])
+    assert ex.forwarding.find_cycle() is not None
+    r = ex.run()
+    assert [(a.task, a.result) for a in r.attempts][0] == ("Z", "circular wait")
+    assert r.deadlocks == 1 and r.completed and r.successes == 3
+
+
+def test_a_wait_without_events_is_broken_after_wait_limit() -> None:
+    """B is slow (0.01 m/s): A waits for it at X with no event.  With wait_limit 30 s
+    the executor withdraws the attempt every 30 s without an event (``stuck``) and
+    gives X again (only A + B can move it); B keeps its progress and the pair
+    delivers.  With the default limit nothing is withdrawn."""
+    slow = 'name = "B"\nthrust = 3.0\nspeed = 0.01'
+    text = PAIRS.replace('name = "B"\nthrust = 3.0\nspeed = 0.2', slow)
+    text = text.split('[[robots]]\nname = "C"')[0]
+    text += '[[boxes]]\nname = "X"\nneed = 4.0\ndistance = 0.3\n'
+    m = parse_mission(text, file="slow.toml")
+    patient = simulate(m, method="simultaneous", seed=0)
+    assert patient.completed and patient.deadlocks == 0
+    hasty = simulate(m, method="simultaneous", seed=0, settings=replace(
+        settings_from_mission(m), wait_limit=30.0))  # fmt: skip
+    stuck = [a for a in hasty.attempts if a.result == "stuck"]
+    assert stuck and hasty.deadlocks == len(stuck) and hasty.completed
+    assert stuck[0].ended == pytest.approx(30.0, abs=0.1)
 
 
 def test_a_task_not_picked_up_in_its_period_is_withdrawn() -> None:
-    """Window 5 s: B's Q waits behind A's long push of P in the one lane for longer
-    than the way there plus the window; Q is withdrawn (no one rated) and given again."""
+    """Window 5 s (the periodical constraint from the time the team takes the task
+    up, plus the way there): the pair's first push of X is overdue (0.3 m at
+    0.05 m/s takes 6 s), and regrouping behind the box takes the pair longer than
+    the way plus the window, so the next attempt is withdrawn before the pick-up (no
+    one is rated) and X is given again; the pair then delivers it."""
     m = parse_mission(
         """name = "t"
 [allocation]
 window = 5.0
 [simulation]
-lanes = 1
 failures = false
 [[robots]]
 name = "A"
 thrust = 3.0
-speed = 0.05
+speed = 0.2
 [[robots]]
 name = "B"
 thrust = 3.0
-speed = 0.2
+speed = 0.05
 [[boxes]]
-name = "P"
+name = "K"
 need = 1.0
 distance = 0.2
 [[boxes]]
-name = "Q"
-need = 1.0
-distance = 0.5
+name = "X"
+need = 4.0
+distance = 0.3
 """,
         file="t.toml",
     )
     r = simulate(m, method="simultaneous", seed=0)
     results = [(a.task, a.result) for a in r.attempts]
-    assert ("Q", "withdrawn") in results and r.withdrawals >= 1
-    assert r.completed
+    assert results[:3] == [("K", "delivered"), ("X", "overdue"), ("X", "withdrawn")]
+    withdrawn = r.attempts[2]
+    assert withdrawn.reached is None and withdrawn.pushing is None
+    assert r.withdrawals == 1 and r.completed
