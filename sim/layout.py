@@ -9,8 +9,9 @@ is delivered after being pushed exactly its distance.
 Robots move only on obstacle-free routes: the corridor at x = ``entry_x`` in front
 of area 2, the lanes (a robot enters a lane behind its box) and the corridors
 halfway between lanes, which no box reaches.  :meth:`Layout.route` gives the
-waypoints.  Robots do not collide with each other (no local avoidance is modelled);
-their contacts with boxes are real.
+waypoints.  Robots collide with each other and with boxes (no local avoidance is
+modelled: frictionless robots that meet slide past each other); a robot whose boxes
+wait for their lanes stands by at :meth:`Layout.waiting_place`, off the corridor.
 
 With more boxes than lanes, box k waits for lane k mod L and is put down at the
 lane's place when the lane's previous box has been delivered and the place is clear.

@@ -24,8 +24,11 @@ the need and the box returns to rest.  With the behaviours' gentle docking and
 leaning in (:mod:`sim.behaviours`), equality holds a box within a millimetre.  The
 tests check both sides of the threshold.
 
-Robots collide with boxes, not with each other (see :mod:`sim.layout`).  The world
-keeps no global state; :meth:`World.step` advances by the fixed dt.
+Robots collide with boxes and with each other (frictionless discs: robots that
+meet slide past each other or stop, pressed by at most their thrust; see
+:mod:`sim.layout` for the routes and the places where robots wait, which keep them
+out of each other's way).  The world keeps no global state; :meth:`World.step`
+advances by the fixed dt.
 """
 
 from __future__ import annotations
@@ -84,7 +87,9 @@ class World:
         self.robots: list[pymunk.Body] = []
         self.controls: list[pymunk.Body] = []
         self.drives: list[pymunk.PivotJoint] = []
-        robot_filter = pymunk.ShapeFilter(categories=ROBOT_CATEGORY, mask=BOX_CATEGORY)
+        robot_filter = pymunk.ShapeFilter(
+            categories=ROBOT_CATEGORY, mask=ROBOT_CATEGORY | BOX_CATEGORY
+        )
         for i, home in enumerate(layout.homes):
             body = pymunk.Body()
             body.position = home

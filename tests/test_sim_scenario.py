@@ -170,3 +170,17 @@ def test_the_core_never_imports_the_renderer() -> None:
         env={**os.environ, "PYTHONPATH": root},
     )  # fmt: skip
     assert out.stdout.split() == ["False", "False"]
+
+
+def test_robots_never_pass_through_each_other(mission) -> None:
+    """Issue 10, point 5: in every frame of the story (every 0.1 s), no two robots
+    overlap by more than a step's pressing (10 % of a diameter)."""
+    import itertools
+    import math
+
+    r = simulate(mission, seed=0, frame_interval=0.1)
+    diameter = 2 * r.layout.robot_radius
+    closest = min(
+        math.dist(p, q) for f in r.frames for p, q in itertools.combinations(f.robots, 2)
+    )
+    assert closest > 0.9 * diameter

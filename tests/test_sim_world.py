@@ -147,3 +147,27 @@ def test_the_drive_is_capped_at_the_speed() -> None:
         world.drive(0, 10.0, 0.0)
         world.step()
     assert world.robot_speed(0) == pytest.approx(0.3, rel=1e-3)
+
+
+def test_robots_collide_with_each_other() -> None:
+    """Issue 10, point 5: two robots driven head-on along one line meet and stop
+    against each other (pymunk shapes); neither passes through the other."""
+    settings = SimSettings()
+    robots = [
+        RobotSpec(name="A", thrust=3.0, speed=0.3),
+        RobotSpec(name="B", thrust=3.0, speed=0.3),
+    ]
+    layout = make_layout(robots, [BoxSpec(name="D", need=1.0)], [5.0], settings)
+    world = World(layout, [3.0, 3.0], [0.3, 0.3], [1.0], settings)
+    world.teleport(0, (0.0, 0.0))
+    world.teleport(1, (1.0, 0.0))
+    gaps = []
+    for _ in range(200):
+        world.drive(0, 0.3, 0.0)
+        world.drive(1, -0.3, 0.0)
+        world.step()
+        (ax, _), (bx, _) = world.robot_position(0), world.robot_position(1)
+        gaps.append(bx - ax)
+    diameter = 2 * settings.robot_radius
+    assert min(gaps) > 0.8 * diameter  # they touched (the step may press them a little)
+    assert gaps[-1] == pytest.approx(diameter, abs=0.1 * diameter)  # and stay in contact
