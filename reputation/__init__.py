@@ -1,5 +1,6 @@
 """reputation: the seed paper's reputation mechanism (§3.2) and the allocators it is
-compared with (§4): parameters, state, observe, queries, allocators, ledger."""
+compared with (§4): parameters, state, observe, queries, allocators, ledger
+(``docs/reputation.md``)."""
 
 from reputation.allocators import (
     METHODS,
@@ -30,16 +31,18 @@ from reputation.calibration import (
     time_calibration,
 )
 from reputation.fleet import (
+    join_state,
     merge_state,
     params_from_mission,
     problem_from_mission,
     state_from_mission,
 )
-from reputation.ledger import Ledger, LedgerError, OutcomeRecord, default_ledger_path
+from reputation.ledger import Ledger, LedgerError, LedgerRound, OutcomeRecord, default_ledger_path
 from reputation.observers import collaboration_outcomes, observers
 from reputation.params import DYNAMICS, GROUP_TYPES, GroupType, ReputationParams
 from reputation.periodic import overdue, reallocate
 from reputation.queries import direct, gamma, group, individual, overall, overall_row, tau
+from reputation.ranking import Ranking, learned_ranking, spearman, standing
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe, observe_round
 
@@ -68,12 +71,14 @@ __all__ = [
     "decay_factor",
     "group_calibration",
     "time_calibration",
+    "join_state",
     "merge_state",
     "params_from_mission",
     "problem_from_mission",
     "state_from_mission",
     "Ledger",
     "LedgerError",
+    "LedgerRound",
     "OutcomeRecord",
     "default_ledger_path",
     "DYNAMICS",
@@ -90,6 +95,10 @@ __all__ = [
     "overall_row",
     "tau",
     "ReputationState",
+    "Ranking",
+    "learned_ranking",
+    "spearman",
+    "standing",
     "Outcome",
     "collaboration_outcomes",
     "observers",
