@@ -65,4 +65,6 @@ def assemble(ex: Executor, finished: bool) -> SimulationResult:
         monitor=None if ex.monitor is None else ex.monitor.verdict(),
         layout=ex.layout,
         frames=tuple(ex.frames),
+        thrusts=tuple(r.thrust for r in ex.mission.robots),
+        needs=tuple(b.need for b in ex.mission.boxes),
     )

@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Sequence
+from dataclasses import replace
 
 from ltlkit.errors import LtlkitError
 from ltlkit.mission import Mission
@@ -359,6 +360,13 @@ class Executor:
                 world.drive(robot.index, 0.0, 0.0)
                 robot.moving = False
 
+    def _frame(self) -> Frame:
+        """The world now, with who works on which box and who has broken down."""
+        r, b = self.world.snapshot()
+        links = tuple((i, a.job.box, a.phase.value) for a in self.attempts for i in a.joined)
+        broken = tuple(i for a in self.attempts for i in a.broken)
+        return Frame(self.t, r, b, links, broken)
+
     def _at_rest(self) -> bool:
         """Nothing moves and nothing is due before ``next_check``: no robot is driven,
         no box is pushed or loose (every attempt is travelling and its robots parked)."""
@@ -379,10 +387,10 @@ class Executor:
         if last <= self.step_count:
             return
         if self.frame_every:
-            r, b = self.world.snapshot()
+            frame = self._frame()
             first = self.step_count + 1
             for n in range(first + (-first) % self.frame_every, last + 1, self.frame_every):
-                self.frames.append(Frame(n * self.dt, r, b))
+                self.frames.append(replace(frame, time=n * self.dt))
         self.step_count = last
         self.t = last * self.dt
 
@@ -393,8 +401,7 @@ class Executor:
         finished = False
         while True:
             if self.frame_every and self.step_count % self.frame_every == 0:
-                r, b = world.snapshot()
-                self.frames.append(Frame(self.t, r, b))
+                self.frames.append(self._frame())
             if self._settled():
                 finished = True
                 self.emit(ev.RETURNED)

@@ -64,11 +64,15 @@ class RobotOutcome:
 
 @dataclass(frozen=True)
 class Frame:
-    """The world at ``time``: robot positions and boxes' (x, y, angle), None if absent."""
+    """The world at ``time``: robot positions and boxes' (x, y, angle), None if absent;
+    ``links``: (robot, box, phase) of every robot working on a box (phase ``travel``,
+    ``dock`` or ``push``, :class:`sim.jobs.Phase`); ``broken``: robots broken down."""
 
     time: float
     robots: tuple[Point, ...]
     boxes: tuple[tuple[float, float, float] | None, ...]
+    links: tuple[tuple[int, int, str], ...] = ()
+    broken: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -111,6 +115,8 @@ class SimulationResult:
     monitor: MonitorVerdict | None
     layout: Layout
     frames: tuple[Frame, ...] = ()
+    thrusts: tuple[float, ...] = ()
+    needs: tuple[float, ...] = ()
 
     @property
     def completed(self) -> bool:
