@@ -7,8 +7,10 @@ three characters, such as the formulas the translator gives), edge labels in
 readable Spot syntax, and the acceptance sets of generalized Büchi automata
 drawn on edges (and states) as ``{0 1}``, each set number bold in its colour,
 after Spot's coloured ⓿ ❶ (digits, because DejaVu, the font Graphviz finds on
-a bare system, has no ⓿).  Highlighted states and edges (a decomposition
-witness, a run) are drawn bold in a colour.  The text
+a bare system, has no ⓿).  When some state's name is longer than twelve characters
+(the sets of states of a projection, the tuples of a composition), every state is
+shown as its number and its full name is the node's tooltip.  Highlighted states
+and edges (a decomposition witness, a run) are drawn bold in a colour.  The text
 is plain DOT (Gansner & North, "An open graph visualization system and its
 applications to software engineering", 2000); no Graphviz is needed to make
 it, only to render it (:mod:`ltlkit.formats.render`).
@@ -31,6 +33,9 @@ MARK_COLORS = ("#1F78B4", "#FF4DA0", "#FF7F00", "#6A3D9A", "#33A02C", "#E31A1C",
 
 # Longer state names go in rounded boxes: circles around formulas grow too large.
 _CIRCLE_TEXT = 3
+# Longer names still (sets of states, tuples of a composition) are shown as the
+# state's number, the full name in the node's tooltip (an SVG shows it on hover).
+_COMPACT_TEXT = 12
 
 
 def dot_string(text: str) -> str:
@@ -118,8 +123,11 @@ def to_dot(aut: Automaton, *, title: str | None = None,
     if aut.initial:
         lines.append('  I [label="", shape=point, style=invis, width=0]')
         lines += [f"  I -> {q}" for q in aut.initial]
+    compact = any(len(aut.state_label(q)) > _COMPACT_TEXT for q in range(aut.num_states))
+    if compact:
+        lines.append("  ranksep=0.3")  # small numbered nodes: closer ranks still read well
     for q in range(aut.num_states):
-        name = aut.state_label(q)
+        name = str(q) if compact else aut.state_label(q)
         marks = aut.state_marks[q]
         accepting = double and bool(marks & 1)
         attrs, styles = [], []
@@ -134,6 +142,8 @@ def to_dot(aut: Automaton, *, title: str | None = None,
             attrs.append(f"label=<{_html(name)}<br/>{marks_html(marks)}>")
         else:
             attrs.append(f"label={dot_string(name)}")
+        if compact:
+            attrs.append(f"tooltip={dot_string(f'{q}: {aut.state_label(q)}')}")
         if q in hot_states:
             attrs.append(hot)
             styles.append("bold")
