@@ -44,6 +44,8 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from spot_sizes import Compared, Reference, read_reference  # noqa: E402
+
 from ltlkit.errors import LtlkitError  # noqa: E402
 from ltlkit.formula import Formula  # noqa: E402
 from ltlkit.parser import parse_many  # noqa: E402
@@ -57,10 +59,7 @@ from ltlkit.patterns import (  # noqa: E402
 from ltlkit.printer import to_spot  # noqa: E402
 
 FAMILY_DIR = Path(__file__).resolve().parent / "families"
-REFERENCE = Path(__file__).resolve().parent / "reference" / "spot-2.12-sizes.tsv"
 CLASSIC = ("dwyer", "eh", "sb")
-#: The family names of the reference table.
-REFERENCE_FAMILY = {"dwyer": "dac", "eh": "eh", "sb": "sb"}
 PAPER_PATTERNS: dict[str, Callable[[list[str]], Formula]] = {
     "reach_avoid": lambda ev: reach_avoid(ev[:-1], ev[-1]),
     "sequence": sequence,
@@ -258,50 +257,6 @@ def _translator() -> Callable[..., object]:
         )
         raise SystemExit(2) from None
     return translate
-
-
-@dataclass(frozen=True)
-class Reference:
-    """Spot 2.12's automata for one formula (one row of the reference table)."""
-
-    family: str
-    formula: str
-    ba_states: int
-    ba_deterministic: bool
-    tgba_states: int
-    tgba_sets: int
-
-
-@dataclass(frozen=True)
-class Compared:
-    """ltlkit's automata for one formula beside Spot's."""
-
-    family: str
-    formula: Formula
-    ref: Reference
-    ba_states: int
-    ba_deterministic: bool
-    tgba_states: int
-    tgba_sets: int
-
-    @property
-    def excess(self) -> tuple[int, int]:
-        """BA and TGBA states above Spot's (negative: below)."""
-        return self.ba_states - self.ref.ba_states, self.tgba_states - self.ref.tgba_states
-
-
-def read_reference(path: Path = REFERENCE) -> dict[str, list[Reference]]:
-    """The reference table, per family of ``bench/families`` (rows in file order)."""
-    by_name = {v: k for k, v in REFERENCE_FAMILY.items()}
-    out: dict[str, list[Reference]] = {fam: [] for fam in CLASSIC}
-    for line in path.read_text(encoding="utf-8").splitlines():
-        if not line or line.startswith("#"):
-            continue
-        fam, text, ba, det, tgba, sets = line.split("\t")
-        out[by_name[fam]].append(
-            Reference(by_name[fam], text, int(ba), det == "1", int(tgba), int(sets))
-        )
-    return out
 
 
 def compare_family(family: str, refs: Sequence[Reference]) -> list[Compared]:
