@@ -46,7 +46,7 @@ from ltlkit.formula import (
 )
 from ltlkit.grammars import load, split_lines
 
-__all__ = ["parse", "parse_many", "MAX_DEPTH"]
+__all__ = ["parse", "parse_many", "MAX_DEPTH", "MAX_LENGTH"]
 
 _SPLIT = re.compile(r"([FGX]+)([a-z_][A-Za-z0-9_]*)\Z")
 _PREFIX = {"F": F, "G": G, "X": X}
@@ -240,6 +240,8 @@ def _error(text: str, exc: UnexpectedInput, source: str | None, line_offset: int
 #: The deepest nesting of operators accepted (a chain of one associative operator,
 #: ``a & b & …``, is one level however long).
 MAX_DEPTH = 1000
+#: The longest formula text accepted, in characters (parsing takes about 6 µs each).
+MAX_LENGTH = 100_000
 
 _SURROGATE = re.compile("[\ud800-\udfff]")
 
@@ -279,6 +281,14 @@ def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Form
     if not text.strip():
         raise LtlSyntaxError(
             "syntax error: the formula is empty", file=source, line=1 + line_offset, column=1
+        )
+    if len(text) > MAX_LENGTH:
+        raise LtlSyntaxError(
+            f"the formula is {len(text):,} characters long, more than {MAX_LENGTH:,}; "
+            "split it into several formulas",
+            file=source,
+            line=1 + line_offset,
+            column=1,
         )
     bad = _SURROGATE.search(text)
     if bad is not None:

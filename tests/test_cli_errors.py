@@ -166,6 +166,8 @@ def test_long_flat_conjunction_and_deep_nesting(capsys: pytest.CaptureFixture[st
     assert len(parse(" & ".join(f"p{i}" for i in range(500))).args) == 500
     code, _, err = run(capsys, "parse", " U ".join(["a", "b"] * MAX_DEPTH))
     assert code == 2 and f"more than {MAX_DEPTH}" in err and "recursion" not in err
+    code, _, err = run(capsys, "parse", "a U " * 300_000 + "b")  # 1.2 MB
+    assert code == 2 and "characters long, more than 100,000" in err
 
 
 @pytest.mark.parametrize(
