@@ -243,3 +243,26 @@ def test_a_version_1_ledger_is_upgraded_in_place(tmp_path):
         state = ledger.load_state()
     assert state is not None and state.rounds == 3 and state.clock == 12.0
     assert np.array_equal(state.prior, [0.7, 0.4]) and np.isnan(state.opinion).all()
+
+
+class _DeferredLedger(Ledger):
+    """The mutant of issue 9, point 5: a deferred BEGIN takes no lock until it writes."""
+
+    begin = "BEGIN"
+
+
+def test_the_deferred_begin_mutant_lets_a_second_round_read_a_stale_state(tmp_path):
+    """What test_a_round_takes_the_write_lock_before_it_reads guards against: with a
+    deferred BEGIN the second round enters and reads the state the first one is about
+    to replace (and then fails, or overwrites it)."""
+    path = tmp_path / "r.sqlite"
+    _ledger(path)
+    with _DeferredLedger(path) as first, _DeferredLedger(path, timeout=0.2) as second:
+        with first.round() as r:
+            assert r.state is not None and r.state.rounds == 0
+            entered = []
+            with pytest.raises(LedgerError):  # it cannot commit while the first holds SHARED
+                with second.round() as stale:
+                    entered.append(stale.state.rounds if stale.state else None)
+                    stale.observe([Outcome("B", "A", True)], 1.0)
+            assert entered == [0]
