@@ -27,7 +27,14 @@ __all__ = ["observers", "collaboration_outcomes"]
 def observers(
     state: ReputationState, commander: str, team: Sequence[str]
 ) -> tuple[tuple[str, str], ...]:
-    """The (rater, ratee) pairs of one task, each once, in a fixed order."""
+    """The (rater, ratee) pairs of one task, each once, in a fixed order.
+
+    >>> s = ReputationState.initial(["R1", "R2", "R3"], groups=["G", "G", "G"])
+    >>> observers(s, "R2", ("R2", "R3"))  # the commander in its coalition
+    (('R2', 'R3'), ('R3', 'R2'))
+    >>> observers(s, "R2", ("R2",))  # a solo commander, rated by its group
+    (('R1', 'R2'), ('R3', 'R2'))
+    """
     members = tuple(dict.fromkeys(team))
     for name in (commander, *members):
         state.index(name)  # an unknown robot is an LtlkitError
