@@ -2,7 +2,7 @@
 
 Two missions: scenario (b) of issue 5 (``specs/seven_robots.toml``: seven robots,
 14 boxes; target ≥ 1000× real time) and a generated one of 100 robots and 1,000
-boxes (seeded: thrust 3-6 N, speed 0.3-0.7 m/s, reliability 0.5-0.95 with the
+boxes (target ≥ 500×; seeded: thrust 3-6 N, speed 0.3-0.7 m/s, reliability 0.5-0.95 with the
 initial reputation equal to it, one group, boxes needing 1-5 N moved 5-20 m, boxes
 needing more than one robot's thrust left to coalitions).  Each method runs on a few
 seeds; the figure is the simulated time the run covered (``end_time``: its completion,
@@ -33,6 +33,7 @@ from sim.parallel import default_workers, run_many  # noqa: E402
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 TARGET = 1000.0
+TARGET_LARGE = 500.0
 
 
 def large_mission(robots: int, boxes: int, seed: int) -> Mission:
@@ -83,9 +84,17 @@ def time_runs(mission: Mission, method: str, seeds: range) -> tuple[float, float
     return simulated, wall, incomplete
 
 
-def row(name: str, method: str, runs: int, simulated: float, wall: float, incomplete: int) -> str:
+def row(
+    name: str,
+    method: str,
+    runs: int,
+    simulated: float,
+    wall: float,
+    incomplete: int,
+    target: float = TARGET,
+) -> str:
     ratio = simulated / wall if wall > 0 else float("inf")
-    mark = "yes" if ratio >= TARGET else "no"
+    mark = f"yes (>= {target:.0f}x)" if ratio >= target else f"no (< {target:.0f}x)"
     note = f"  ({incomplete} incomplete: time limit)" if incomplete else ""
     return (
         f"{name:<28} {method:<13} {runs:>4} {simulated / runs:>12.1f} {wall / runs:>10.3f} "
@@ -117,7 +126,7 @@ def main() -> None:
         return
 
     print(f"{'mission':<28} {'method':<13} {'runs':>4} {'sim s/run':>12} {'wall s/run':>10} "
-          f"{'sim/wall':>12}  >= {TARGET:.0f}x")  # fmt: skip
+          f"{'sim/wall':>12}  target met")  # fmt: skip
     seven = load_mission(SPECS / "seven_robots.toml")
     seeds = range(args.seed, args.seed + args.runs)
     for method in ("sequence", "auction", "reputation"):
@@ -128,7 +137,8 @@ def main() -> None:
     large_seeds = range(args.seed, args.seed + args.large_runs)
     label = f"{args.robots} robots, {args.boxes} boxes"
     for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
-        print(row(label, method, args.large_runs, *time_runs(large, method, large_seeds)))
+        timed = time_runs(large, method, large_seeds)
+        print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
 
     text = (SPECS / "seven_robots.toml").read_text(encoding="utf-8")
     params = [

@@ -13,10 +13,7 @@ Split by job: :mod:`sim.attempts` (the attempt state machine), :mod:`sim.forward
 (who rates whom), :mod:`sim.assembly` (the result).  This module keeps the run:
 the jobs and the queues, the boxes in their lanes, dispatching, the step loop.
 
-Boxes and lanes.  With more boxes than lanes, a lane's boxes wait; when the lane is
-clear, the box put down next is the one whose job comes first in the robots' queues
-(the order the plan needs them; the seed puts boxes down by hand, §4.2), so a robot
-is never kept waiting for a box that the lane holds back behind its own later job.
+Boxes wait for their lanes as :mod:`sim.lanes` says.
 
 The executor keeps its state in one object per run; randomness comes only from
 ``random.Random`` streams seeded from the run's seed.
@@ -26,10 +23,8 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Sequence
 from dataclasses import replace
 
-from ltlkit.errors import LtlkitError
 from ltlkit.mission import Mission
 from reputation.allocators import Allocator, Assignment, Plan, Problem
 from reputation.ledger import Ledger
@@ -40,6 +35,7 @@ from sim.attempts import advance, go_home, join, stand_by, watch_boxes
 from sim.behaviours import Stand, Travel
 from sim.forwarding import Forwarding
 from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
+from sim.lanes import place_boxes
 from sim.layout import Layout
 from sim.monitor import TaskMonitor
 from sim.rating import rate
@@ -47,7 +43,7 @@ from sim.result import AttemptRecord, Frame, SimulationResult
 from sim.settings import SimSettings
 from sim.world import World
 
-__all__ = ["Executor", "max_time_bound", "commander_of", "PARK_SPEED"]
+__all__ = ["Executor", "PARK_SPEED"]
 
 #: m/s under which a robot holding still (standing, or arrived at its place) is parked:
 #: its drive is set to zero and it is not driven again until its behaviour changes.
@@ -232,38 +228,6 @@ class Executor:
 
     # ------------------------------------------------------------------ boxes and lanes
 
-    def occupant(self, lane: int) -> int | None:
-        """The box in ``lane`` (present), or None."""
-        for k in self.lanes.get(lane, ()):
-            if self.box_state[k] is BoxState.PRESENT:
-                return k
-        return None
-
-    def _next_box(self, waiting: list[int]) -> int:
-        """The lane's box needed first: the smallest key of its jobs (then spec order)."""
-        best = waiting[0]
-        best_key: tuple[float, ...] = (math.inf,)
-        for k in waiting:
-            jobs = self.box_jobs[k]
-            key = min((j.key for j in jobs), default=(math.inf,))
-            if key < best_key:
-                best, best_key = k, key
-        return best
-
-    def _place_boxes(self) -> None:
-        for boxes in self.lanes.values():
-            boxes[:] = [
-                k for k in boxes if self.box_state[k] in (BoxState.WAITING, BoxState.PRESENT)
-            ]
-            if not boxes or any(self.box_state[k] is BoxState.PRESENT for k in boxes):
-                continue
-            k = self._next_box(boxes) if self.settings.placement == "plan" else boxes[0]
-            spot = self.layout.spots[k]
-            if self.t == 0.0 or self.world.spot_clear(spot):
-                self.world.place_box(k, spot)
-                self.set_box(k, BoxState.PRESENT)
-                self.dirty = True
-
     def set_box(self, k: int, state: BoxState) -> None:
         closed = (BoxState.DELIVERED, BoxState.UNDONE)
         self.open_boxes += (self.box_state[k] in closed) - (state in closed)
@@ -319,7 +283,7 @@ class Executor:
         self.next_check = math.inf
         forwarding = self.forwarding
         forwarding.withdraw_overdue()
-        self._place_boxes()
+        place_boxes(self)
         forwarding.resolve_deadlocks()
         forwarding.forward()
         self._dispatch()
@@ -422,26 +386,3 @@ class Executor:
             if self.dirty or self.t >= self.next_check:
                 self._housekeeping()
         return assemble(self, finished)
-
-
-def max_time_bound(
-    layout: Layout, distances: Sequence[float], speeds: Sequence[float], settings: SimSettings
-) -> float:
-    """A generous simulated-time limit: every box done one after another by the
-    slowest robot, three times over, plus 10 minutes."""
-    if settings.max_time is not None:
-        return settings.max_time
-    slow = min(speeds) if speeds else 1.0
-    height = max(layout.lanes) - min(layout.lanes) if layout.lanes else 0.0
-    trip = [2 * (layout.x3 + height) + d for d in distances]
-    return 3 * sum(t / slow + 2 * settings.stall_time + 10 for t in trip) + 600.0
-
-
-def commander_of(problem: Problem, state: ReputationState) -> str:
-    """The allocating robot: the spec's, or the one of highest Ω (§4.1)."""
-    from reputation.allocators.by_reputation import default_allocator
-
-    try:
-        return problem.robots[default_allocator(problem, state)].name
-    except LtlkitError:
-        return problem.robots[0].name

@@ -9,21 +9,22 @@ can be rebuilt in a worker and the :class:`~sim.result.SimulationResult` pickles
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 
 from ltlkit.errors import LtlkitError
 from ltlkit.mission import Mission, load_mission
-from reputation.allocators import METHODS, Assignment, Plan, make_allocator
+from reputation.allocators import METHODS, Assignment, Plan, Problem, make_allocator
 from reputation.fleet import params_from_mission, problem_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
-from sim.executor import Executor, commander_of, max_time_bound
-from sim.layout import make_layout
+from sim.executor import Executor
+from sim.layout import Layout, make_layout
 from sim.monitor import task_monitor
 from sim.result import SimulationResult
 from sim.settings import SimSettings, settings_from_mission
 
-__all__ = ["simulate", "prepare", "homologous_plan"]
+__all__ = ["simulate", "prepare", "homologous_plan", "max_time_bound", "commander_of"]
 
 
 def homologous_plan(mission: Mission, time: float = 0.0) -> Plan:
@@ -183,3 +184,26 @@ def prepare(
         monitor=checker,
         frame_interval=frame_interval,
     )
+
+
+def max_time_bound(
+    layout: Layout, distances: Sequence[float], speeds: Sequence[float], settings: SimSettings
+) -> float:
+    """A generous simulated-time limit: every box done one after another by the
+    slowest robot, three times over, plus 10 minutes."""
+    if settings.max_time is not None:
+        return settings.max_time
+    slow = min(speeds) if speeds else 1.0
+    height = max(layout.lanes) - min(layout.lanes) if layout.lanes else 0.0
+    trip = [2 * (layout.x3 + height) + d for d in distances]
+    return 3 * sum(t / slow + 2 * settings.stall_time + 10 for t in trip) + 600.0
+
+
+def commander_of(problem: Problem, state: ReputationState) -> str:
+    """The allocating robot: the spec's, or the one of highest Ω (§4.1)."""
+    from reputation.allocators.by_reputation import default_allocator
+
+    try:
+        return problem.robots[default_allocator(problem, state)].name
+    except LtlkitError:
+        return problem.robots[0].name

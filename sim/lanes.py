@@ -1,0 +1,45 @@
+"""Boxes and lanes: which box a clear lane gets next (docs/simulation.md, "The executor").
+
+With more boxes than lanes, a lane's boxes wait; when the lane is clear (no box of
+it in the world and its spot free of robots and boxes), the box put down next is,
+with ``placement = "plan"`` (the default), the one whose job comes first in the
+robots' queues (the order the plan needs them; the seed's boxes are put down by
+hand, §4.2), and with ``"spec"`` the next in spec order.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from sim.jobs import BoxState
+
+if TYPE_CHECKING:
+    from sim.executor import Executor
+
+__all__ = ["next_box", "place_boxes"]
+
+
+def next_box(ex: Executor, waiting: list[int]) -> int:
+    """The lane's box needed first: the smallest key of its jobs (then spec order)."""
+    best = waiting[0]
+    best_key: tuple[float, ...] = (math.inf,)
+    for k in waiting:
+        key = min((j.key for j in ex.box_jobs[k]), default=(math.inf,))
+        if key < best_key:
+            best, best_key = k, key
+    return best
+
+
+def place_boxes(ex: Executor) -> None:
+    """Put a box down in every clear lane."""
+    for boxes in ex.lanes.values():
+        boxes[:] = [k for k in boxes if ex.box_state[k] in (BoxState.WAITING, BoxState.PRESENT)]
+        if not boxes or any(ex.box_state[k] is BoxState.PRESENT for k in boxes):
+            continue
+        k = next_box(ex, boxes) if ex.settings.placement == "plan" else boxes[0]
+        spot = ex.layout.spots[k]
+        if ex.t == 0.0 or ex.world.spot_clear(spot):
+            ex.world.place_box(k, spot)
+            ex.set_box(k, BoxState.PRESENT)
+            ex.dirty = True
