@@ -13,15 +13,27 @@ deterministic Rabin automata: beyond the (F,G)-fragment* and Spot's ``degen``:
   accepting level ``k``: one visit more or less of an accepting state does not
   change Büchi acceptance, and from level ``k`` the count restarts at 0 exactly
   as from level 0, so the entry copy coincides with the copy reached after a
-  completed round (Spot's degeneralization does the same).
+  completed round (Spot's degeneralization does the same);
+* then every edge entering an SCC from another one (and the initial state) is
+  sent to a copy of its target that the SCC's own edges reach, when there is one
+  (Spot's level cache, Babiak et al., *Compact and efficient LTL to Büchi
+  translation*, 2013): the level a run enters an SCC with does not change
+  acceptance, as every copy ``(q, level)`` of ``q`` accepts the words ``q``
+  accepts.  Copies no longer reached are dropped.
 """
 
 from __future__ import annotations
 
-from ltlkit.automaton import Automaton, Edge
-from ltlkit.reduce import scc_info
+from collections.abc import Callable, Sequence
+from itertools import permutations
 
-__all__ = ["degeneralize"]
+from ltlkit.automaton import Automaton, Edge
+from ltlkit.reduce import reachable_part, scc_info
+
+__all__ = ["degeneralize", "permute_sets", "smallest_degeneralization"]
+
+#: Up to this many acceptance sets, every order of the sets is tried.
+MAX_ORDERED_SETS = 4
 
 
 def degeneralize(aut: Automaton) -> Automaton:
@@ -76,11 +88,78 @@ def degeneralize(aut: Automaton) -> Automaton:
             aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] and k > 1 else "")
             for q, lv in order
         )
-    return aut.replace(
-        num_states=len(order),
-        initial=tuple(number[s] for s in dict.fromkeys(start)),
-        edges=tuple(edges),
-        num_sets=1,
-        state_marks=tuple(1 if lv == k else 0 for _, lv in order),
-        state_names=names,
+    initial, edges = _enter_reached_copies(
+        [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
     )
+    return reachable_part(
+        aut.replace(
+            num_states=len(order),
+            initial=tuple(initial),
+            edges=tuple(edges),
+            num_sets=1,
+            state_marks=tuple(1 if lv == k else 0 for _, lv in order),
+            state_names=names,
+        )
+    )
+
+
+def _enter_reached_copies(
+    state_of: list[int], scc_of: list[int], initial: list[int], edges: list[Edge]
+) -> tuple[list[int], list[Edge]]:
+    """Send the initial states and the edges that enter an SCC to a copy of the same
+    state that an edge inside the SCC reaches (the lowest such copy), if any."""
+    inner: dict[int, int] = {}  # original state -> a copy reached from inside its SCC
+    for e in edges:
+        q = state_of[e.dst]
+        if scc_of[state_of[e.src]] == scc_of[q]:
+            inner[q] = min(inner.get(q, e.dst), e.dst)
+
+    def target(copy: int) -> int:
+        return inner.get(state_of[copy], copy)
+
+    new_edges = [
+        e if scc_of[state_of[e.src]] == scc_of[state_of[e.dst]] else e._replace(dst=target(e.dst))
+        for e in edges
+    ]
+    return list(dict.fromkeys(target(i) for i in initial)), new_edges
+
+
+def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
+    """The same automaton with set ``order[i]`` renamed ``i``."""
+    new_of = {old: new for new, old in enumerate(order)}
+
+    def rename(m: int) -> int:
+        out = 0
+        for old, new in new_of.items():
+            if m >> old & 1:
+                out |= 1 << new
+        return out
+
+    return aut.replace(
+        edges=tuple(e._replace(marks=rename(e.marks)) for e in aut.edges),
+        state_marks=tuple(rename(m) for m in aut.state_marks),
+    )
+
+
+def smallest_degeneralization(
+    aut: Automaton, reduce: Callable[[Automaton], Automaton]
+) -> Automaton:
+    """The smallest ``reduce(degeneralize(...))`` over every order of the acceptance
+    sets (the level counter visits them in that order; up to :data:`MAX_ORDERED_SETS`
+    sets, otherwise the given order); ties go to the deterministic one, then to the
+    first order."""
+    orders = (
+        list(permutations(range(aut.num_sets)))
+        if 2 <= aut.num_sets <= MAX_ORDERED_SETS
+        else [tuple(range(aut.num_sets))]
+    )
+    best: Automaton | None = None
+    for order in orders:
+        ba = reduce(degeneralize(permute_sets(aut, order)))
+        if best is None or (ba.num_states, not ba.is_deterministic) < (
+            best.num_states,
+            not best.is_deterministic,
+        ):
+            best = ba
+    assert best is not None
+    return best
