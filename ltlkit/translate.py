@@ -17,10 +17,9 @@ refinements keep automata small:
   simplification, applied to labels rather than only to whole edges), which
   makes ``F a``'s waiting loop ``!a`` rather than ``true``.
 
-The TGBA is then reduced (useless states removed, marks on transient edges
-normalised, bisimilar states merged, redundant acceptance sets dropped) and
-degeneralized SCC by SCC into a BA (:mod:`ltlkit.degeneralize`), which is reduced
-the same way.
+The formula is rewritten first (:mod:`ltlkit.simplify`, :mod:`ltlkit.containment`), the
+TGBA reduced afterwards (:mod:`ltlkit.cosimulation`, :mod:`ltlkit.postprocess`); see
+``docs/translator.md``.
 """
 
 from __future__ import annotations
@@ -31,24 +30,20 @@ from typing import Literal
 
 from ltlkit.alphabet import Alphabet, Events, Propositional, bits, label_of_formula
 from ltlkit.automaton import Automaton, Edge
-from ltlkit.degeneralize import degeneralize
+from ltlkit.cosimulation import iterated_simulations
 from ltlkit.errors import LimitError
 from ltlkit.formula import TRUE, And, Formula, Not, Op
 from ltlkit.implication import Implication
 from ltlkit.parser import parse
+from ltlkit.postprocess import finish
 from ltlkit.printer import to_spot
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import is_gf, nnf, simplify
-from ltlkit.simulation import simulation_reduce
-from ltlkit.wdba import included, is_syntactic_obligation, minimize_wdba
 
 __all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
 
 #: Default bound on TGBA states before the translation gives up with a LimitError.
 MAX_STATES = 50_000
-
-#: Largest subset construction tried when looking for a weak deterministic automaton.
-WDBA_MAX_STATES = 256
 
 # A transition of the alternating automaton: (label, target states, fulfilled eventualities),
 # the last two as bitsets over the indices of :class:`_Builder`'s states.
@@ -391,58 +386,16 @@ def translate(
         g = nnf(f)
         if simplify_formula:
             g = simplify(g)
-        tgba = simulation_reduce(reduce_automaton(translate_tgba(g, sigma, max_states=max_states)))
-        if kind == "tgba":
-            best = tgba
-        else:
-            best = simulation_reduce(
-                reduce_automaton(degeneralize(tgba), keep_acceptance=True), keep_acceptance=True
-            )
-        weak = _obligation(f, tgba, kind, best, simplify_formula, max_states)
-        return (weak or best).replace(name=to_spot(f))
+        tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
+        tgba = iterated_simulations(tgba)
+
+        def negation() -> Automaton:  # built only if a check of ltlkit.postprocess needs it
+            h = simplify(nnf(Not(f))) if simplify_formula else nnf(Not(f))
+            return reduce_automaton(translate_tgba(h, sigma, max_states=max_states, names=False))
+
+        return finish(nnf(f), tgba, kind, negation, max_states).replace(name=to_spot(f))
     except RecursionError:
         raise LimitError(
             f"the formula is nested too deeply to translate ({f.size} nodes); "
             "flatten it or split it into several formulas"
         ) from None
-
-
-def _better(new: Automaton, old: Automaton) -> bool:
-    """Fewer states, or as many and deterministic where the other is not."""
-    if new.num_states != old.num_states:
-        return new.num_states < old.num_states
-    return new.is_deterministic and not old.is_deterministic
-
-
-def _obligation(
-    f: Formula,
-    tgba: Automaton,
-    kind: str,
-    best: Automaton,
-    simplify_formula: bool,
-    max_states: int,
-) -> Automaton | None:
-    """The minimal weak deterministic automaton of ``f`` (:mod:`ltlkit.wdba`) as a
-    TGBA or BA, when ``f`` is an obligation property and it beats ``best``."""
-    candidate = minimize_wdba(tgba, max_states=min(max_states, WDBA_MAX_STATES))
-    if candidate is None:
-        return None
-    if kind == "tgba":
-        shaped = reduce_automaton(candidate)
-    else:
-        shaped = simulation_reduce(
-            reduce_automaton(degeneralize(candidate), keep_acceptance=True), keep_acceptance=True
-        )
-    if not _better(shaped, best):
-        return None
-    if is_syntactic_obligation(nnf(f)):
-        return shaped  # the subset construction is exact (Dax et al.), no check needed
-    if not included(tgba, candidate):
-        return None
-    g = nnf(Not(f))
-    if simplify_formula:
-        g = simplify(g)
-    negative = reduce_automaton(
-        translate_tgba(g, tgba.alphabet, max_states=max_states, names=False)
-    )
-    return shaped if included(candidate, negative, disjoint=True) else None
