@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from ltlkit.eventual import EVENTUAL_RULES, first_occurrences
 from ltlkit.formula import (
     FALSE,
     TRUE,
@@ -266,17 +267,19 @@ RULES: tuple[Rule, ...] = (
     _strong_release_rules,
     _and_rules,
     _or_rules,
+    *EVENTUAL_RULES,
 )
 
 
 def simplify(f: Formula) -> Formula:
-    """Apply :data:`RULES` bottom-up until no rule applies (the result is equivalent).
+    """Apply :data:`RULES` bottom-up until no rule applies, then
+    :func:`ltlkit.eventual.first_occurrences` (the result is equivalent).
 
     >>> from ltlkit.parser import parse
     >>> str(simplify(parse("F F a | F b")))
     'F(a | b)'
     """
-    return _simplify(f, {})
+    return first_occurrences(_simplify(f, {}))
 
 
 def _simplify(f: Formula, memo: dict[Formula, Formula]) -> Formula:

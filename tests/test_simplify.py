@@ -7,7 +7,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.alphabet import Propositional
-from ltlkit.formula import Formula, Op
+from ltlkit.eventual import is_eventual, is_suspendable, is_universal
+from ltlkit.formula import F, Formula, G, Op
 from ltlkit.lasso import satisfies
 from ltlkit.parser import parse
 from ltlkit.simplify import nnf, simplify
@@ -63,6 +64,21 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F a | F b | c", "F(a | b) | c"),
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
+        # pure eventualities, universalities, suspendable formulas (ltlkit.eventual)
+        ("G(a & X F b)", "G a & G F b"),
+        ("G(a & XF(b & XFc))", "G a & G F b & G F c"),
+        ("G X F a", "G F a"),
+        ("G F X a", "G F a"),
+        ("F G X a", "F G a"),
+        ("F X G a", "F G a"),
+        ("X G F a", "G F a"),
+        ("F(a & G F b)", "F a & G F b"),
+        ("G(a | F G b)", "G a | F G b"),
+        ("G F(a U b)", "G F b"),
+        ("F(a & F b)", "!a U (a & F b)"),
+        ("F(a & F(b & F c))", "!a U (a & (!b U (b & F c)))"),
+        ("G !a | F(a & F b)", "!a W (a & F b)"),
+        ("G F(a & F b)", "G F a & G F b"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -101,6 +117,27 @@ def test_nnf_has_negations_on_atoms_only(f: Formula) -> None:
         assert node.op not in (Op.IMPLIES, Op.EQUIV, Op.XOR)
         if node.op is Op.NOT:
             assert node.args[0].op is Op.AP
+
+
+@settings(max_examples=300, deadline=None)
+@given(formulas(max_leaves=8), st.data())
+def test_a_pure_eventuality_is_equivalent_to_eventually_itself(
+    f: Formula, data: st.DataObject
+) -> None:
+    g = nnf(f)
+    if is_eventual(g):
+        _equivalent_on(g, F(g), data)
+    if is_universal(g):
+        _equivalent_on(g, G(g), data)
+
+
+def test_eventuality_classes() -> None:
+    assert is_eventual(parse("F a & X F b & (c U F d)"))
+    assert not is_eventual(parse("a U b"))
+    assert is_universal(parse("G a | X G b | (c R G d)"))
+    assert not is_universal(parse("a R b"))
+    assert is_suspendable(parse("G F a")) and is_suspendable(parse("F G a"))
+    assert not is_suspendable(parse("F a"))
 
 
 def test_nnf_dualities() -> None:
