@@ -37,6 +37,7 @@ from ltlkit.formula import (
     X,
     make,
 )
+from ltlkit.implied import IMPLIED_RULES
 
 __all__ = ["nnf", "simplify", "RULES", "is_gf"]
 
@@ -268,6 +269,7 @@ RULES: tuple[Rule, ...] = (
     _and_rules,
     _or_rules,
     *EVENTUAL_RULES,
+    *IMPLIED_RULES,
 )
 
 

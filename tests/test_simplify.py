@@ -79,6 +79,18 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F(a & F(b & F c))", "!a U (a & (!b U (b & F c)))"),
         ("G !a | F(a & F b)", "!a W (a & F b)"),
         ("G F(a & F b)", "G F a & G F b"),
+        # folded by syntactic implication (ltlkit.implied)
+        ("G a & F a", "G a"),
+        ("F a | G a", "F a"),
+        ("G a & (F !a | X b)", "G a & X b"),
+        ("G a & ((F a & X b) | X c)", "G a & X(b | c)"),
+        ("F a | (G !a & X b)", "F a | X b"),
+        ("(X a & X b) U X a", "X a"),
+        ("(G a) U (F a)", "F a"),
+        ("(F b) R (G b)", "G b"),
+        ("(X a) R (X !a)", "X G !a"),
+        ("a M (b & a)", "a & b"),
+        ("a M (b & !a)", "false"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
