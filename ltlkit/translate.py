@@ -30,6 +30,7 @@ from typing import Literal
 
 from ltlkit.alphabet import Alphabet, Events, Propositional, bits, label_of_formula
 from ltlkit.automaton import Automaton, Edge
+from ltlkit.containment import simplify_by_containment, unsatisfiable_over
 from ltlkit.cosimulation import iterated_simulations
 from ltlkit.errors import LimitError
 from ltlkit.formula import TRUE, And, Formula, Not, Op
@@ -385,7 +386,7 @@ def translate(
     try:
         g = nnf(f)
         if simplify_formula:
-            g = simplify(g)
+            g = simplify(simplify_by_containment(simplify(g), unsatisfiable_over(sigma)))
         tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
         tgba = iterated_simulations(tgba)
 

@@ -1,0 +1,67 @@
+"""Rewriting by language containment (ltlkit.containment): equivalence, and the cases it finds.
+
+Checked: the rewritten formula is equivalent to the original on random lasso words
+(the LTL evaluator), in both alphabets, with the translator's own emptiness
+check; a valid disjunction that syntactic implication misses becomes ``true``;
+an unsatisfiable conjunction becomes ``false``; and under the event alphabet
+``F a & F b`` stays (two events can happen at different steps) while ``a & b``
+at one step is unsatisfiable.
+"""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ltlkit.alphabet import Alphabet, Events, Propositional
+from ltlkit.containment import simplify_by_containment
+from ltlkit.emptiness import is_empty
+from ltlkit.formula import FALSE, TRUE, Formula
+from ltlkit.lasso import satisfies
+from ltlkit.parser import parse
+from ltlkit.simplify import nnf, simplify
+from ltlkit.translate import translate_tgba
+from tests.formula_strategies import lassos, nested_formulas
+
+SETTINGS = settings(
+    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+ATOMS = ("a", "b", "c")
+
+
+def _rewrite(f: Formula, sigma: Alphabet) -> Formula:
+    return simplify_by_containment(nnf(f), lambda g: is_empty(translate_tgba(simplify(g), sigma)))
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]),
+       st.data())
+def test_the_rewritten_formula_is_equivalent(f: Formula, kind: str, data: st.DataObject) -> None:
+    sigma = Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
+    g = _rewrite(f, sigma)
+    for _ in range(20):
+        w = data.draw(lassos(sigma))
+        assert satisfies(g, w, sigma) == satisfies(f, w, sigma), (str(f), str(g))
+
+
+def test_a_valid_disjunction_is_true() -> None:
+    sigma = Propositional(("p0", "p1"))
+    assert _rewrite(parse("(Xp0 U p1) | !X(p0 U (p0 & p1))"), sigma) is TRUE
+    g = _rewrite(parse("G(p0 -> Fp1) & (!X(p0 U p1) | (Xp0 U Xp1))"), sigma)
+    assert g is nnf(parse("G(p0 -> Fp1)"))
+
+
+def test_an_unsatisfiable_conjunction_is_false() -> None:
+    sigma = Propositional(("a", "b"))
+    assert _rewrite(parse("G a & X(F !a | b) & X !b & XG a"), sigma) is FALSE
+
+
+def test_the_event_alphabet_decides_its_own_implications() -> None:
+    events = Events(("a", "b"))
+    assert _rewrite(parse("F(a & b) & G(a | b)"), events) is FALSE
+    assert _rewrite(parse("F a & F b"), events) is parse("F a & F b")
+    assert _rewrite(parse("F(a & b) & G(a | b)"), Propositional(("a", "b"))) is not FALSE
