@@ -41,6 +41,7 @@ def join(ex: Executor, robot: RobotState, job: Job) -> None:
     if attempt is None:
         team_offsets = offsets(len(job.team), ex.layout.box_size)
         attempt = Attempt(job, ex.t, dict(zip(job.team, team_offsets, strict=True)))
+        ex.world.wake(job.box)
         job.attempt = attempt
         ex.attempts.append(attempt)
         if job.delegated_from is not None and not job.forwarded:

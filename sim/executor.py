@@ -284,6 +284,7 @@ class Executor:
         forwarding = self.forwarding
         forwarding.withdraw_overdue()
         place_boxes(self)
+        self._doze()
         forwarding.resolve_deadlocks()
         forwarding.forward()
         self._dispatch()
@@ -330,6 +331,23 @@ class Executor:
         links = tuple((i, a.job.box, a.phase.value) for a in self.attempts for i in a.joined)
         broken = tuple(i for a in self.attempts for i in a.broken)
         return Frame(self.t, r, b, links, broken)
+
+    def _doze(self) -> None:
+        """Boxes at rest that no attempt works on leave the solver (docs/simulation.md,
+        "Speed"); :func:`sim.attempts.join` wakes a box when a team takes it up."""
+        world = self.world
+        busy = {a.job.box for a in self.attempts}
+        for boxes in self.lanes.values():
+            for k in boxes:
+                if (
+                    world.present[k]
+                    and not world.dozing[k]
+                    and k not in busy
+                    and k not in self.watch
+                    and world.box_speed(k) < 1e-6
+                    and not world.in_contact(k)
+                ):
+                    world.doze(k)
 
     def _at_rest(self) -> bool:
         """Nothing moves and nothing is due before ``next_check``: no robot is driven,

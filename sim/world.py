@@ -118,6 +118,9 @@ class World:
         self._box_parts: list[tuple[pymunk.Body, pymunk.Poly, pymunk.Constraint, pymunk.Constraint]]
         self._box_parts = []
         self.present = [False] * len(needs)
+        #: present boxes taken out of the solver while nothing touches them (doze)
+        self.dozing = [False] * len(needs)
+        self._tail: list[float] = []
         box_filter = pymunk.ShapeFilter(categories=BOX_CATEGORY, mask=ROBOT_CATEGORY | BOX_CATEGORY)
         for need in self.needs:
             box = pymunk.Body()
@@ -183,8 +186,31 @@ class World:
     def remove_box(self, k: int) -> None:
         """Take box k out of the world (delivered: taken away from area 3)."""
         if self.present[k]:
-            self.space.remove(*self._box_parts[k])
+            if not self.dozing[k]:
+                self.space.remove(*self._box_parts[k])
             self.present[k] = False
+            self.dozing[k] = False
+            self._reindex = True
+            self.refresh()
+
+    def doze(self, k: int) -> None:
+        """Take box k, at rest and untouched, out of the solver: it stays in the world
+        where it is (its pose is still read) until :meth:`wake`.  No robot's route
+        crosses a box it is not working on, so nothing can hit a dozing box."""
+        if self.present[k] and not self.dozing[k]:
+            self.space.remove(*self._box_parts[k])
+            self.dozing[k] = True
+            self._reindex = True
+            self.refresh()
+
+    def wake(self, k: int) -> None:
+        """Put a dozing box k back into the solver, at rest where it was."""
+        if self.dozing[k]:
+            body = self._box_parts[k][0]
+            body.velocity = (0.0, 0.0)
+            body.angular_velocity = 0.0
+            self.space.add(*self._box_parts[k])
+            self.dozing[k] = False
             self._reindex = True
             self.refresh()
 
@@ -318,10 +344,22 @@ class World:
             ids = memoryview(buffer.int_buf()).cast("q").tolist()
             where = {body_id: 5 * n for n, body_id in enumerate(ids)}
             self._robot_at = [where[b.id] for b in self.robots]
-            self._box_at = [
-                where[b.id] if self.present[k] else -1 for k, b in enumerate(self.boxes)
-            ]
+            tail: list[float] = []
+            base = 5 * len(ids)
+            at = []
+            for k, b in enumerate(self.boxes):
+                if not self.present[k]:
+                    at.append(-1)
+                elif self.dozing[k]:  # out of the space: its fixed pose after the rest
+                    at.append(base + len(tail))
+                    tail += [b.angle, b.position.x, b.position.y, 0.0, 0.0]
+                else:
+                    at.append(where[b.id])
+            self._box_at = at
+            self._tail = tail
             self._reindex = False
+        if self._tail:
+            self._state += self._tail
 
     def snapshot(self) -> tuple[tuple[Point, ...], tuple[tuple[float, float, float] | None, ...]]:
         """Robot positions and (x, y, angle) of the boxes in the world (None: absent)."""
