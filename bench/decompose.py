@@ -12,8 +12,19 @@ Part 2 (:func:`bench_decomposition`) times :func:`ltlkit.decomposition.decompose
 on generated n-robot tasks for n = 2..10: the parallel composition of n small
 random per-robot DFAs over private events and a few shared events.
 
+Part 3 (:func:`bench_chain`) checks the chain-plus-permutation family under the
+observer reading, each size in a fresh process so that its peak memory is its
+own: n states, state q has ``next`` to q+1 (mod n) and ``jump`` to π(q) for a
+seeded random permutation π, every tenth state marked, robot 1 owning ``next``
+and robot 2 ``jump`` (issue 12's family: 2n transitions).  Hiding ``jump`` makes
+the ε-graph the cycles of π, hiding ``next`` one cycle of n states: the
+ε-closure projection of either robot has about n² transitions, which the checker
+never lists (it works on ε-components).  Targets: 10⁴ states ≤ 30 s and ≤ 1 GB,
+10⁵ states answered (result or a clean limit) within 4 GB.
+
 It prints tables; it never asserts.  Run:
-``python bench/decompose.py [--max-m M] [--seed S] [--no-valmari] [--robots N]``.
+``python bench/decompose.py [--max-m M] [--seed S] [--no-valmari] [--robots N]
+[--chain N1,N2,...]``.
 """
 
 from __future__ import annotations
@@ -23,6 +34,7 @@ import math
 import random
 import time
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,6 +42,9 @@ from ltlkit.algebra import LTS, bisimulation_classes, compose
 from ltlkit.alphabet import Events
 from ltlkit.automaton import Automaton, Edge
 from ltlkit.errors import LtlkitError
+
+if TYPE_CHECKING:
+    import multiprocessing.connection
 
 EVENTS = tuple(f"e{i}" for i in range(10))
 
@@ -148,15 +163,71 @@ def bench_decomposition(max_robots: int, seed: int) -> None:
               f"{t:8.3f}  {verdict}", flush=True)
 
 
+# Part 3: the chain-plus-permutation family ---------------------------------------
+
+
+def chain_task(n: int, seed: int) -> tuple[Automaton, list[list[str]]]:
+    """The chain-plus-permutation task of n states and its two local event sets."""
+    rng = random.Random(seed)
+    perm = list(range(n))
+    rng.shuffle(perm)
+    edges = []
+    for q in range(n):
+        edges.append(Edge(q, 0b01, (q + 1) % n))
+        edges.append(Edge(q, 0b10, perm[q]))
+    marks = tuple(1 if q % 10 == 0 else 0 for q in range(n))
+    task = Automaton(alphabet=Events(("next", "jump")), num_states=n, initial=(0,),
+                     edges=tuple(edges), state_marks=marks, semantics="finite",
+                     name=f"chain-{n}")
+    return task, [["next"], ["jump"]]
+
+
+def _chain_child(n: int, seed: int, out: multiprocessing.connection.Connection) -> None:
+    import resource
+
+    from ltlkit.decomposition import decompose
+
+    task, local = chain_task(n, seed)
+    start = time.perf_counter()
+    try:
+        report = decompose(task, local)
+        verdict = "decomposable" if report.decomposable else "NOT decomposable"
+        verdict += f"; nondeterministic reading {report.decomposable_nondeterministic}"
+    except LtlkitError as err:
+        verdict = f"limit: {err}"
+    seconds = time.perf_counter() - start
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    out.send((seconds, peak_mb, verdict))
+
+
+def bench_chain(sizes: list[int], seed: int) -> None:
+    """Check chain-plus-permutation tasks of the given sizes, one process each."""
+    import multiprocessing
+
+    print("\ndecompose, chain plus permutation (observer reading; each size in its own process)")
+    print(f"{'states':>8} {'seconds':>8} {'peak MB':>8}  verdict")
+    ctx = multiprocessing.get_context("spawn")
+    for n in sizes:
+        here, there = ctx.Pipe(duplex=False)
+        child = ctx.Process(target=_chain_child, args=(n, seed, there))
+        child.start()
+        seconds, peak, verdict = here.recv()
+        child.join()
+        print(f"{n:8d} {seconds:8.2f} {peak:8.0f}  {verdict}", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     parser.add_argument("--max-m", type=int, default=1_000_000, help="largest transition count")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--no-valmari", action="store_true", help="skip the Valmari-only column")
     parser.add_argument("--robots", type=int, default=10, help="largest robot count")
+    parser.add_argument("--chain", default="1000,10000,100000",
+                        help="sizes of the chain-plus-permutation tasks (comma-separated)")
     args = parser.parse_args()
     bench_bisimulation(args.max_m, args.seed, not args.no_valmari)
     bench_decomposition(args.robots, args.seed)
+    bench_chain([int(x) for x in args.chain.split(",") if x], args.seed)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ from ltlkit.algebra import (
     project,
     shortest_difference,
 )
-from ltlkit.algebra.project import epsilon_projection_lts
+from ltlkit.algebra.project import epsilon_closure_quotient, epsilon_projection_lts
 from ltlkit.alphabet import Events
 from ltlkit.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError, LimitError
@@ -174,6 +174,28 @@ def test_epsilon_projection_has_the_projected_languages(
         for sigma in local:
             got = {d.dst for d in e.out[x] if d.label & e.alphabet.atom(sigma)}
             assert got == set(step(a, closure, sigma))
+
+
+@SETTINGS
+@given(projection_cases())
+def test_epsilon_component_quotient_is_bisimilar_to_the_epsilon_projection(
+    case: tuple[Automaton, tuple[str, ...]],
+) -> None:
+    a, local = case
+    full = epsilon_projection(a, local)
+    small, comp = epsilon_closure_quotient(a, local)
+    assert small.num_states == len(set(comp.tolist())) <= a.num_states
+    assert bisimilar(full, small.to_automaton()).holds
+    # Each state of a is bisimilar to its component in the quotient.
+    for x in range(a.num_states):
+        rooted = small.to_automaton().replace(initial=(int(comp[x]),))
+        assert bisimilar(full.replace(initial=(x,)), rooted).holds
+
+
+def test_epsilon_component_quotient_respects_its_transition_limit() -> None:
+    a = counterexample()
+    with pytest.raises(LimitError, match="ε-closure projection"):
+        epsilon_closure_quotient(a, ["a", "b"], max_transitions=0)
 
 
 def test_projection_errors_name_the_events() -> None:

@@ -200,3 +200,46 @@ def test_projection_option_chooses_the_reading_of_the_exit_status(capsys) -> Non
     assert main(["check", path, "--projection", "nondeterministic"]) == 1
     assert main(["check", path, "--format", "json"]) == 0
     assert '"projection": "observer"' in capsys.readouterr().out
+
+
+def _chain_task(n: int) -> tuple[Automaton, list[list[str]]]:
+    import random
+
+    perm = list(range(n))
+    random.Random(1).shuffle(perm)
+    edges = [Edge(q, 0b01, (q + 1) % n) for q in range(n)]
+    edges += [Edge(q, 0b10, perm[q]) for q in range(n)]
+    task = Automaton(alphabet=Events(("next", "jump")), num_states=n, initial=(0,),
+                     edges=tuple(edges), state_marks=tuple(int(q % 10 == 0) for q in range(n)),
+                     semantics="finite")
+    return task, [["next"], ["jump"]]
+
+
+def test_epsilon_views_are_built_on_epsilon_components_not_n_squared_edges() -> None:
+    from ltlkit.decomposition.conditions import epsilon_view
+
+    task, sets = _chain_task(3000)
+    view = epsilon_view(task, ["jump"])  # hiding next: one ε-cycle through every state
+    assert view.lts.num_states == 1 and view.lts.num_transitions == 1
+    assert epsilon_view(task, ["next"]).lts.num_transitions <= 2 * 3000
+
+
+def test_an_epsilon_view_over_its_bound_leaves_dc4_undecided_under_the_observer() -> None:
+    from ltlkit.errors import LimitError
+
+    # A long acyclic ε-path (R1 hides a) makes the closures quadratic: 80,000 > 5 x 450.
+    n = 400
+    ev = Events(("a", "b"))
+    edges = tuple(Edge(q, 0b01, q + 1) for q in range(n - 1)) + (Edge(n - 1, 0b10, 0),)
+    task = Automaton(alphabet=ev, num_states=n, initial=(0,), edges=edges,
+                     state_marks=(1,) * n, semantics="finite")
+    report = decompose(task, [["b"], ["a"]], max_states=450)
+    dc4 = report.condition("DC4")
+    assert dc4.holds is None and "--max-states" in dc4.note
+    assert report.bisimilar is None
+    # Known without DC4 when the observer reading already fails.
+    expected = None if report.decomposable_observer else False
+    assert report.decomposable_nondeterministic is expected
+    assert "not decided" in report.text() and report.to_json()["nondeterministic_check"] is None
+    with pytest.raises(LimitError, match="--max-states"):
+        decompose(task, [["b"], ["a"]], max_states=450, projection="nondeterministic")

@@ -20,9 +20,15 @@ import numpy as np
 from ltlkit.algebra.determinize import epsilon_components, subset_construction
 from ltlkit.algebra.lts import LTS, IntArray, as_lts
 from ltlkit.automaton import Automaton
-from ltlkit.errors import AutomatonError
+from ltlkit.errors import AutomatonError, LimitError
 
-__all__ = ["project", "epsilon_projection", "epsilon_projection_lts", "local_events"]
+__all__ = [
+    "project",
+    "epsilon_projection",
+    "epsilon_projection_lts",
+    "epsilon_closure_quotient",
+    "local_events",
+]
 
 
 def local_events(lts: LTS, events: Iterable[str]) -> tuple[str, ...]:
@@ -167,3 +173,79 @@ def epsilon_projection_lts(aut: Automaton | LTS, events: Iterable[str]) -> LTS:
         np.repeat(np.arange(n, dtype=np.int64), sizes), np.concatenate(post_e),
         np.concatenate(post_y), state_names=lts.state_names, name=lts.name,
     )
+
+
+def epsilon_closure_quotient(
+    aut: Automaton | LTS, events: Iterable[str], *, max_transitions: int | None = None
+) -> tuple[LTS, IntArray]:
+    """The ε-closure projection with each strongly connected component of the ε-graph
+    collapsed to one state: ``(lts, component of each state of aut)``.
+
+    States of one ε-component have one ε-closure, hence the same successors and
+    marking in :func:`epsilon_projection`: they are bisimilar there.  So this
+    quotient has the same bisimulation quotient and the same futures as the
+    ε-closure projection, and DC4 holds on one iff it holds on the other, while
+    it never lists the up to n² transitions of the full projection: it has one
+    transition per (component, event, target component).  A component is named
+    after its smallest state and is marked iff its ε-closure holds a marked state.
+
+    Raises
+    ------
+    LimitError
+        When the quotient's transitions plus its closures' members exceed
+        ``max_transitions`` (a long acyclic ε-path makes them quadratic).
+    """
+    lts = as_lts(aut, "epsilon_closure_quotient()")
+    names = local_events(lts, events)
+    where = {x: i for i, x in enumerate(names)}
+    new_event = np.asarray([where.get(x, -1) for x in lts.events], dtype=np.int64)
+    mapped = new_event[lts.event] if lts.num_transitions else lts.event
+    hidden = mapped < 0
+    k, comp = epsilon_components(lts, hidden)
+    cs, cd = comp[lts.src], comp[lts.dst]
+    eps: list[list[int]] = [[] for _ in range(k)]
+    sel = hidden & (cs != cd)
+    if sel.any():
+        pairs = np.unique(np.stack((cs[sel], cd[sel])), axis=1)
+        for a, b in zip(pairs[0].tolist(), pairs[1].tolist(), strict=True):
+            eps[a].append(b)
+    obs: list[list[tuple[int, int]]] = [[] for _ in range(k)]
+    if (~hidden).any():
+        moves = np.unique(np.stack((cs[~hidden], mapped[~hidden], cd[~hidden])), axis=1)
+        for a, e, b in zip(*(row.tolist() for row in moves), strict=True):
+            obs[a].append((e, b))
+    marked_c = np.zeros(k, dtype=bool)
+    marked_c[comp[lts.marked]] = True
+    representative = np.full(k, lts.num_states, dtype=np.int64)
+    np.minimum.at(representative, comp, np.arange(lts.num_states, dtype=np.int64))
+    closure_marked = np.zeros(k, dtype=bool)
+    rows: list[list[tuple[int, int]]] = []
+    total = 0
+    for c in range(k):
+        closure = {c}
+        stack = [c]
+        while stack:
+            for d in eps[stack.pop()]:
+                if d not in closure:
+                    closure.add(d)
+                    stack.append(d)
+            if max_transitions is not None and total + len(closure) > max_transitions:
+                break
+        post = sorted({move for d in closure for move in obs[d]})
+        total += len(post) + len(closure)  # the work done: closures and transitions
+        if max_transitions is not None and total > max_transitions:
+            raise LimitError(
+                f"the ε-closure projection onto {list(names)} needs more than "
+                f"{max_transitions} transitions and closure members between its "
+                "ε-components"
+            )
+        closure_marked[c] = bool(marked_c[list(closure)].any())
+        rows.append(post)
+    src = np.repeat(np.arange(k, dtype=np.int64), [len(r) for r in rows])
+    ev = np.asarray([e for r in rows for e, _ in r], dtype=np.int64)
+    dst = np.asarray([d for r in rows for _, d in r], dtype=np.int64)
+    state_names = tuple(lts.state_label(int(q)) for q in representative.tolist())
+    initial = tuple(dict.fromkeys(int(comp[q]) for q in lts.initial))
+    quotient = LTS.trusted(names, k, initial, closure_marked, src, ev, dst,
+                           state_names=state_names, name=lts.name)
+    return quotient, comp

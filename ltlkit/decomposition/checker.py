@@ -13,12 +13,14 @@ DC3 ∧ DC4 ∧ marking``; the property tests check that the verdicts agree.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import TypeVar
 
 from ltlkit.algebra import bisimilar, compose, minimize, project, trim
 from ltlkit.alphabet import Events, bits
 from ltlkit.automaton import Automaton
 from ltlkit.decomposition.conditions import (
+    Condition,
     check_dc1,
     check_dc2,
     check_dc3,
@@ -27,10 +29,26 @@ from ltlkit.decomposition.conditions import (
     epsilon_view,
 )
 from ltlkit.decomposition.report import PROJECTIONS, DecompositionReport, Projection, Subtask
-from ltlkit.errors import AutomatonError
+from ltlkit.errors import AutomatonError, LimitError
 from ltlkit.reduce import merge_parallel_edges
 
-__all__ = ["decompose", "validate_task"]
+__all__ = ["decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
+
+#: Default bound on the states of every automaton the checker builds.
+MAX_STATES = 1_000_000
+#: An ε-closure view may hold this many transitions and closure members per state bound.
+EPSILON_FACTOR = 5
+_RAISE = "raise the bound with --max-states (or [task] max_states in the spec)"
+
+T = TypeVar("T")
+
+
+def _limited(build: Callable[[], T], what: str) -> T:
+    """``build()``, with a LimitError that names ``what`` was built and how to go on."""
+    try:
+        return build()
+    except LimitError as exc:
+        raise LimitError(f"{what}: {exc.message}; {_RAISE}") from None
 
 
 def validate_task(task: Automaton, local_event_sets: Sequence[Sequence[str]]) -> Automaton:
@@ -91,6 +109,7 @@ def decompose(
     *,
     agents: Sequence[str] | None = None,
     projection: Projection = "observer",
+    max_states: int = MAX_STATES,
 ) -> DecompositionReport:
     """Decide whether ``task`` (A_S) decomposes over ``local_event_sets`` (E_1..E_n).
 
@@ -101,11 +120,19 @@ def decompose(
     ``"observer"`` (determinised projections, the default) or
     ``"nondeterministic"`` (ε-closure projections, with DC4).
 
+    ``max_states`` bounds every automaton the checker builds: the subsets of each
+    projection, the composition's tuples, and (times :data:`EPSILON_FACTOR`) the
+    transitions and closure members of each ε-closure view.  Under the observer
+    reading an ε-closure view over its bound leaves DC4 and the nondeterministic
+    reading "not decided" (said in the report); any other bound raises.
+
     Raises
     ------
     AutomatonError
         A_S not over events or not deterministic, local events outside its
         alphabet, events in no local set, an unknown ``projection``.
+    LimitError
+        An automaton over its bound (see ``max_states``).
     """
     if projection not in PROJECTIONS:
         raise AutomatonError(f"unknown projection {projection!r}: use observer or nondeterministic")
@@ -135,18 +162,35 @@ def decompose(
     sets = [frozenset(index[e] for e in local) for local in local_event_sets]
 
     dc1, dc2 = check_dc1(a, sets), check_dc2(a, sets)
+
+    def subtask(agent: str, local: Sequence[str]) -> Subtask:
+        observer = _limited(lambda: project(a, local, max_states=max_states),
+                            f"the projection onto {agent}'s events")
+        return Subtask(agent, tuple(local), minimize(observer))
+
     subtasks = tuple(
-        Subtask(agent, tuple(local), minimize(project(a, local)))
-        for agent, local in zip(agents, local_event_sets, strict=True)
+        subtask(agent, local) for agent, local in zip(agents, local_event_sets, strict=True)
     )
-    composition = compose([s.automaton for s in subtasks])
+    composition = _limited(lambda: compose([s.automaton for s in subtasks],
+                                           max_states=max_states),
+                           "the composition of the subtasks")
     dc3 = check_dc3(a, composition)
-    views = [epsilon_view(a, local) for local in local_event_sets]
-    dc4 = check_dc4(views, agents)
     marking = check_marking(a, composition)
-    # Bisimilarity is a congruence for ‖: quotient each ε-closure projection first.
-    nondeterministic = bisimilar(a, compose([v.quotient for v in views]))
     observer = bisimilar(a, composition)
+    try:
+        views = [epsilon_view(a, local, max_transitions=EPSILON_FACTOR * max_states)
+                 for local in local_event_sets]
+    except LimitError as exc:
+        if projection == "nondeterministic":
+            raise LimitError(f"{exc.message}; {_RAISE}") from None
+        dc4 = Condition("DC4", None, note=f"{exc.message}; {_RAISE}")
+        nondeterministic = None
+    else:
+        dc4 = check_dc4(views, agents)
+        # Bisimilarity is a congruence for ‖: quotient each ε-closure projection first.
+        nondeterministic = _limited(
+            lambda: bisimilar(a, compose([v.quotient for v in views], max_states=max_states)),
+            "the composition of the ε-closure projections")
     return DecompositionReport(
         task=a,
         conditions=(dc1, dc2, dc3, dc4),

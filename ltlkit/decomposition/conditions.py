@@ -18,7 +18,7 @@ import numpy as np
 
 from ltlkit.algebra import LTS, bisimulation_classes, shortest_difference
 from ltlkit.algebra.lts import quotient_by
-from ltlkit.algebra.project import epsilon_projection_lts
+from ltlkit.algebra.project import epsilon_closure_quotient
 from ltlkit.alphabet import bits
 from ltlkit.automaton import Automaton
 from ltlkit.decomposition.witnesses import (
@@ -47,12 +47,14 @@ class Condition:
     """One decomposition condition: whether it holds and, if not, a witness."""
 
     name: str
-    holds: bool
+    holds: bool | None  # None: not decided (a resource limit; ``note`` says which)
     witness: Witness | None = None
     note: str = ""
 
     def text(self) -> str:
         """One line for people."""
+        if self.holds is None:
+            return f"{self.name}: not decided ({self.note})"
         if self.holds:
             return f"{self.name}: holds" + (f" ({self.note})" if self.note else "")
         return f"{self.name}: FAILS: {self.witness.text() if self.witness else 'no witness'}"
@@ -192,18 +194,29 @@ def check_marking(task: Automaton, composition: Automaton) -> Condition:
 
 @dataclass(frozen=True)
 class EpsilonView:
-    """One robot's ε-closure projection: as arrays, its bisimulation classes, its quotient."""
+    """One robot's ε-closure projection, its ε-components collapsed (states bisimilar
+    there): as arrays, its bisimulation classes, its quotient, and for each of its
+    states the A_S state that names it (the smallest of the component)."""
 
     lts: LTS
     classes: list[int]
     quotient: Automaton
+    representative: tuple[int, ...]
 
 
-def epsilon_view(aut: Automaton, local: Sequence[str]) -> EpsilonView:
-    """The ε-closure projection of ``aut`` onto ``local`` with its bisimulation quotient."""
-    lts = epsilon_projection_lts(aut, local)
+def epsilon_view(
+    aut: Automaton, local: Sequence[str], *, max_transitions: int | None = None
+) -> EpsilonView:
+    """The ε-closure projection of ``aut`` onto ``local`` with its bisimulation quotient.
+
+    Built on the ε-components (:func:`~ltlkit.algebra.project.epsilon_closure_quotient`),
+    never as the up to n² transitions of the full projection.
+    """
+    lts, comp = epsilon_closure_quotient(aut, local, max_transitions=max_transitions)
+    representative = np.full(lts.num_states, aut.num_states, dtype=np.int64)
+    np.minimum.at(representative, comp, np.arange(aut.num_states, dtype=np.int64))
     classes = bisimulation_classes(lts)
-    return EpsilonView(lts, classes, quotient_by(lts, classes))
+    return EpsilonView(lts, classes, quotient_by(lts, classes), tuple(representative.tolist()))
 
 
 def check_dc4(views: Sequence[EpsilonView], agents: Sequence[str]) -> Condition:
@@ -213,6 +226,8 @@ def check_dc4(views: Sequence[EpsilonView], agents: Sequence[str]) -> Condition:
     Bisimilar states have one future, so only successors in different
     bisimulation classes are compared by language; language equivalence is
     transitive, so each successor is compared with the first one of its group.
+    The views have their ε-components collapsed, which changes no future; the
+    witness names A_S states (each component's smallest state).
     """
     for agent, view in zip(agents, views, strict=True):
         lts = view.lts
@@ -236,12 +251,13 @@ def check_dc4(views: Sequence[EpsilonView], agents: Sequence[str]) -> Condition:
             diff = _future_difference(nfa, x1, x2, marking=True)
             if diff is not None:
                 x = int(lts.src[i])
+                rep = view.representative
                 return Condition("DC4", False, LocalDeterminismWitness(
                     agent=agent,
-                    state=x,
+                    state=rep[x],
                     state_name=nfa.state_label(x),
                     events=(lts.events[int(lts.event[i])],),
-                    successors=(x1, x2),
+                    successors=(rep[x1], rep[x2]),
                     successor_names=(nfa.state_label(x1), nfa.state_label(x2)),
                     string=diff,
                     why="the robot cannot tell which of two states with different "

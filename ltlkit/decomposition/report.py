@@ -57,7 +57,7 @@ class DecompositionReport:
     conditions: tuple[Condition, ...]
     marking: Condition
     observer_check: BisimulationResult
-    nondeterministic_check: BisimulationResult
+    nondeterministic_check: BisimulationResult | None  # None: not decided (a limit)
     subtasks: tuple[Subtask, ...]
     composition: Automaton
     projection: Projection = "observer"
@@ -69,32 +69,39 @@ class DecompositionReport:
     @property
     def decomposable_observer(self) -> bool:
         """DC1 ∧ DC2 ∧ DC3 ∧ marking: DC4 holds trivially on determinised projections."""
-        return self.marking.holds and all(c.holds for c in self.conditions if c.name != "DC4")
+        return bool(self.marking.holds) and all(
+            c.holds is True for c in self.conditions if c.name != "DC4"
+        )
 
     @property
-    def decomposable_nondeterministic(self) -> bool:
-        """DC1 ∧ … ∧ DC4 ∧ marking, DC4 on the ε-closure projections."""
-        return self.decomposable_observer and self.condition("DC4").holds
+    def decomposable_nondeterministic(self) -> bool | None:
+        """DC1 ∧ … ∧ DC4 ∧ marking, DC4 on the ε-closure projections (None: not decided)."""
+        dc4 = self.condition("DC4").holds
+        if not self.decomposable_observer:
+            return False
+        return dc4
 
     @property
     def decomposable(self) -> bool:
-        """The verdict of the chosen reading (``projection``)."""
+        """The verdict of the chosen reading (``projection``).  The checker always
+        decides the reading it was asked for (or raises a LimitError)."""
         if self.projection == "observer":
             return self.decomposable_observer
-        return self.decomposable_nondeterministic
+        return bool(self.decomposable_nondeterministic)
 
     @property
     def direct(self) -> BisimulationResult:
         """The direct check of the chosen reading."""
-        if self.projection == "observer":
+        if self.projection == "observer" or self.nondeterministic_check is None:
             return self.observer_check
         return self.nondeterministic_check
 
     # The two direct verdicts under their historical names.
     @property
-    def bisimilar(self) -> bool:
-        """A_S ≅ ‖ of the ε-closure projections' quotients (nondeterministic reading)."""
-        return self.nondeterministic_check.holds
+    def bisimilar(self) -> bool | None:
+        """A_S ≅ ‖ of the ε-closure projections' quotients (nondeterministic reading;
+        None when not decided)."""
+        return None if self.nondeterministic_check is None else self.nondeterministic_check.holds
 
     @property
     def bisimilar_determinized(self) -> bool:
@@ -110,7 +117,9 @@ class DecompositionReport:
     def to_json(self) -> dict[str, Any]:
         """The report as plain data (the ``--format json`` schema)."""
 
-        def check(result: BisimulationResult) -> dict[str, Any]:
+        def check(result: BisimulationResult | None) -> dict[str, Any] | None:
+            if result is None:
+                return None
             return {
                 "bisimilar": result.holds,
                 "distinguishing_string": None if result.distinguishing is None
@@ -119,6 +128,7 @@ class DecompositionReport:
             }
 
         direct = check(self.direct)
+        assert direct is not None
         return {
             "decomposable": self.decomposable,
             "projection": self.projection,
@@ -164,7 +174,12 @@ class DecompositionReport:
         dc4 = self.condition("DC4")
         if self.projection == "nondeterministic":
             return dc4.text()
-        on_eps = "holds" if dc4.holds else "FAILS: " + (dc4.witness.text() if dc4.witness else "")
+        if dc4.holds is None:
+            on_eps = f"not decided ({dc4.note})"
+        elif dc4.holds:
+            on_eps = "holds"
+        else:
+            on_eps = "FAILS: " + (dc4.witness.text() if dc4.witness else "")
         return f"DC4: holds (trivially, on the determinised P_i); on the ε-closure projection: " \
                f"{on_eps}"
 
@@ -193,7 +208,8 @@ class DecompositionReport:
         other: Projection = "nondeterministic" if self.projection == "observer" else "observer"
         other_verdict = (self.decomposable_nondeterministic if other == "nondeterministic"
                          else self.decomposable_observer)
-        other_text = "decomposable" if other_verdict else "NOT decomposable"
+        other_text = {True: "decomposable", False: "NOT decomposable",
+                      None: "not decided (see DC4)"}[other_verdict]
         lines.append(f"  {other} reading: {other_text}")
         for s in self.subtasks:
             lines.append(
