@@ -50,6 +50,11 @@ def add_translation_options(p: argparse.ArgumentParser) -> None:
         help="transition-based generalized Büchi (default) or state-based Büchi",
     )
     p.add_argument("--no-simplify", action="store_true", help="do not rewrite the formula first")
+
+
+def add_max_states_option(p: argparse.ArgumentParser) -> None:
+    """``--max-states N`` of ``translate`` (``draw`` has the checker's, which bounds its
+    translations too)."""
     p.add_argument(
         "--max-states",
         type=_positive,
@@ -65,6 +70,7 @@ def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: igno
     from ltlkit.translate import translate
 
     events = command_line_events(args.events)
+    limit = getattr(args, "max_states", None) or MAX_STATES
     start = time.perf_counter()
     try:
         aut = translate(
@@ -73,12 +79,12 @@ def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: igno
             kind=args.kind,
             events=events,
             simplify_formula=not args.no_simplify,
-            max_states=args.max_states,
+            max_states=limit,
         )
     except LimitError as exc:
         hint = ""
         if "states" in exc.message:
-            hint = f" (--max-states, now {args.max_states})"
+            hint = f" (--max-states, now {limit})"
         raise LimitError(f"{item.origin}: {exc.message}{hint}") from None
     except LtlkitError as exc:
         raise type(exc)(f"{item.origin}: {exc.message}") from None
@@ -171,6 +177,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     add_formula_options(p)
     add_translation_options(p)
+    add_max_states_option(p)
     p.add_argument("--format", choices=FORMATS, default="hoa", help="output format (default hoa)")
     p.add_argument(
         "--stats",
