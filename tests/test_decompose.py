@@ -243,3 +243,14 @@ def test_an_epsilon_view_over_its_bound_leaves_dc4_undecided_under_the_observer(
     assert "not decided" in report.text() and report.to_json()["nondeterministic_check"] is None
     with pytest.raises(LimitError, match="--max-states"):
         decompose(task, [["b"], ["a"]], max_states=450, projection="nondeterministic")
+
+
+def test_max_states_option_gives_a_limit_error_naming_the_automaton(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from ltlkit.cli import main
+
+    path = str(SPECS / "box_pushing.toml")
+    assert main(["check", path, "--max-states", "5"]) == 2
+    err = capsys.readouterr().err
+    assert "projection onto R1's events" in err and "--max-states" in err
+    assert main(["check", path, "--max-states", "0"]) == 2
+    assert "command line" in capsys.readouterr().err

@@ -29,6 +29,16 @@ def add_task_options(p: argparse.ArgumentParser) -> None:
         "determinised observer P_i (default) or the ε-closure projection with DC4 "
         "(docs/decomposition.md); the report shows both",
     )
+    if "--max-states" in p._option_string_actions:
+        return  # draw: the translation's --max-states bounds the checker's automata too
+    p.add_argument(
+        "--max-states",
+        type=int,
+        default=None,
+        metavar="N",
+        help="bound on every automaton the checker builds (projections, compositions; "
+        "5 N transitions for an ε-closure view); default 1,000,000",
+    )
 
 
 def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
@@ -39,12 +49,25 @@ def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-
     return load_task(path, local=local)
 
 
+def limits(args: argparse.Namespace) -> dict[str, int]:
+    """The ``max_states`` keyword for :func:`~ltlkit.decomposition.decompose`, if given."""
+    if args.max_states is None:
+        return {}
+    if args.max_states < 1:
+        raise LtlkitError(
+            f"--max-states must be a positive number of states, not {args.max_states}",
+            file="command line",
+        )
+    return {"max_states": args.max_states}
+
+
 def _check_one(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from ltlkit.decomposition import decompose
 
     item = load_input(path, args)
     result = decompose(
-        item.task, item.local_event_sets, agents=item.agents, projection=args.projection
+        item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
+        **limits(args),
     )
     repair = None
     if args.repair and not result.decomposable:

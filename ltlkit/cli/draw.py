@@ -56,12 +56,13 @@ _FORMULA_FILES = (".ltl", ".txt")
 def _draw_task(path: str, args: argparse.Namespace) -> None:
     """A_S, each P_i and their composition, with a failing witness in colour."""
     from ltlkit import formats
-    from ltlkit.cli.check import load_input
+    from ltlkit.cli.check import limits, load_input
     from ltlkit.decomposition import Highlight, decompose, witness_highlights
 
     item = load_input(path, args)
     report = decompose(
-        item.task, item.local_event_sets, agents=item.agents, projection=args.projection
+        item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
+        **limits(args),
     )
     marks = witness_highlights(report)
     out_dir = Path(args.output)

@@ -38,7 +38,7 @@ __all__ = ["decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
 MAX_STATES = 1_000_000
 #: An ε-closure view may hold this many transitions and closure members per state bound.
 EPSILON_FACTOR = 5
-_RAISE = "raise the bound with --max-states (or [task] max_states in the spec)"
+_RAISE = "raise the bound with --max-states"
 
 T = TypeVar("T")
 
