@@ -29,8 +29,6 @@ def add_task_options(p: argparse.ArgumentParser) -> None:
         "determinised observer P_i (default) or the ε-closure projection with DC4 "
         "(docs/decomposition.md); the report shows both",
     )
-    if "--max-states" in p._option_string_actions:
-        return  # draw: the translation's --max-states bounds the checker's automata too
     p.add_argument(
         "--max-states",
         type=int,
