@@ -6,7 +6,8 @@ For each kind (see ``tests/fuzz/inputs.py``) hypothesis generates ``--examples``
 inputs; each runs through the kind's commands in this process.  Printed per kind:
 the cases (command runs), clean errors (exit 2 with a message naming the culprit),
 results (exit 0 or 1), crashes (anything else, which must be 0) and the slowest
-case.  The first crashes are listed with their command lines.  See ``docs/cli.md``.
+case by CPU time (wall time beside it: on a shared machine it also counts waiting).
+The first crashes are listed with their command lines.  See ``docs/cli.md``.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ class Tally:
     errors: int = 0
     results: int = 0
     crashes: list[str] = field(default_factory=list)
-    slowest: tuple[float, str] = (0.0, "")
+    slowest: tuple[float, float, str] = (0.0, 0.0, "")
 
 
 def _fuzz(kind: Kind, examples: int, start: int) -> Tally:
@@ -46,8 +47,8 @@ def _fuzz(kind: Kind, examples: int, start: int) -> Tally:
         with tempfile.TemporaryDirectory() as folder:
             for argv, outcome, broken in run_kind(kind, text, Path(folder)):
                 tally.cases += 1
-                if outcome.seconds > tally.slowest[0]:
-                    tally.slowest = (outcome.seconds, f"{argv[0]} {text!r:.70}")
+                if outcome.cpu > tally.slowest[0]:
+                    tally.slowest = (outcome.cpu, outcome.seconds, f"{argv[0]} {text!r:.60}")
                 if broken is not None:
                     tally.crashes.append(f"{broken}: ltlkit {argv[0]} on {text!r:.200}")
                 elif outcome.status == 2:
@@ -76,7 +77,7 @@ def main() -> None:
         crashes += t.crashes
         print(
             f"{kind.name:<10} {t.cases:>7} {t.errors:>7} {t.results:>7} {len(t.crashes):>7}"
-            f"  {t.slowest[0]:.2f} s: {t.slowest[1]}",
+            f"  {t.slowest[0]:.2f} s CPU ({t.slowest[1]:.2f} s wall): {t.slowest[2]}",
             flush=True,
         )
     for line in crashes[:10]:

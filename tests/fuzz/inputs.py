@@ -36,14 +36,15 @@ class Outcome:
     status: int
     out: str
     err: str
-    seconds: float
+    seconds: float  # wall time
     crash: str | None = None  # an exception that escaped main()
+    cpu: float = 0.0  # CPU time of this process
 
 
 def run_cli(argv: list[str]) -> Outcome:
     """``ltlkit ARGV`` in this process, standard output and error captured."""
     out, err = io.StringIO(), io.StringIO()
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     crash = None
     status = -1
     try:
@@ -53,7 +54,14 @@ def run_cli(argv: list[str]) -> Outcome:
         status = exc.code if isinstance(exc.code, int) else 2
     except BaseException as exc:  # noqa: BLE001 - the point is to catch everything
         crash = f"{type(exc).__name__}: {exc}"
-    return Outcome(status, out.getvalue(), err.getvalue(), time.perf_counter() - start, crash)
+    return Outcome(
+        status,
+        out.getvalue(),
+        err.getvalue(),
+        time.perf_counter() - start,
+        crash,
+        time.process_time() - cpu,
+    )
 
 
 def contract_broken(outcome: Outcome, names: tuple[str, ...]) -> str | None:
@@ -364,9 +372,31 @@ KINDS: tuple[Kind, ...] = (
             ("parse", "--formula={}"),
             ("translate", "--formula={}", "--stats", "%s", "--max-states", "500"),
             ("translate", "-F", "{file}", "--max-states", "500", "--stats", "%s"),
+            (
+                "translate",
+                "--formula={}",
+                "--alphabet",
+                "events",
+                "--events",
+                "a,b,c,d",
+                "--type",
+                "ba",
+                "--format",
+                "never",
+                "--max-states",
+                "500",
+            ),
         ),
     ),
-    Kind("hoa", HOA, ".hoa", (("check", "{}", "--local", "a,b", "--local", "b,c"),)),
+    Kind(
+        "hoa",
+        HOA,
+        ".hoa",
+        (
+            ("check", "{}", "--local", "a,b", "--local", "b,c"),
+            ("check", "{}", "--local", "a,b,c", "--projection", "nondeterministic", "--repair"),
+        ),
+    ),
     Kind(
         "toml",
         SPECS,
