@@ -2,7 +2,10 @@
 
 The grammar is ``grammars/ltl.lark``.  Every syntax error is one
 :class:`~ltlkit.errors.LtlSyntaxError` carrying the line, the column, the source
-line with a caret under the offending character, and what was expected.
+line with a caret under the offending character, and what was expected.  Lines
+end at ``\n`` only, as lark counts them, so line, column and caret agree for any
+text; formulas longer than :data:`MAX_LENGTH` characters or nested deeper than
+:data:`MAX_DEPTH` operators are refused (``docs/cli.md``).
 
 Examples
 --------
