@@ -76,7 +76,7 @@ def test_merged_quotient_counterexample_decomposes_with_our_projections() -> Non
 def test_marking_is_checked_apart_from_dc1_dc4() -> None:
     # The complete DFA of good prefixes of F(a & F b), a and b seen by different
     # robots: every transition is defined, so DC1-DC4 hold trivially, and the whole
-    # task sits in the marking (decomposition.md, "What is true", 4).
+    # task sits in the marking (docs/decomposition.md, "What is true", 4).
     task = dfa("ab", [(0, "a", 1), (0, "b", 0), (1, "a", 1), (1, "b", 2), (2, "a", 2),
                       (2, "b", 2)], marked={2})
     report = decompose(task, [["a"], ["b"]])

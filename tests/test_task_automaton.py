@@ -20,13 +20,13 @@ from ltlkit.patterns import coverage, reach_avoid, recurrence, sequence
 from ltlkit.task import (
     NoDeterministicAutomatonError,
     TaskAutomaton,
-    _candidates,
-    _refute,
-    _translate,
     co_safety_counterexample,
     good_prefixes,
     task_automaton,
 )
+from ltlkit.task.build import _refute
+from ltlkit.task.candidates import candidates as _candidates
+from ltlkit.task.cosafe import translated as _translate
 from tests.formula_strategies import formulas, lassos
 
 SETTINGS = settings(
@@ -242,7 +242,7 @@ def test_dba_accepts_exactly_the_models(
 def test_exact_constructions_are_never_refuted(f: Formula, events: tuple[str, ...]) -> None:
     sigma = Events(events)
     pos, neg = _translate(f, sigma, "tgba"), _translate(Not(f), sigma, "ba")
-    from ltlkit.task import _as_dba
+    from ltlkit.task.candidates import as_dba as _as_dba
 
     for how, build in _candidates(f, sigma, _translate(f, sigma, "tgba"), 512):
         if how not in ("translation", "product of parts"):
