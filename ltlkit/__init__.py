@@ -13,10 +13,19 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from ltlkit.automaton import Automaton as Automaton
     from ltlkit.automaton import Edge as Edge
+    from ltlkit.decomposition import DecompositionReport as DecompositionReport
+    from ltlkit.decomposition import check as check
+    from ltlkit.decomposition import decompose as decompose
     from ltlkit.errors import LtlkitError as LtlkitError
     from ltlkit.errors import LtlSyntaxError as LtlSyntaxError
+    from ltlkit.formats.hoa import from_hoa as from_hoa
+    from ltlkit.formats.hoa import to_hoa as to_hoa
     from ltlkit.formula import Formula as Formula
+    from ltlkit.mission import Mission as Mission
+    from ltlkit.mission import load_mission as load_mission
     from ltlkit.parser import parse as parse
+    from ltlkit.task import TaskAutomaton as TaskAutomaton
+    from ltlkit.task import task_automaton as task_automaton
     from ltlkit.translate import translate as translate
 
 __version__ = "0.1.0"
@@ -30,6 +39,15 @@ _EXPORTS = {
     "LtlSyntaxError": "ltlkit.errors",
     "parse": "ltlkit.parser",
     "translate": "ltlkit.translate",
+    "to_hoa": "ltlkit.formats.hoa",
+    "from_hoa": "ltlkit.formats.hoa",
+    "Mission": "ltlkit.mission",
+    "load_mission": "ltlkit.mission",
+    "TaskAutomaton": "ltlkit.task",
+    "task_automaton": "ltlkit.task",
+    "DecompositionReport": "ltlkit.decomposition",
+    "check": "ltlkit.decomposition",
+    "decompose": "ltlkit.decomposition",
 }
 
 __all__ = [*_EXPORTS, "__version__"]

@@ -4,7 +4,7 @@ See ``docs/decomposition.md`` for the definitions and the two readings of the
 projections.  This package only re-exports; each job lives in its module.
 """
 
-from ltlkit.decomposition.checker import decompose, validate_task
+from ltlkit.decomposition.checker import check, decompose, validate_task
 from ltlkit.decomposition.conditions import Condition
 from ltlkit.decomposition.highlight import Highlight, path_of, witness_highlights
 from ltlkit.decomposition.repair import RepairProposal, propose_repair
@@ -32,6 +32,7 @@ __all__ = [
     "RepairProposal",
     "Subtask",
     "Witness",
+    "check",
     "decompose",
     "path_of",
     "propose_repair",

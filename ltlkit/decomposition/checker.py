@@ -14,7 +14,8 @@ DC3 ∧ DC4 ∧ marking``; the property tests check that the verdicts agree.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TypeVar
+from pathlib import Path
+from typing import TYPE_CHECKING, TypeVar
 
 from ltlkit.algebra import bisimilar, compose, minimize, project, trim
 from ltlkit.alphabet import Events, bits
@@ -32,7 +33,11 @@ from ltlkit.decomposition.report import PROJECTIONS, DecompositionReport, Projec
 from ltlkit.errors import AutomatonError, LimitError
 from ltlkit.reduce import merge_parallel_edges
 
-__all__ = ["decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
+if TYPE_CHECKING:
+    from ltlkit.mission import Mission
+    from ltlkit.taskfile import TaskInput
+
+__all__ = ["check", "decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
 
 #: Default bound on the states of every automaton the checker builds.
 MAX_STATES = 1_000_000
@@ -202,3 +207,39 @@ def decompose(
         projection=projection,
         notes=tuple(notes),
     )
+
+
+def check(
+    source: str | Path | Mission | TaskInput,
+    *,
+    projection: Projection = "observer",
+    max_states: int = MAX_STATES,
+) -> DecompositionReport:
+    """Decompose a mission: a spec, JSON or HOA file's path, a loaded
+    :class:`~ltlkit.mission.Mission`, or a :class:`~ltlkit.taskfile.TaskInput`.
+
+    The robots' local event sets and names come with the mission; the options are
+    :func:`decompose`'s.
+
+    Raises
+    ------
+    LtlkitError
+        A file that does not load (naming it), a mission without a ``[task]``, or
+        any error of :func:`decompose`.
+    """
+    from ltlkit.errors import SpecError
+    from ltlkit.mission import Mission
+    from ltlkit.taskfile import TaskInput, load_task, task_from_mission
+
+    if isinstance(source, TaskInput):
+        item = source
+    elif isinstance(source, Mission):
+        found = task_from_mission(source)
+        if found is None:
+            raise SpecError(f"mission '{source.name}' has no [task] to check",
+                            file=source.file, key="task")
+        item = found
+    else:
+        item = load_task(source)
+    return decompose(item.task, item.local_event_sets, agents=item.agents,
+                     projection=projection, max_states=max_states)
