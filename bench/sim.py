@@ -7,9 +7,11 @@ initial reputation equal to it, one group, boxes needing 1-5 N moved 5-20 m, box
 needing more than one robot's thrust left to coalitions).  Each method runs on a few
 seeds; the figure is the simulated time the run covered (``end_time``: its completion,
 or the time limit for a run that did not complete) divided by the wall time of the
-call.  Then the runs of (b) go through ``sim.parallel.run_many`` with 1
-and with K local workers, to show what the pool gains.  It prints tables; it never
-asserts.  Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]``.
+call, and by the CPU time this process spent in it (the one-core figure when other
+work shares the machine; the targets are checked on it).  Then the runs of (b) go
+through ``sim.parallel.run_many`` with 1 and with K local workers, to show what
+the pool gains.  It prints tables; it never asserts.
+Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]``.
 """
 
 from __future__ import annotations
@@ -68,20 +70,22 @@ def large_mission(robots: int, boxes: int, seed: int) -> Mission:
     )
 
 
-def time_runs(mission: Mission, method: str, seeds: range) -> tuple[float, float, int]:
-    """Simulated seconds (up to where each run stopped: ``end_time``), wall seconds and
-    the number of runs that did not complete, of ``method`` over ``seeds``."""
+def time_runs(mission: Mission, method: str, seeds: range) -> tuple[float, float, float, int]:
+    """Simulated seconds (up to where each run stopped: ``end_time``), wall seconds,
+    CPU seconds of this process and the number of runs that did not complete, of
+    ``method`` over ``seeds``."""
     from sim import simulate
 
-    simulated = wall = 0.0
+    simulated = wall = cpu = 0.0
     incomplete = 0
     for seed in seeds:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         result = simulate(mission, method=method, seed=seed)
         wall += time.perf_counter() - start
+        cpu += time.process_time() - start_cpu
         simulated += float(result.end_time)
         incomplete += not result.completed
-    return simulated, wall, incomplete
+    return simulated, wall, cpu, incomplete
 
 
 def row(
@@ -90,15 +94,19 @@ def row(
     runs: int,
     simulated: float,
     wall: float,
+    cpu: float,
     incomplete: int,
     target: float = TARGET,
 ) -> str:
+    """One line: the ratio to wall time, and to this process's CPU time (the figure
+    for one core when other work shares the machine); the target is checked on CPU."""
     ratio = simulated / wall if wall > 0 else float("inf")
-    mark = f"yes (>= {target:.0f}x)" if ratio >= target else f"no (< {target:.0f}x)"
+    per_cpu = simulated / cpu if cpu > 0 else float("inf")
+    mark = f"yes (>= {target:.0f}x)" if per_cpu >= target else f"no (< {target:.0f}x)"
     note = f"  ({incomplete} incomplete: time limit)" if incomplete else ""
     return (
-        f"{name:<28} {method:<13} {runs:>4} {simulated / runs:>12.1f} {wall / runs:>10.3f} "
-        f"{ratio:>11.0f}x  {mark}{note}"
+        f"{name:<28} {method:<13} {runs:>4} {simulated / runs:>10.1f} {wall / runs:>9.3f} "
+        f"{ratio:>9.0f}x {per_cpu:>9.0f}x  {mark}{note}"
     )
 
 
@@ -125,8 +133,8 @@ def main() -> None:
         )
         return
 
-    print(f"{'mission':<28} {'method':<13} {'runs':>4} {'sim s/run':>12} {'wall s/run':>10} "
-          f"{'sim/wall':>12}  target met")  # fmt: skip
+    print(f"{'mission':<28} {'method':<13} {'runs':>4} {'sim s/run':>10} {'wall s/run':>9} "
+          f"{'sim/wall':>10} {'sim/cpu':>10}  target met (on CPU)")  # fmt: skip
     seven = load_mission(SPECS / "seven_robots.toml")
     seeds = range(args.seed, args.seed + args.runs)
     for method in ("sequence", "auction", "reputation"):
