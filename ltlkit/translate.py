@@ -33,6 +33,7 @@ from ltlkit.automaton import Automaton, Edge
 from ltlkit.containment import simplify_by_containment, unsatisfiable_over
 from ltlkit.cosimulation import iterated_simulations
 from ltlkit.errors import LimitError
+from ltlkit.eventual import is_suspendable
 from ltlkit.formula import TRUE, And, Formula, Not, Op
 from ltlkit.implication import Implication
 from ltlkit.parser import parse
@@ -241,6 +242,22 @@ def _prune_alternating(trans: list[_Trans]) -> list[_Trans]:
     return kept
 
 
+def _postponed(builder: _Builder, members: list[int]) -> set[int]:
+    """Suspendable ``F`` obligations that wait while the rest of the state is ``F p``
+    obligations with Boolean ``p``: a suspendable formula holds at a position iff
+    it holds at any later one, and those ``F p`` leave the state for good once
+    fulfilled (an accepting run fulfils them), so committing later loses no word
+    (Babiak et al., TACAS 2012, suspension)."""
+    states = builder.states
+    waiting = {i for i in members if states[i].op is Op.F and is_suspendable(states[i])}
+    rest = [i for i in members if i not in waiting]
+    if not waiting or not rest:
+        return set()
+    if all(states[i].op is Op.F and states[i].args[0].is_boolean for i in rest):
+        return waiting
+    return set()
+
+
 def _edges_of_state(
     builder: _Builder, targets_of_state: Iterable[int]
 ) -> list[tuple[int, int, int]]:
@@ -253,9 +270,12 @@ def _edges_of_state(
     only decide between edges of the same state through bits of their targets,
     which are all known, so the partial view is exact there.)
     """
+    members = list(targets_of_state)
+    waiting = _postponed(builder, members)
     trans: list[_Trans] = [(builder.alphabet.full, 0, 0)]
-    for i in targets_of_state:
-        trans = _prune_alternating(_product(trans, builder.delta(builder.states[i])))
+    for i in members:
+        own = ((builder.alphabet.full, 1 << i, 0),) if i in waiting else None
+        trans = _prune_alternating(_product(trans, own or builder.delta(builder.states[i])))
     # Edges with the same target and marks are one; keep the union of what they fulfil.
     by_key: dict[tuple[int, int], tuple[int, int]] = {}
     for c, t, f in trans:
