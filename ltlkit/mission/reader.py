@@ -1,16 +1,5 @@
-"""The mission spec file: one TOML document describing robots, boxes and settings.
-
-:func:`load_mission` reads a file with the standard library's :mod:`tomllib`, checks
-every key and value, and returns a frozen :class:`Mission`.  Every mistake is a
-:class:`~ltlkit.errors.SpecError` that names the file, the key path (for example
-``robots[2].thrust``) and the line of the TOML text.  :mod:`tomllib` keeps no
-positions, so :class:`SourceMap` scans the text once and maps key paths to lines.
-
-Tables whose contents belong to other stages are kept raw (deeply frozen):
-``[reputation]`` is validated by ``reputation.params``, ``[simulation]`` by the
-simulator and the optional ``[task]`` table by the task-automaton loader; they
-report their own mistakes through :meth:`Mission.spec_error`, which adds the line.
-The schema is documented in ``specs/README.md``.
+"""Read and validate a mission spec: every key and value checked, every mistake a
+:class:`~ltlkit.errors.SpecError` naming the file, the key path and its line.
 """
 
 from __future__ import annotations
@@ -20,133 +9,23 @@ import math
 import re
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
 from ltlkit.errors import SpecError
+from ltlkit.mission.locator import SourceMap, join_key
+from ltlkit.mission.values import (
+    MAX_DISTANCE,
+    SPEED_RANGE,
+    AllocationSpec,
+    BoxSpec,
+    Matrix,
+    Mission,
+    RobotSpec,
+)
 
-__all__ = [
-    "Mission",
-    "RobotSpec",
-    "BoxSpec",
-    "AllocationSpec",
-    "SourceMap",
-    "load_mission",
-    "parse_mission",
-]
-
-Matrix = tuple[tuple[float, ...], ...]
-
-#: A robot's speed, m/s: slower robots make runs of millions of physics steps.
-SPEED_RANGE = (0.001, 100.0)
-#: The longest moving distance of a box, m.
-MAX_DISTANCE = 1000.0
-
-
-# --------------------------------------------------------------------------- values
-
-
-@dataclass(frozen=True, kw_only=True)
-class RobotSpec:
-    """One robot: thrust in N, speed in m/s, reliability = probability that an attempt
-    succeeds (hidden from the allocators), initial individual reputation Ω (eq. 17),
-    group (``None``: belongs to no group), local events E_i (eq. 14) and start position."""
-
-    name: str
-    thrust: float
-    speed: float = 1.0
-    reliability: float = 1.0
-    reputation: float = 0.5
-    group: str | None = None
-    events: tuple[str, ...] | None = None
-    position: tuple[float, float] | None = None
-
-
-@dataclass(frozen=True, kw_only=True)
-class BoxSpec:
-    """One box (task): the thrust in N that a robot or coalition must strictly exceed to
-    move it, an optional periodical constraint (t_b, t_e) in s, position and distance in m."""
-
-    name: str
-    need: float
-    window: tuple[float, float] | None = None
-    position: tuple[float, float] | None = None
-    distance: float | None = None
-
-
-@dataclass(frozen=True, kw_only=True)
-class AllocationSpec:
-    """The ``[allocation]`` table: default method, the allocating (commanding) robot,
-    the interval of sequence allocation (30 s in §4.2), the default window length
-    (Table 2: r_e = r_b + 30 s), the default moving distance and a default seed."""
-
-    method: str = "reputation"
-    allocator: str | None = None
-    interval: float = 30.0
-    window: float | None = None
-    distance: float = 1.0
-    seed: int | None = None
-
-
-@dataclass(frozen=True)
-class SourceMap:
-    """Where each key path of a TOML text starts: ``line_of("robots[2].thrust")``.
-
-    Paths are canonical: tables and keys joined by dots, array elements (arrays of
-    tables and elements of multi-line arrays) by ``[i]``.  A path that was not seen
-    falls back to its nearest recorded ancestor, so an error always gets a line when
-    any part of its path is in the text.
-    """
-
-    file: str | None
-    lines: Mapping[str, int]
-
-    @classmethod
-    def from_text(cls, text: str, file: str | None = None) -> SourceMap:
-        return cls(file, MappingProxyType(_index_lines(text)))
-
-    def line_of(self, path: str) -> int | None:
-        while path:
-            if path in self.lines:
-                return self.lines[path]
-            path = _parent_path(path)
-        return None
-
-
-@dataclass(frozen=True, kw_only=True)
-class Mission:
-    """A loaded mission spec.  ``drm`` rows/columns and ``bids`` rows follow ``robots``;
-    ``bids`` columns follow ``boxes``.  ``reputation``, ``simulation`` and ``task`` are
-    raw, deeply frozen mappings validated by the stages that own them."""
-
-    name: str
-    description: str = ""
-    robots: tuple[RobotSpec, ...]
-    boxes: tuple[BoxSpec, ...] = ()
-    reputation: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
-    drm: Matrix | None = None
-    bids: Matrix | None = None
-    allocation: AllocationSpec = field(default_factory=AllocationSpec)
-    simulation: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
-    task: Mapping[str, Any] | None = None
-    source: SourceMap = field(
-        default_factory=lambda: SourceMap(None, MappingProxyType({})), compare=False, repr=False
-    )
-
-    @property
-    def file(self) -> str | None:
-        return self.source.file
-
-    def robot_names(self) -> tuple[str, ...]:
-        return tuple(r.name for r in self.robots)
-
-    def spec_error(self, message: str, key: str) -> SpecError:
-        """A :class:`SpecError` about ``key`` (a path such as ``reputation.alpha``) that
-        carries this mission's file and the key's line."""
-        return SpecError(message, file=self.file, line=self.source.line_of(key), key=key)
-
+__all__ = ["load_mission", "parse_mission"]
 
 # --------------------------------------------------------------------------- loading
 
@@ -234,7 +113,7 @@ class _Reader:
                 close = difflib.get_close_matches(key, allowed, n=1)
                 hint = f"; did you mean '{close[0]}'?" if close else ""
                 where = f"in [{path}]" if path else "at the top level"
-                raise self.error(f"unknown key '{key}' {where}{hint}", _join(path, key))
+                raise self.error(f"unknown key '{key}' {where}{hint}", join_key(path, key))
 
     def table(self, value: Any, path: str) -> Mapping[str, Any]:
         if not isinstance(value, dict):
@@ -474,154 +353,3 @@ def _freeze(value: Any) -> Any:
 
 
 # --------------------------------------------------------------------------- locator
-
-
-def _join(prefix: str, key: str) -> str:
-    return f"{prefix}.{key}" if prefix else key
-
-
-def _parent_path(path: str) -> str:
-    if path.endswith("]"):
-        return path[: path.rindex("[")]
-    return path.rpartition(".")[0]
-
-
-_BARE_KEY = r"[A-Za-z0-9_-]+"
-_KEY = rf'(?:{_BARE_KEY}|"(?:[^"\\]|\\.)*"|\'[^\']*\')'
-_DOTTED = rf"{_KEY}(?:\s*\.\s*{_KEY})*"
-_HEADER_AOT = re.compile(rf"^\s*\[\[\s*({_DOTTED})\s*\]\]")
-_HEADER = re.compile(rf"^\s*\[\s*({_DOTTED})\s*\]")
-_KEYVAL = re.compile(rf"^\s*({_DOTTED})\s*=\s*(.*)$")
-_KEY_PART = re.compile(_KEY)
-
-
-def _key_parts(dotted: str) -> list[str]:
-    parts = []
-    for m in _KEY_PART.finditer(dotted):
-        k = m.group(0)
-        if k[0] in "\"'":
-            k = k[1:-1]
-        parts.append(k)
-    return parts
-
-
-class _ArrayScan:
-    """Records the line where each element of a (possibly multi-line) array starts."""
-
-    def __init__(self, base: str, record: dict[str, int]) -> None:
-        self.stack: list[list[Any]] = []  # [path, index, expecting] per open array
-        self.base = base
-        self.record = record
-        self.quote: str | None = None  # inside a multi-line string of an array
-        self.started = False
-
-    @property
-    def done(self) -> bool:
-        return self.started and not self.stack
-
-    def feed(self, text: str, lineno: int) -> None:
-        i = 0
-        while i < len(text):
-            c = text[i]
-            if self.quote is not None:
-                if c == "\\" and self.quote == '"':
-                    i += 2
-                    continue
-                if text.startswith(self.quote, i):
-                    i += len(self.quote)
-                    self.quote = None
-                    continue
-                i += 1
-                continue
-            if c == "#":
-                return
-            if c.isspace():
-                i += 1
-                continue
-            top = self.stack[-1] if self.stack else None
-            if top is not None and c not in ",]}" and top[2]:
-                top[2] = False
-                if top[0] is not None:
-                    self.record.setdefault(f"{top[0]}[{top[1]}]", lineno)
-            if c == "[":
-                if top is None:
-                    path: str | None = self.base
-                else:
-                    path = f"{top[0]}[{top[1]}]" if top[0] is not None else None
-                self.stack.append([path, 0, True])
-                self.started = True
-            elif c == "{":
-                self.stack.append([None, 0, False])
-            elif c in "]}":
-                if self.stack:
-                    self.stack.pop()
-                if self.done:
-                    return
-            elif c == ",":
-                if top is not None and top[0] is not None:
-                    top[1] += 1
-                    top[2] = True
-            elif c in "\"'":
-                triple = text[i : i + 3]
-                if triple in ('"""', "'''"):
-                    self.quote = triple
-                    i += 3
-                    continue
-                self.quote = c
-            i += 1
-
-
-def _index_lines(text: str) -> dict[str, int]:
-    record: dict[str, int] = {}
-    aot: dict[str, int] = {}
-    prefix = ""
-    scan: _ArrayScan | None = None
-    string_end: str | None = None
-
-    def resolve(parts: list[str]) -> str:
-        cur = ""
-        for p in parts:
-            cur = _join(cur, p)
-            if cur in aot:
-                cur = f"{cur}[{aot[cur]}]"
-        return cur
-
-    for lineno, line in enumerate(text.splitlines(), 1):
-        if string_end is not None:
-            if string_end in line:
-                string_end = None
-            continue
-        if scan is not None:
-            scan.feed(line, lineno)
-            if scan.done:
-                scan = None
-            continue
-        m = _HEADER_AOT.match(line)
-        if m:
-            parts = _key_parts(m.group(1))
-            name = _join(resolve(parts[:-1]), parts[-1])
-            aot[name] = aot.get(name, -1) + 1
-            record.setdefault(name, lineno)
-            prefix = f"{name}[{aot[name]}]"
-            record.setdefault(prefix, lineno)
-            continue
-        m = _HEADER.match(line)
-        if m:
-            prefix = resolve(_key_parts(m.group(1)))
-            record.setdefault(prefix, lineno)
-            continue
-        m = _KEYVAL.match(line)
-        if not m:
-            continue
-        path = _join(prefix, ".".join(_key_parts(m.group(1))))
-        record.setdefault(path, lineno)
-        value = m.group(2)
-        for quote in ('"""', "'''"):
-            if value.startswith(quote) and value.count(quote) == 1:
-                string_end = quote
-        if value.startswith("["):
-            scan = _ArrayScan(path, record)
-            scan.feed(value, lineno)
-            if scan.done:
-                scan = None
-    return record
