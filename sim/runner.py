@@ -8,8 +8,10 @@ can be rebuilt in a worker and the :class:`~sim.result.SimulationResult` pickles
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from ltlkit.errors import LtlkitError
@@ -24,24 +26,70 @@ from sim.monitor import task_monitor
 from sim.result import SimulationResult
 from sim.settings import SimSettings, settings_from_mission
 
-__all__ = ["simulate", "prepare", "homologous_plan", "max_time_bound", "commander_of"]
+__all__ = [
+    "simulate",
+    "prepare",
+    "homologous_plan",
+    "approach_estimates",
+    "with_approach",
+    "max_time_bound",
+    "commander_of",
+]
 
 
-def homologous_plan(mission: Mission, time: float = 0.0) -> Plan:
+def approach_estimates(layout: Layout) -> tuple[float, ...]:
+    """Per box, a robot's way besides pushing it, m: out from a home in area 1 to the
+    place behind the box's spot and back from the box's goal in area 3 to that home
+    (route lengths of :meth:`Layout.route`), averaged over the robots' homes.  A robot
+    between tasks is on its way back from area 3, so this is its way per task
+    (docs/simulation.md, "Expected durations")."""
+    back = layout.box_size / 2 + layout.robot_radius
+
+    def length(start: tuple[float, float], points: list[tuple[float, float]]) -> float:
+        total, (x, y) = 0.0, start
+        for px, py in points:
+            total += math.hypot(px - x, py - y)
+            x, y = px, py
+        return total
+
+    out = []
+    for k, (sx, sy) in enumerate(layout.spots):
+        place = (sx - back, sy)
+        goal = layout.goal(k)
+        total = 0.0
+        for home in layout.homes:
+            total += length(home, layout.route(home, place, lane=layout.lane_of[k]))
+            total += length(goal, layout.route(goal, home, lane=None))
+        out.append(total / max(1, len(layout.homes)))
+    return tuple(out)
+
+
+def with_approach(problem: Problem, layout: Layout) -> Problem:
+    """``problem`` with each task's ``approach`` from :func:`approach_estimates`, so
+    that every method expects a task to take (approach + moving distance) / speed."""
+    ways = approach_estimates(layout)
+    return replace(
+        problem,
+        tasks=tuple(replace(t, approach=a) for t, a in zip(problem.tasks, ways, strict=True)),
+    )
+
+
+def homologous_plan(mission: Mission, time: float = 0.0, problem: Problem | None = None) -> Plan:
     """§4.1's first assignment: box k to robot k mod n, all at ``time`` (not before a
-    box's t_b), before any allocation; a robot that cannot push its box forwards it."""
+    box's t_b), before any allocation; a robot that cannot push its box forwards it.
+    The expected ends take the ways of ``problem``'s tasks (default: the spec's)."""
+    problem = problem or problem_from_mission(mission, time=time)
     robots = mission.robots
     out = []
     for k, box in enumerate(mission.boxes):
         robot = robots[k % len(robots)]
         start = time if box.window is None else max(time, time + box.window[0])
-        distance = mission.allocation.distance if box.distance is None else box.distance
         out.append(
             Assignment(
                 task=box.name,
                 robots=(robot.name,),
                 start=start,
-                end=start + distance / robot.speed,
+                end=start + problem.tasks[k].way / robot.speed,
                 deadline=None if box.window is None else time + box.window[1],
             )
         )
@@ -155,17 +203,17 @@ def prepare(
     if missing:
         raise LtlkitError(f"robots not in the reputation state: {', '.join(missing)}")
     t0 = state.clock
-    problem = problem_from_mission(mission, time=t0)
-    allocator = make_allocator(name, interval=mission.allocation.interval)
-    homologous = config.opening == "homologous"
-    if homologous:
-        plan = homologous_plan(mission, t0)
-    else:
-        plan = allocator.allocate(problem, state, seed=seed)
     distances = [
         mission.allocation.distance if b.distance is None else b.distance for b in mission.boxes
     ]
     layout = make_layout(mission.robots, mission.boxes, distances, config)
+    problem = with_approach(problem_from_mission(mission, time=t0), layout)
+    allocator = make_allocator(name, interval=mission.allocation.interval)
+    homologous = config.opening == "homologous"
+    if homologous:
+        plan = homologous_plan(mission, t0, problem)
+    else:
+        plan = allocator.allocate(problem, state, seed=seed)
     checker = task_monitor(mission) if monitor else None
     return Executor(
         mission,

@@ -45,7 +45,8 @@ def test_a_lane_never_holds_a_robot_back(nine) -> None:
         assert r.completed and r.deadlocks == 0
         at = {e: t for t, e in r.trace}
         assert all(a.dispatched >= at["O2 to 3"] for a in r.attempts if a.task == "O8")
-        assert r.plan.assignments[7].robots == ("S2",)  # O8 was S2's first job
+        plan = r.plan.by_task
+        assert plan["O8"].start < plan["O2"].start  # the plan wants O8 first: it waits
 
 
 PAIRS = """name = "pairs"

@@ -6,8 +6,8 @@ than the needed thrust of the box"), and may carry a periodical constraint
 (t_b, t_e) (§2).  A :class:`Robot` has a thrust, a speed and the time it becomes
 available.  An :class:`Allocator` turns a :class:`Problem` and, if it uses one, a
 reputation state into a :class:`Plan`: per task one robot or a coalition, a start
-time, the expected end (start + distance / speed of the slowest member) and the
-score the method chose it by.  A robot's hidden ``reliability`` travels in the
+time, the expected end (start + :meth:`Task.way` / speed of the slowest member) and
+the score the method chose it by.  A robot's hidden ``reliability`` travels in the
 problem for the ``oracle`` method alone (an upper bound); no other method reads it.
 """
 
@@ -26,16 +26,28 @@ __all__ = ["Task", "Robot", "Problem", "Assignment", "Plan", "Allocator"]
 
 @dataclass(frozen=True, kw_only=True)
 class Task:
-    """A task (box): ``need`` in N, ``window`` (t_b, t_e) in s, ``distance`` in m."""
+    """A task (box): ``need`` in N, ``window`` (t_b, t_e) in s, ``distance`` (the box's
+    moving distance) in m; ``approach``: the robot's way besides pushing (to the box
+    and back), m (0 for an abstract problem; the simulator's layout estimate,
+    docs/simulation.md "Expected durations")."""
 
     name: str
     need: float
     window: tuple[float, float] | None = None
     distance: float = 1.0
+    approach: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.need < 0 or self.distance < 0:
-            raise SpecError(f"task '{self.name}': need and distance must be >= 0", key=self.name)
+        if self.need < 0 or self.distance < 0 or self.approach < 0:
+            raise SpecError(
+                f"task '{self.name}': need, distance and approach must be >= 0", key=self.name
+            )
+
+    @property
+    def way(self) -> float:
+        """The way a robot covers for the task, m: approach + moving distance; every
+        method's expected duration is ``way / speed``."""
+        return self.approach + self.distance
         if self.window is not None and self.window[0] > self.window[1]:
             raise SpecError(f"task '{self.name}': window must have t_b <= t_e", key=self.name)
 
@@ -63,7 +75,10 @@ class Problem:
     """What to allocate.  ``allocator``: the robot that allocates (the commander of
     §4.1; reputation is seen from it).  ``bids``: robots × tasks (eq. 16), for the
     auction.  ``window``: a default window length for tasks without one (Table 2:
-    r_e = r_b + 30 s, counted from the start).  ``time``: when the plan is made."""
+    r_e = r_b + 30 s, counted from the start).  ``time``: when the plan is made.
+    ``rotation``: how many tasks the method has issued before this problem (a
+    reallocation continues the sequence's rotation from it: task k of this problem is
+    task number rotation + k + 1)."""
 
     tasks: tuple[Task, ...]
     robots: tuple[Robot, ...]
@@ -71,6 +86,7 @@ class Problem:
     bids: tuple[tuple[float, ...], ...] | None = None
     window: float | None = None
     time: float = 0.0
+    rotation: int = 0
 
     def __post_init__(self) -> None:
         if not self.robots:

@@ -6,7 +6,8 @@ each task, in order, to the capable robot with the earliest *expected completion
     wait_j + d_j + (1 − p̂_j)/p̂_j · (d_j + R)
 
 where wait_j is how long the task waits for j (its free time after the release),
-d_j = distance / speed_j the duration, and (1 − p̂)/p̂ the expected number of failed
+d_j = way / speed_j the duration (the approach to the box and its
+moving distance, :attr:`~.base.Task.way`), and (1 − p̂)/p̂ the expected number of failed
 attempts before a success (a geometric number of trials), each costing the duration
 and the reallocation delay R (``reallocation_delay``; default the problem's window,
 Table 2's 30 s, else 30 s: a failure is found out at the latest when the window
@@ -111,7 +112,7 @@ class ExpectedCompletionAllocator:
                 schedule.assign_team(k, p, release)
                 continue
             start = np.maximum(free, release)
-            duration = task.distance / speed
+            duration = task.way / speed
             cost = start - release + duration + retries * (duration + delay)
             j = int(np.argmin(np.where(capable, cost, np.inf)))
             schedule.place(k, (j,), float(start[j]), float(p[j]))

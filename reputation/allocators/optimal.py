@@ -1,11 +1,12 @@
 """The optimal baseline: least total expected completion time, by the Hungarian method.
 
-Scheduling tasks on robots with robot-dependent durations p_rk = distance_k /
-speed_r to minimise the sum of completion times is an assignment problem (Horn
-1973; Bruno, Coffman & Sethi 1974): put task k in "position q from the end" of
-robot r at cost q·p_rk + a_r, where a_r is when r becomes free, since a task q-th
-from the end delays q completions on r.  ``scipy.optimize.linear_sum_assignment``
-solves it exactly; each robot then runs its tasks from the highest position down.
+Scheduling tasks on robots with robot-dependent durations p_rk = way_k / speed_r
+(approach and moving distance, :attr:`.base.Task.way`) to minimise the sum of
+completion times is an assignment problem (Horn 1973; Bruno, Coffman & Sethi 1974):
+put task k in "position q from the end" of robot r at cost q·p_rk + a_r, where a_r
+is when r becomes free, since a task q-th from the end delays q completions on r.
+``scipy.optimize.linear_sum_assignment`` solves it exactly; each robot then runs its
+tasks from the highest position down.
 
 Only robots that can move a box alone are considered for it (cost ∞ otherwise);
 tasks no single robot can move are then given, in order, to a minimal coalition
@@ -44,7 +45,7 @@ class OptimalAllocator:
     ) -> Plan:
         schedule = Schedule(problem)
         need = np.array([t.need for t in problem.tasks], dtype=float)
-        dist = np.array([t.distance for t in problem.tasks], dtype=float)
+        dist = np.array([t.way for t in problem.tasks], dtype=float)
         capable = schedule.thrust[:, None] > need[None, :]  # robots × tasks
         singles = np.flatnonzero(capable.any(axis=0))
         n, m = len(problem.robots), singles.size

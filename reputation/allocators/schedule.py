@@ -4,7 +4,8 @@ A method decides, task by task, *who* is asked (the sequence's robot k mod n, th
 auction's winner, a random robot, the reputation's best).  :class:`Schedule` then
 decides *when*: a task starts once its team is free and not before its release
 (t_b of its window, or the plan's time, or the method's own issue time), and the
-team is busy until the expected end, start + distance / (speed of its slowest member).
+team is busy until the expected end, start + way / (speed of its slowest member), the
+way being the approach to the box and its moving distance (:attr:`Task.way`).
 
 Delegation: §2 "if the robot cannot complete the assigned task, the assigned task
 can be delegated to other robots".  A robot asked for a task it cannot move alone
@@ -102,7 +103,7 @@ class Schedule:
         delegated_from: int | None = None,
     ) -> Assignment:
         task = self.problem.tasks[k]
-        end = start + task.distance / float(self.speed[list(team)].min())
+        end = start + task.way / float(self.speed[list(team)].min())
         if task.window is not None:
             deadline: float | None = task.window[1]
         elif self.problem.window is not None:
