@@ -8,6 +8,13 @@ time ``now`` with the same method, with a fresh window of the same length starti
 at ``now``, away from the team that did not finish it (delegation to other robots,
 §2) unless only that team can do it.  If the allocating robot itself is excluded,
 the new allocation is seen from the robot of highest Ω (the reputation default).
+
+Each withdrawn task goes through the method's own rule: the allocator sees the
+fleet's state (every robot free when its kept work ends) and, through
+``Problem.rotation``, how many tasks were issued before, so the sequence and the
+simultaneous allocation continue their rotation and random draws again with the
+given seed (issue 10, point 4), instead of a fresh one-task problem whose task 1
+always goes to the first robot.
 """
 
 from __future__ import annotations
@@ -44,11 +51,15 @@ def reallocate(
     state: ReputationState | None = None,
     *,
     seed: int | None = None,
+    issued: int | None = None,
 ) -> Plan:
     """``plan`` with the tasks named in ``withdrawn`` taken back and allocated again
     from time ``now`` (see the module docs).  Kept assignments are unchanged; a robot
-    is free at ``now`` or when its last kept assignment ends, whichever is later."""
+    is free at ``now`` or when its last kept assignment ends, whichever is later.
+    ``issued``: the tasks the method has issued so far (default: ``plan``'s
+    assignments), where the rotation of a sequence continues."""
     gone = set(withdrawn)
+    rotation = len(plan.assignments) if issued is None else issued
     kept = [a for a in plan.assignments if a.task not in gone]
     free = {r.name: max(now, r.available) for r in problem.robots}
     for a in kept:
@@ -75,8 +86,10 @@ def reallocate(
             bids=None if problem.bids is None else tuple((problem.bids[i][k],) for i in rows),
             window=problem.window,
             time=now,
+            rotation=rotation,
         )
-        result = allocator.allocate(sub, state, seed=seed)
+        rotation += 1
+        result = allocator.allocate(sub, state, seed=None if seed is None else seed + rotation)
         unassigned.extend(result.unassigned)
         for a in result.assignments:
             new.append(a)

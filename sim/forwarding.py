@@ -97,7 +97,9 @@ class Forwarding:
                 else ex.layout.spots[job.box][0]
             )
             speed = min(ex.robots[i].speed for i in job.team)
-            end = start + max(0.0, ex.layout.x3 - x) / speed
+            # not taken up yet: the way to the box too, as the allocators expect it
+            way = 0.0 if job.attempt is not None else ex.problem.tasks[job.box].approach
+            end = start + (way + max(0.0, ex.layout.x3 - x)) / speed
             for i in job.team:
                 free[i] = end
             out.append(replace(job.assignment, start=ex.t0 + start, end=ex.t0 + end))
@@ -129,6 +131,7 @@ class Forwarding:
             ex.t0 + ex.t,
             ex.state,
             seed=ex.alloc_rng.randrange(2**31),
+            issued=len(ex.plan.assignments) + ex.reallocations,
         )
         called: set[int] = set()
         withdrawn = set(names)

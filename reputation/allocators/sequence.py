@@ -7,6 +7,11 @@ mod the number of robots.)  One assignment is issued per ``interval``: task N is
 issued at (N − 1)·interval after the plan's time (30 s in §4.2); simultaneous
 allocation is the same with interval 0.  A robot asked for a box it cannot move
 alone delegates it (:mod:`.schedule`), using Γ when a state is given.
+
+A reallocation continues the rotation (``Problem.rotation``: the tasks issued
+before): the n-th task issued overall goes to robot n mod n' of the robots it may
+go to (n' of them), so repeat attempts are spread over the fleet instead of always
+falling on the first robot (issue 10, point 4).
 """
 
 from __future__ import annotations
@@ -48,7 +53,8 @@ class SequenceAllocator:
         n = len(problem.robots)
         for k in range(len(problem.tasks)):
             issued = problem.time + k * self.interval
-            schedule.ask(k, sequence_robot(k + 1, n), schedule.release(k, issued))
+            number = problem.rotation + k + 1
+            schedule.ask(k, sequence_robot(number, n), schedule.release(k, issued))
         return schedule.plan(self.name)
 
 
