@@ -120,58 +120,26 @@ def epsilon_projection_lts(aut: Automaton | LTS, events: Iterable[str]) -> LTS:
     Notes
     -----
     States of one strongly connected component of the ε-graph share their
-    closure and successors, computed once per component by depth-first search.
+    closure and successors, computed once per component (:func:`_closure_posts`).
     The result can have up to n² transitions per event; time is proportional to
     the closures' sizes and out-degrees plus the transitions produced.
+    :func:`epsilon_closure_quotient` gives the same futures without them.
     """
     lts = as_lts(aut, "epsilon_projection()")
     names = local_events(lts, events)
-    where = {x: i for i, x in enumerate(names)}
-    new_event = np.asarray([where.get(x, -1) for x in lts.events], dtype=np.int64)
     n = lts.num_states
-    mapped = new_event[lts.event] if lts.num_transitions else lts.event
-    hidden = mapped < 0
-    obs: list[list[tuple[int, int]]] = [[] for _ in range(n)]
-    for x, e, y in zip(lts.src[~hidden].tolist(), mapped[~hidden].tolist(),
-                       lts.dst[~hidden].tolist(), strict=True):
-        obs[x].append((e, y))
-    eps: list[list[int]] = [[] for _ in range(n)]
-    for x, y in zip(lts.src[hidden].tolist(), lts.dst[hidden].tolist(), strict=True):
-        eps[x].append(y)
     if n == 0:
         return LTS.from_arrays(names, 0, (), [], [], [], [], state_names=lts.state_names,
                                name=lts.name)
-    _, scc = epsilon_components(lts, hidden)
-    members: dict[int, list[int]] = {}
-    for q, c in enumerate(scc.tolist()):
-        members.setdefault(c, []).append(q)
-    marked = lts.marked.tolist()
-    marks = [False] * n
-    empty = np.zeros(0, dtype=np.int64)
-    post_e: list[IntArray] = [empty] * n
-    post_y: list[IntArray] = [empty] * n
-    for group in members.values():
-        closure = set(group)
-        stack = list(group)
-        while stack:
-            for y in eps[stack.pop()]:
-                if y not in closure:
-                    closure.add(y)
-                    stack.append(y)
-        post = sorted({pair for z in closure for pair in obs[z]})
-        pe = np.asarray([e for e, _ in post], dtype=np.int64)
-        py = np.asarray([y for _, y in post], dtype=np.int64)
-        mark = any(marked[z] for z in closure)
-        for x in group:
-            marks[x] = mark
-            post_e[x] = pe
-            post_y[x] = py
+    comp, posts, marks = _closure_posts(lts, names, to_components=False)
+    rows = [posts[c] for c in comp.tolist()]
     # State by state, each row already sorted by (event, target): sorted and unique.
-    sizes = [len(a) for a in post_e]
     return LTS.trusted(
-        names, n, lts.initial, np.asarray(marks, dtype=bool),
-        np.repeat(np.arange(n, dtype=np.int64), sizes), np.concatenate(post_e),
-        np.concatenate(post_y), state_names=lts.state_names, name=lts.name,
+        names, n, lts.initial, np.asarray(marks, dtype=bool)[comp],
+        np.repeat(np.arange(n, dtype=np.int64), [len(r) for r in rows]),
+        np.asarray([e for r in rows for e, _ in r], dtype=np.int64),
+        np.asarray([y for r in rows for _, y in r], dtype=np.int64),
+        state_names=lts.state_names, name=lts.name,
     )
 
 
@@ -197,6 +165,31 @@ def epsilon_closure_quotient(
     """
     lts = as_lts(aut, "epsilon_closure_quotient()")
     names = local_events(lts, events)
+    comp, posts, marks = _closure_posts(lts, names, to_components=True,
+                                        max_work=max_transitions)
+    k = len(posts)
+    representative = np.full(k, lts.num_states, dtype=np.int64)
+    np.minimum.at(representative, comp, np.arange(lts.num_states, dtype=np.int64))
+    src = np.repeat(np.arange(k, dtype=np.int64), [len(r) for r in posts])
+    ev = np.asarray([e for r in posts for e, _ in r], dtype=np.int64)
+    dst = np.asarray([d for r in posts for _, d in r], dtype=np.int64)
+    state_names = tuple(lts.state_label(int(q)) for q in representative.tolist())
+    initial = tuple(dict.fromkeys(int(comp[q]) for q in lts.initial))
+    quotient = LTS.trusted(names, k, initial, np.asarray(marks, dtype=bool), src, ev, dst,
+                           state_names=state_names, name=lts.name)
+    return quotient, comp
+
+
+def _closure_posts(
+    lts: LTS, names: tuple[str, ...], *, to_components: bool, max_work: int | None = None
+) -> tuple[IntArray, list[list[tuple[int, int]]], list[bool]]:
+    """The one ε-closure search of the projections, per ε-component.
+
+    Returns the component of each state and, per component C, the sorted
+    observable moves ``(event, target)`` of C's ε-closure (targets as states, or
+    ``to_components`` as their components) and whether that closure is marked.
+    ``max_work`` bounds the closures' members plus the moves (LimitError).
+    """
     where = {x: i for i, x in enumerate(names)}
     new_event = np.asarray([where.get(x, -1) for x in lts.events], dtype=np.int64)
     mapped = new_event[lts.event] if lts.num_transitions else lts.event
@@ -211,16 +204,15 @@ def epsilon_closure_quotient(
             eps[a].append(b)
     obs: list[list[tuple[int, int]]] = [[] for _ in range(k)]
     if (~hidden).any():
-        moves = np.unique(np.stack((cs[~hidden], mapped[~hidden], cd[~hidden])), axis=1)
+        targets = cd if to_components else lts.dst
+        moves = np.unique(np.stack((cs[~hidden], mapped[~hidden], targets[~hidden])), axis=1)
         for a, e, b in zip(*(row.tolist() for row in moves), strict=True):
             obs[a].append((e, b))
     marked_c = np.zeros(k, dtype=bool)
     marked_c[comp[lts.marked]] = True
-    representative = np.full(k, lts.num_states, dtype=np.int64)
-    np.minimum.at(representative, comp, np.arange(lts.num_states, dtype=np.int64))
-    closure_marked = np.zeros(k, dtype=bool)
-    rows: list[list[tuple[int, int]]] = []
-    total = 0
+    posts: list[list[tuple[int, int]]] = []
+    marks: list[bool] = []
+    work = 0
     for c in range(k):
         closure = {c}
         stack = [c]
@@ -229,23 +221,15 @@ def epsilon_closure_quotient(
                 if d not in closure:
                     closure.add(d)
                     stack.append(d)
-            if max_transitions is not None and total + len(closure) > max_transitions:
+            if max_work is not None and work + len(closure) > max_work:
                 break
         post = sorted({move for d in closure for move in obs[d]})
-        total += len(post) + len(closure)  # the work done: closures and transitions
-        if max_transitions is not None and total > max_transitions:
+        work += len(post) + len(closure)
+        if max_work is not None and work > max_work:
             raise LimitError(
                 f"the ε-closure projection onto {list(names)} needs more than "
-                f"{max_transitions} transitions and closure members between its "
-                "ε-components"
+                f"{max_work} transitions and closure members between its ε-components"
             )
-        closure_marked[c] = bool(marked_c[list(closure)].any())
-        rows.append(post)
-    src = np.repeat(np.arange(k, dtype=np.int64), [len(r) for r in rows])
-    ev = np.asarray([e for r in rows for e, _ in r], dtype=np.int64)
-    dst = np.asarray([d for r in rows for _, d in r], dtype=np.int64)
-    state_names = tuple(lts.state_label(int(q)) for q in representative.tolist())
-    initial = tuple(dict.fromkeys(int(comp[q]) for q in lts.initial))
-    quotient = LTS.trusted(names, k, initial, closure_marked, src, ev, dst,
-                           state_names=state_names, name=lts.name)
-    return quotient, comp
+        marks.append(bool(marked_c[list(closure)].any()))
+        posts.append(post)
+    return comp, posts, marks
