@@ -6,7 +6,8 @@ module picks what :func:`ltlkit.translate.translate` returns (see
 
 * for a BA, the smallest degeneralisation over the orders of the acceptance sets
   (:func:`ltlkit.degeneralize.smallest_degeneralization`), each reduced by
-  :func:`ltlkit.cosimulation.iterated_simulations`;
+  :func:`ltlkit.cosimulation.iterated_simulations`; for a TGBA with two sets or
+  more, its BA (sets in their own order) read as a one-set TGBA when smaller;
 * the minimal weak deterministic automaton (:mod:`ltlkit.wdba`) instead, when it
   has fewer states, or as many and is deterministic where the other is not
   (determinism where it is free).  It is exact for syntactic obligation
@@ -44,6 +45,16 @@ def _reduce_ba(ba: Automaton) -> Automaton:
     return iterated_simulations(reduce_automaton(ba, keep_acceptance=True), keep_acceptance=True)
 
 
+def _as_tgba(ba: Automaton) -> Automaton:
+    """A state-based BA as a one-set TGBA (the edges leaving accepting states marked),
+    reduced as TGBAs are."""
+    marked = ba.replace(
+        edges=tuple(e._replace(marks=ba.state_marks[e.src] & 1) for e in ba.edges),
+        state_marks=(0,) * ba.num_states,
+    )
+    return iterated_simulations(reduce_automaton(marked))
+
+
 def finish(
     nnf_formula: Formula,
     tgba: Automaton,
@@ -53,7 +64,14 @@ def finish(
 ) -> Automaton:
     """The automaton to return for ``nnf_formula`` (whose reduced TGBA is ``tgba``);
     ``negation()`` builds a TGBA of its negation, only when a check needs it."""
-    best = tgba if kind == "tgba" else smallest_degeneralization(tgba, _reduce_ba)
+    if kind == "ba":
+        best = smallest_degeneralization(tgba, _reduce_ba)
+    else:
+        best = tgba
+        if tgba.num_sets >= 2:  # the BA, read as a one-set TGBA, is sometimes smaller
+            via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
+            if better(via_ba, best):
+                best = via_ba
     limit = min(max_states, WDBA_MAX_STATES, 4 * tgba.num_states + 4)
     candidate = minimize_wdba(tgba, max_states=limit)
     if candidate is None:

@@ -1,0 +1,53 @@
+"""The choices of ltlkit.postprocess: a BA read as a one-set TGBA, and the result's size.
+
+Checked: a state-based BA read as a TGBA (edges leaving accepting states marked)
+accepts exactly the words the BA accepts (lasso oracle) on random formulas in
+both alphabets; a Dwyer et al. pattern whose BA is smaller than its TGBA now gets
+a TGBA no larger than that BA, and it passes the ltlcross-style self-check.
+"""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ltlkit.alphabet import Events, Propositional
+from ltlkit.formula import Formula
+from ltlkit.lasso import accepts
+from ltlkit.parser import parse
+from ltlkit.postprocess import _as_tgba
+from ltlkit.translate import translate
+from tests.crosscheck import crosscheck
+from tests.formula_strategies import lassos, nested_formulas
+
+SETTINGS = settings(
+    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+ATOMS = ("a", "b", "c")
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]),
+       st.data())
+def test_a_ba_read_as_a_tgba_accepts_the_same_words(
+    f: Formula, kind: str, data: st.DataObject
+) -> None:
+    sigma = Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
+    ba = translate(f, alphabet=kind, kind="ba", events=ATOMS)  # type: ignore[arg-type]
+    tgba = _as_tgba(ba)
+    assert tgba.num_sets <= 1
+    assert not any(tgba.state_marks)
+    for _ in range(20):
+        w = data.draw(lassos(sigma))
+        assert accepts(tgba, w) == accepts(ba, w), (str(f), w.text(sigma))
+
+
+def test_a_tgba_is_no_larger_than_the_ba() -> None:
+    f = parse("G(p1 -> ((p0 -> (!p2 U (p3 & !p2 & X(!p2 U p4)))) U (p2 | G(p0 -> p3 & XFp4))))")
+    tgba, ba = translate(f), translate(f, kind="ba")
+    assert tgba.num_states <= ba.num_states < 12
+    assert crosscheck(f, "propositional", f.atoms(), words=100) == []
