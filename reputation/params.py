@@ -25,13 +25,13 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
 from ltlkit.errors import LtlkitError, SpecError
+from ltlkit.mission.schema import check_choice, check_number, plain_error
 
 __all__ = ["ReputationParams", "GroupType", "GROUP_TYPES", "SUM_TOLERANCE", "DYNAMICS"]
 
@@ -128,26 +128,11 @@ class ReputationParams:
     dynamics: str = "calibrated"
 
     def __post_init__(self) -> None:
-        if self.dynamics not in DYNAMICS:
-            raise SpecError(
-                f"dynamics must be one of {', '.join(repr(d) for d in DYNAMICS)}, "
-                f"not {self.dynamics!r}",
-                key="dynamics",
-            )
+        check_choice(self.dynamics, "dynamics", DYNAMICS, plain_error)
         for name, (low, high, low_open, high_open, meaning) in _RANGES.items():
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise SpecError(f"{name} ({meaning}) must be a number, not {value!r}", key=name)
-            if not math.isfinite(value):
-                raise SpecError(f"{name} ({meaning}) must be finite, not {value}", key=name)
-            if (low is not None and (value < low or (low_open and value == low))) or (
-                high is not None and (value > high or (high_open and value == high))
-            ):
-                left = "(" if low_open else "["
-                right = ")" if high_open or high is None else "]"
-                span = f"{left}{_fmt(low)}, {_fmt(high)}{right}"
-                raise SpecError(f"{name} ({meaning}) must lie in {span}, not {value}", key=name)
-            object.__setattr__(self, name, float(value))
+            value = check_number(getattr(self, name), name, plain_error, low=low, high=high,
+                                 low_open=low_open, high_open=high_open, what=meaning)
+            object.__setattr__(self, name, value)
         total = self.alpha + self.beta + self.theta
         if abs(total - 1.0) > SUM_TOLERANCE:
             raise SpecError(f"alpha + beta + theta must be 1 (eq. 6), not {total:.9g}", key="alpha")
@@ -212,6 +197,3 @@ class ReputationParams:
         """The parameters as a plain mapping (``from_mapping`` inverts it)."""
         return dataclasses.asdict(self)
 
-
-def _fmt(x: float | None) -> str:
-    return "∞" if x is None else f"{x:g}"

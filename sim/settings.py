@@ -57,13 +57,20 @@ end.  A run that reaches ``max_time`` stops there and is reported as incomplete.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from ltlkit.errors import SpecError
 from ltlkit.mission import Mission
+from ltlkit.mission.schema import (
+    ErrorFactory,
+    check_bool,
+    check_choice,
+    check_integer,
+    check_keys,
+    check_number,
+    plain_error,
+)
 
 __all__ = ["SimSettings", "OPENINGS", "PLACEMENTS", "MAX_STEPS", "settings_from_mission"]
 
@@ -135,7 +142,7 @@ class SimSettings:
     max_attempts: int = 50
 
     def __post_init__(self) -> None:
-        _validate(self.__dict__, lambda message, key: SpecError(message, key=key))
+        _validate(self.__dict__, plain_error)
 
     @classmethod
     def from_mapping(
@@ -146,57 +153,36 @@ class SimSettings:
     ) -> SimSettings:
         """Settings from a raw ``[simulation]`` table; ``error(message, key)`` builds the
         exception for a mistake (by default a :class:`SpecError` naming the key)."""
-        make = error or (lambda message, key: SpecError(message, key=key))
-        values = _validate(table, lambda message, key: make(message, f"simulation.{key}"))
+        values = _validate(table, error or plain_error)
         return cls(**values)
 
 
-def _validate(table: Mapping[str, Any], error: Callable[[str, str], Exception]) -> dict[str, Any]:
-    allowed = set(SimSettings.__dataclass_fields__)
+def _validate(table: Mapping[str, Any], error: ErrorFactory) -> dict[str, Any]:
+    """The checked values of a ``[simulation]`` table (``ltlkit.mission.schema``'s rules)."""
+    allowed = sorted(SimSettings.__dataclass_fields__)
+    check_keys(table, allowed, "simulation", error)
     out: dict[str, Any] = {}
     for key, value in table.items():
-        if key not in allowed:
-            raise error(
-                f"unknown key '{key}' in [simulation]; expected one of {sorted(allowed)}", key
-            )
+        path = f"simulation.{key}"
         if value is None and key in ("max_time", "lanes"):
             out[key] = None
         elif key in _FLOATS:
             low, open_ = _FLOATS[key]
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise error(f"'simulation.{key}' must be a number", key)
-            x = float(value)
-            high = _HIGH[key]
-            if not math.isfinite(x) or x < low or (open_ and x == low) or x > high:
-                side = "above" if open_ else "at least"
-                raise error(
-                    f"'simulation.{key}' must be a number {side} {low:g} and at most "
-                    f"{high:g}, not {value}",
-                    key,
-                )
-            out[key] = x
+            out[key] = check_number(value, path, error, low=low, low_open=open_, high=_HIGH[key])
         elif key in _INTS:
-            if isinstance(value, bool) or not isinstance(value, int) or value < _INTS[key]:
-                raise error(f"'simulation.{key}' must be an integer >= {_INTS[key]}", key)
-            out[key] = value
+            out[key] = check_integer(value, path, error, low=_INTS[key])
         elif key == "opening":
-            if value not in OPENINGS:
-                raise error(f"'simulation.opening' must be one of {', '.join(OPENINGS)}", key)
-            out[key] = value
+            out[key] = check_choice(value, path, OPENINGS, error)
         elif key == "placement":
-            if value not in PLACEMENTS:
-                raise error(f"'simulation.placement' must be one of {', '.join(PLACEMENTS)}", key)
-            out[key] = value
+            out[key] = check_choice(value, path, PLACEMENTS, error)
         elif key == "failures":
-            if not isinstance(value, bool):
-                raise error("'simulation.failures' must be true or false", key)
-            out[key] = value
+            out[key] = check_bool(value, path, error)
     steps = out.get("max_time", None)
     if steps is not None and steps / out.get("dt", 0.05) > MAX_STEPS:
         raise error(
             f"'simulation.max_time' / 'simulation.dt' is {steps / out.get('dt', 0.05):.3g} "
             f"physics steps, more than {MAX_STEPS:,}: raise dt or lower max_time",
-            "max_time",
+            "simulation.max_time",
         )
     return out
 

@@ -4,8 +4,6 @@
 
 from __future__ import annotations
 
-import difflib
-import math
 import re
 import tomllib
 from collections.abc import Mapping, Sequence
@@ -14,7 +12,8 @@ from types import MappingProxyType
 from typing import Any
 
 from ltlkit.errors import SpecError
-from ltlkit.mission.locator import SourceMap, join_key
+from ltlkit.mission.locator import SourceMap
+from ltlkit.mission.schema import check_integer, check_keys, check_number, kind_of
 from ltlkit.mission.values import (
     MAX_DISTANCE,
     SPEED_RANGE,
@@ -108,21 +107,16 @@ class _Reader:
     # -- generic checks
 
     def keys(self, table: Mapping[str, Any], allowed: Sequence[str], path: str) -> None:
-        for key in table:
-            if key not in allowed:
-                close = difflib.get_close_matches(key, allowed, n=1)
-                hint = f"; did you mean '{close[0]}'?" if close else ""
-                where = f"in [{path}]" if path else "at the top level"
-                raise self.error(f"unknown key '{key}' {where}{hint}", join_key(path, key))
+        check_keys(table, allowed, path, self.error)
 
     def table(self, value: Any, path: str) -> Mapping[str, Any]:
         if not isinstance(value, dict):
-            raise self.error(f"'{path}' must be a table, not {_kind(value)}", path)
+            raise self.error(f"'{path}' must be a table, not {kind_of(value)}", path)
         return value
 
     def string(self, value: Any, path: str) -> str:
         if not isinstance(value, str):
-            raise self.error(f"'{path}' must be a string, not {_kind(value)}", path)
+            raise self.error(f"'{path}' must be a string, not {kind_of(value)}", path)
         return value
 
     def name(self, value: Any, path: str) -> str:
@@ -140,26 +134,14 @@ class _Reader:
         high: float | None = None,
         low_open: bool = False,
     ) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(f"'{path}' must be a number, not {_kind(value)}", path)
-        x = float(value)
-        if not math.isfinite(x):
-            raise self.error(f"'{path}' must be a finite number, not {value}", path)
-        if low is not None and (x < low or (low_open and x == low)):
-            bound = f"greater than {low:g}" if low_open else f"at least {low:g}"
-            raise self.error(f"'{path}' must be {bound}, not {value}", path)
-        if high is not None and x > high:
-            raise self.error(f"'{path}' must be at most {high:g}, not {value}", path)
-        return x
+        return check_number(value, path, self.error, low=low, high=high, low_open=low_open)
 
     def integer(self, value: Any, path: str) -> int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise self.error(f"'{path}' must be an integer, not {_kind(value)}", path)
-        return value
+        return check_integer(value, path, self.error)
 
     def array(self, value: Any, path: str) -> list[Any]:
         if not isinstance(value, list):
-            raise self.error(f"'{path}' must be an array, not {_kind(value)}", path)
+            raise self.error(f"'{path}' must be an array, not {kind_of(value)}", path)
         return value
 
     def pair(self, value: Any, path: str) -> tuple[float, float]:
@@ -327,20 +309,6 @@ class _Reader:
             ),
             seed=self.integer(t["seed"], "allocation.seed") if "seed" in t else None,
         )
-
-
-def _kind(value: Any) -> str:
-    if isinstance(value, bool):
-        return "a boolean"
-    if isinstance(value, int | float):
-        return f"the number {value}"
-    if isinstance(value, str):
-        return f"the string {value!r}"
-    if isinstance(value, list):
-        return "an array"
-    if isinstance(value, dict):
-        return "a table"
-    return type(value).__name__
 
 
 def _freeze(value: Any) -> Any:
