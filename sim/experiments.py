@@ -33,6 +33,7 @@ from ltlkit.mission import BoxSpec, Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from sim.comparison import Comparison, MethodRuns, RunRecord
 from sim.parallel import run_many
+from sim.variants import UNRELATED, unrelated_reliabilities
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult
@@ -53,6 +54,8 @@ __all__ = [
     "scenario_spec",
     "compare",
     "run_experiment",
+    "UNRELATED",
+    "unrelated_reliabilities",
 ]
 
 #: The paper's names of our methods where they differ (§4.2 "order distribution").
@@ -116,13 +119,15 @@ SCENARIOS: Mapping[str, Scenario] = MappingProxyType(
 @dataclass(frozen=True, kw_only=True)
 class RunParams:
     """One seeded run: the spec's text (and file name, for messages), the method, the
-    seed and, for generated missions, the number of tasks."""
+    seed, for generated missions the number of tasks, and hidden reliabilities that
+    replace the spec's (in robot order; the ``unrelated`` priors variant)."""
 
     spec_text: str
     spec_file: str | None
     method: str
     seed: int
     n_tasks: int | None = None
+    reliabilities: tuple[float, ...] | None = None
 
 
 def generate_tasks(template: BoxSpec, n: int) -> tuple[BoxSpec, ...]:
@@ -172,6 +177,14 @@ def run_one(params: RunParams) -> RunRecord:
     from sim.runner import simulate  # the simulator core, imported where the job runs
 
     mission = build_mission(params.spec_text, params.spec_file, params.n_tasks)
+    if params.reliabilities is not None:
+        mission = replace(
+            mission,
+            robots=tuple(
+                replace(r, reliability=x)
+                for r, x in zip(mission.robots, params.reliabilities, strict=True)
+            ),
+        )
     result = simulate(mission, method=params.method, seed=params.seed)
     return record_of(params, len(mission.boxes), result)
 
@@ -224,13 +237,21 @@ def _comparisons(
     scheduler: str | None,
     progress: bool,
     scenario: Scenario | None,
+    reliabilities: tuple[float, ...] | None = None,
 ) -> tuple[Comparison, ...]:
     if runs < 1:
         raise LtlkitError(f"the number of runs must be at least 1, not {runs}")
     missions = {n: build_mission(text, file, n) for n in task_counts}
     seeds = tuple(range(seed, seed + runs))
     params = [
-        RunParams(spec_text=text, spec_file=file, method=m, seed=s, n_tasks=n)
+        RunParams(
+            spec_text=text,
+            spec_file=file,
+            method=m,
+            seed=s,
+            n_tasks=n,
+            reliabilities=reliabilities,
+        )
         for n in task_counts
         for m in methods
         for s in seeds
@@ -322,10 +343,15 @@ def run_experiment(
     scheduler: str | None = None,
     progress: bool = True,
     job: Callable[[RunParams], RunRecord] | None = None,
+    priors: str = "spec",
 ) -> tuple[Comparison, ...]:
     """Run the paper's scenario (``"b"`` or ``"c"``, or a :class:`Scenario`) by its
     protocol: one :class:`Comparison` per task count, all runs in one parallel batch.
-    ``spec``, ``runs``, ``methods`` and ``task_counts`` override the scenario's."""
+    ``spec``, ``runs``, ``methods`` and ``task_counts`` override the scenario's.
+    ``priors="unrelated"``: the hidden reliabilities permuted against the initial
+    reputations (:func:`unrelated_reliabilities`), without the paper's figures."""
+    if priors not in ("spec", "unrelated"):
+        raise LtlkitError(f"unknown priors '{priors}'; choose spec or unrelated")
     if isinstance(scenario, str):
         try:
             scenario = SCENARIOS[scenario]
@@ -334,6 +360,15 @@ def run_experiment(
                 f"unknown experiment '{scenario}'; choose {' or '.join(SCENARIOS)}"
             ) from None
     text, file = _read(spec if spec is not None else scenario_spec(scenario))
+    reliabilities = None
+    if priors == "unrelated":
+        reliabilities = unrelated_reliabilities(build_mission(text, file))
+        scenario = replace(
+            scenario,
+            title=scenario.title + ", hidden reliabilities unrelated to the priors",
+            paper_times=MappingProxyType({}),
+            paper_improvement=MappingProxyType({}),
+        )
     return _comparisons(
         text,
         file,
@@ -346,4 +381,5 @@ def run_experiment(
         scheduler=scheduler,
         progress=progress,
         scenario=scenario,
+        reliabilities=reliabilities,
     )

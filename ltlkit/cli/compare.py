@@ -3,8 +3,10 @@
 Runs every method on the same seeds, on local worker processes (``--workers``) or a
 Dask cluster (``--scheduler``), and prints our mean completion times with 95 %
 intervals; ``--experiment b|c`` runs the seed paper's §4.1 or §4.2 protocol and
-prints our figures beside the paper's.  The work is done by
-:mod:`sim.experiments`, :mod:`sim.tables` and :mod:`sim.plots`.
+prints our figures beside the paper's; ``--experiment learning --rounds R`` runs the
+fair test of the paper's claim (docs/simulation.md, "The learning experiment").  The
+work is done by :mod:`sim.experiments`, :mod:`sim.tables`, :mod:`sim.plots`,
+:mod:`sim.learning` and :mod:`sim.learning_report`.
 """
 
 from __future__ import annotations
@@ -33,7 +35,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "auction, reputation, beside 635.71 / 591.63 / 525.15 s); --experiment c "
             "its §4.2 (three robots, N = 9, 33, 180 tasks: random, order, "
             "simultaneous, reputation; drop the max and the min, beside +4.35 % and "
-            "+3.57 %).  SPEC defaults to the scenario's spec in specs/.  The runs go to "
+            "+3.57 %); --experiment learning runs R rounds (--rounds) of specs/learning.toml "
+            "per run with the reputation state carried over, every method (labels "
+            "METHOD or METHOD@paper for the paper's dynamics) on the same seeds, and "
+            "reports per round the success rate, completion time, reallocations and "
+            "Spearman's rho with 95 % intervals, and a table over the last 5 rounds "
+            "with ratios to oracle and greedy.  SPEC defaults to the scenario's spec in "
+            "specs/.  The runs go to "
             "local worker processes, or with --scheduler to a Dask cluster (extra "
             "ltlkit[distributed]); the results are the same.  A progress bar is drawn "
             "on standard error when it is a terminal.  A run that does not complete is "
@@ -46,9 +54,24 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--experiment",
         "-x",
-        choices=("b", "c"),
+        choices=("b", "c", "learning"),
         default=None,
-        help="run the seed paper's scenario b (§4.1) or c (§4.2) by its protocol",
+        help="run the seed paper's scenario b (§4.1) or c (§4.2) by its protocol, or "
+        "the learning experiment",
+    )
+    p.add_argument(
+        "--rounds",
+        metavar="R",
+        type=int,
+        default=20,
+        help="rounds per run of --experiment learning (default 20)",
+    )
+    p.add_argument(
+        "--priors",
+        choices=("spec", "unrelated"),
+        default="spec",
+        help="with --experiment b: 'unrelated' permutes the hidden reliabilities against "
+        "the robots' initial reputations (a variant reported beside the paper's protocol)",
     )
     p.add_argument(
         "--runs",
@@ -56,7 +79,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="N",
         type=int,
         default=None,
-        help="seeded runs per method (default 30)",
+        help="seeded runs per method (default 30; 10 for --experiment learning)",
     )
     p.add_argument(
         "--method",
@@ -126,6 +149,8 @@ def run(args: argparse.Namespace) -> int:
     from sim.plots import plot_comparisons
     from sim.tables import comparison_dict, format_comparisons
 
+    if args.experiment == "learning":
+        return _learning(args)
     methods = method_names(args.methods)
     counts = _task_counts(args.tasks)
     if args.experiment is not None:
@@ -139,6 +164,7 @@ def run(args: argparse.Namespace) -> int:
             workers=args.workers,
             scheduler=args.scheduler,
             progress=args.progress,
+            priors=args.priors,
         )
     else:
         if args.spec is None:
@@ -171,3 +197,32 @@ def run(args: argparse.Namespace) -> int:
     rejected = sum(m.rejected for c in comparisons for m in c.methods)
     never = [m.method for c in comparisons for m in c.methods if m.never_completed]
     return 1 if rejected or never else 0
+
+
+def _learning(args: argparse.Namespace) -> int:
+    from sim.learning import run_learning
+    from sim.learning_report import format_learning, learning_dict, plot_learning
+
+    labels = list(iter_nonempty(args.methods)) or None
+    result = run_learning(
+        args.spec,
+        rounds=args.rounds,
+        runs=10 if args.runs is None else args.runs,
+        seed=args.seed,
+        methods=labels,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        progress=args.progress,
+    )
+    if args.format == "json":
+        text = json.dumps(learning_dict(result), indent=2)
+    else:
+        text = format_learning(result)
+    write_output(text, args.output)
+    if args.plot:
+        with replacing(args.plot, "the plot", default_suffix=".png") as temp:
+            plot_learning(result, temp)
+        if args.format == "text" and args.output is None:
+            print(f"\nlearning curves written to {args.plot}")
+    never = [m.label for m in result.methods if m.incomplete == result.rounds * len(result.seeds)]
+    return 1 if never else 0
