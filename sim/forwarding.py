@@ -53,6 +53,13 @@ class Forwarding:
             self.since = self.ex.t
         self.pending.append(job)
 
+    def issued(self) -> int:
+        """The tasks the method has issued so far, where a rotation continues: its
+        plan's and the reallocations (§4.1's homologous opening is no allocation)."""
+        ex = self.ex
+        planned = 0 if ex.plan.method == "homologous" else len(ex.plan.assignments)
+        return planned + ex.reallocations
+
     def discard_box(self, k: int) -> None:
         self.pending = [j for j in self.pending if j.box != k]
 
@@ -131,7 +138,7 @@ class Forwarding:
             ex.t0 + ex.t,
             ex.state,
             seed=ex.alloc_rng.randrange(2**31),
-            issued=len(ex.plan.assignments) + ex.reallocations,
+            issued=self.issued(),
         )
         called: set[int] = set()
         withdrawn = set(names)
