@@ -163,7 +163,7 @@ def _g_rules(f: Formula) -> Formula | None:
 
 def _until_rules(f: Formula) -> Formula | None:
     """a U true = true; a U false = false; false U a = a; true U a = F a; a U a = a;
-    X a U X b = X(a U b)."""
+    X a U X b = X(a U b); a U (b | G a) = a W b."""
     if f.op is not Op.U:
         return None
     a, b = f.args
@@ -175,6 +175,17 @@ def _until_rules(f: Formula) -> Formula | None:
         return F(b)
     if a.op is Op.X and b.op is Op.X:
         return X(U(a.args[0], b.args[0]))
+    return _weakened(f)
+
+
+def _weakened(f: Formula) -> Formula | None:
+    """a U (b | G a) = a W b, a W (b | G a) = a W b; a R (b & F a) = a M b,
+    a M (b & F a) = a M b (the dual)."""
+    a, b = f.args
+    if f.op in (Op.U, Op.W) and b.op is Op.OR and G(a) in b.args:
+        return W(a, Or(*(x for x in b.args if x is not G(a))))
+    if f.op in (Op.R, Op.M) and b.op is Op.AND and F(a) in b.args:
+        return M(a, And(*(x for x in b.args if x is not F(a))))
     return None
 
 
@@ -192,7 +203,7 @@ def _release_rules(f: Formula) -> Formula | None:
         return G(b)
     if a.op is Op.X and b.op is Op.X:
         return X(R(a.args[0], b.args[0]))
-    return None
+    return _weakened(f)
 
 
 def _weak_until_rules(f: Formula) -> Formula | None:
@@ -206,7 +217,7 @@ def _weak_until_rules(f: Formula) -> Formula | None:
         return b
     if b is FALSE:
         return G(a)
-    return None
+    return _weakened(f)
 
 
 def _strong_release_rules(f: Formula) -> Formula | None:
@@ -220,7 +231,7 @@ def _strong_release_rules(f: Formula) -> Formula | None:
         return b
     if b is TRUE:
         return F(a)
-    return None
+    return _weakened(f)
 
 
 def _and_rules(f: Formula) -> Formula | None:
