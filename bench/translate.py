@@ -248,10 +248,10 @@ def print_targets(results: dict[str, list[Row]], max_n: int) -> None:
 
 def _translator() -> Callable[..., object]:
     try:
-        from ltlkit.translate import translate
+        from ltlkit.translation import translate
     except ImportError as exc:
         print(
-            f"bench/translate.py: cannot import ltlkit.translate.translate ({exc}); "
+            f"bench/translate.py: cannot import ltlkit.translation.translate ({exc}); "
             "the translator is not installed in this tree yet",
             file=sys.stderr,
         )

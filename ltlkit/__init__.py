@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from ltlkit.parser import parse as parse
     from ltlkit.task import TaskAutomaton as TaskAutomaton
     from ltlkit.task import task_automaton as task_automaton
-    from ltlkit.translate import translate as translate
+    from ltlkit.translation import translate as translate
 
 __version__ = "0.1.0"
 
@@ -38,7 +38,7 @@ _EXPORTS = {
     "LtlkitError": "ltlkit.errors",
     "LtlSyntaxError": "ltlkit.errors",
     "parse": "ltlkit.parser",
-    "translate": "ltlkit.translate",
+    "translate": "ltlkit.translation",
     "to_hoa": "ltlkit.formats.hoa",
     "from_hoa": "ltlkit.formats.hoa",
     "Mission": "ltlkit.mission",

@@ -38,7 +38,7 @@ def unsatisfiable_over(sigma: Alphabet) -> Callable[[Formula], bool]:
     from ltlkit.emptiness import is_empty
     from ltlkit.errors import LimitError
     from ltlkit.simplify import simplify
-    from ltlkit.translate import translate_tgba  # translate imports this module
+    from ltlkit.translation import translate_tgba  # translate imports this module
 
     def empty(g: Formula) -> bool:
         try:

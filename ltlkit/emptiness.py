@@ -16,7 +16,7 @@ complements a deterministic one, so that inclusions reduce to emptiness:
 
 Examples
 --------
->>> from ltlkit.translate import translate
+>>> from ltlkit.translation import translate
 >>> a = translate("GFa", alphabet="events", events=["a", "b"])
 >>> w = accepting_lasso(a)
 >>> w.text(a.alphabet)

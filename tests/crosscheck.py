@@ -20,7 +20,7 @@ from ltlkit.alphabet import Events, Propositional
 from ltlkit.emptiness import accepting_lasso, is_empty, product
 from ltlkit.formula import Formula, Not
 from ltlkit.lasso import Lasso, accepts, satisfies
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.never_reader import read_never
 
 

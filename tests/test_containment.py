@@ -22,7 +22,7 @@ from ltlkit.formula import FALSE, TRUE, Formula
 from ltlkit.lasso import satisfies
 from ltlkit.parser import parse
 from ltlkit.simplify import nnf, simplify
-from ltlkit.translate import translate_tgba
+from ltlkit.translation import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

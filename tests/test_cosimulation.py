@@ -24,7 +24,7 @@ from ltlkit.formula import Formula, Not
 from ltlkit.lasso import accepts
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import nnf
-from ltlkit.translate import translate_tgba
+from ltlkit.translation import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

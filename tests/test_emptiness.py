@@ -21,7 +21,7 @@ from ltlkit.emptiness import (
 from ltlkit.errors import AutomatonError
 from ltlkit.formula import Formula, Not
 from ltlkit.lasso import Lasso, accepts
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import formulas, lassos
 

@@ -1,4 +1,4 @@
-"""Postponed suspendable obligations (ltlkit.translate._postponed) against the semantics.
+"""Postponed suspendable obligations (ltlkit.translation._postponed) against the semantics.
 
 A state made of a suspendable ``F u`` and of ``F p`` obligations with Boolean ``p``
 lets ``F u`` wait until the ``F p`` are fulfilled.  Checked on random formulas of
@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from ltlkit.formula import And, F, Formula, G, Not, Or, ap
 from ltlkit.parser import parse
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import nested_formulas
 

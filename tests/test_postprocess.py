@@ -18,7 +18,7 @@ from ltlkit.formula import Formula
 from ltlkit.lasso import accepts
 from ltlkit.parser import parse
 from ltlkit.postprocess import _as_tgba
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import lassos, nested_formulas
 

@@ -24,7 +24,7 @@ from ltlkit.lasso import accepts
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import nnf
 from ltlkit.simulation import direct_simulation, simulation_reduce
-from ltlkit.translate import translate_tgba
+from ltlkit.translation import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

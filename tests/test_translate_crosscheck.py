@@ -26,7 +26,7 @@ from ltlkit.lasso import Lasso, accepts
 from ltlkit.parser import parse, parse_many
 from ltlkit.patterns import coverage, reach_avoid, recurrence, sequence
 from ltlkit.printer import to_spin
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import FIVE_ATOMS, nested_formulas
 from tests.never_reader import read_never

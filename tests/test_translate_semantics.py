@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from ltlkit.alphabet import Events, Propositional
 from ltlkit.formula import Formula, Not
 from ltlkit.lasso import accepts, satisfies
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 from tests.formula_strategies import ATOMS, formulas, lassos
 
 SETTINGS = settings(

@@ -22,7 +22,7 @@ from ltlkit.lasso import accepts
 from ltlkit.parser import parse
 from ltlkit.reduce import reduce_automaton
 from ltlkit.simplify import nnf
-from ltlkit.translate import translate_tgba
+from ltlkit.translation import translate_tgba
 from ltlkit.wdba import equivalent, minimize_wdba, powerset
 from tests.formula_strategies import lassos, nested_formulas
 

@@ -18,7 +18,7 @@ from ltlkit.lasso import Lasso
 from ltlkit.parser import parse
 from ltlkit.printer import to_spot
 from ltlkit.reduce import reachable_part, useful_part
-from ltlkit.translate import translate
+from ltlkit.translation import translate
 
 __all__ = [
     "good_prefixes",
