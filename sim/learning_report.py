@@ -135,6 +135,7 @@ def plot_learning(result: LearningResult, path: str | Path) -> Path:
     """Draw the learning curves (one panel per measure) to ``path`` (.png, .svg)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
 
     if not result.methods:
         raise LtlkitError("nothing to plot: no method")
@@ -153,6 +154,7 @@ def plot_learning(result: LearningResult, path: str | Path) -> Path:
             ax.fill_between(rounds, low, high, color=line.get_color(), alpha=0.12, lw=0)
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("round")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.grid(alpha=0.3)
     fig.suptitle(f"Experiment learning: {result.mission}, {len(result.seeds)} runs, 95 % intervals")
     handles, labels = axes[0].get_legend_handles_labels()
