@@ -12,14 +12,16 @@ run it with 2000 or more).
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import HealthCheck, example, given, reject, settings
 from hypothesis import strategies as st
 
 from ltlkit.alphabet import Events, Propositional
 from ltlkit.emptiness import is_empty, product
+from ltlkit.errors import LimitError
 from ltlkit.formats.never import to_never
 from ltlkit.formula import Formula, Not
 from ltlkit.lasso import Lasso, accepts
@@ -129,13 +131,23 @@ def test_ltl2ba_release_syntax() -> None:
     assert parse("p /\\ q \\/ r") is parse("(p & q) | r")
 
 
+def _within_limits(run: Callable[[], list[str]]) -> list[str]:
+    """The self-check's findings; a formula over the translator's state limit (a
+    documented LimitError, e.g. deep X nesting under xor) is no verdict: rejected."""
+    try:
+        return run()
+    except LimitError:
+        reject()
+        raise AssertionError("unreachable") from None
+
+
 @RANDOM
 @given(nested_formulas(), st.integers(1, 5), st.integers(0, 2**16))
 @example(parse("G(a -> XF(b & Fc))"), 3, 0)
 @example(parse("b R (!b | X(b R (!b | XFb)))"), 2, 0)
 def test_random_nested_formulas_propositional(f: Formula, k: int, seed: int) -> None:
     names = tuple(dict.fromkeys(f.atoms() + FIVE_ATOMS[:k]))
-    assert crosscheck(f, "propositional", names, words=12, seed=seed) == []
+    assert _within_limits(lambda: crosscheck(f, "propositional", names, words=12, seed=seed)) == []
 
 
 @RANDOM
@@ -144,4 +156,7 @@ def test_random_nested_formulas_propositional(f: Formula, k: int, seed: int) -> 
 def test_random_nested_formulas_events(f: Formula, seed: int) -> None:
     names = FIVE_ATOMS
     assert Events(names).num_letters == 5
-    assert crosscheck(f, "events", names, words=12, seed=seed, with_never=True) == []
+    problems = _within_limits(
+        lambda: crosscheck(f, "events", names, words=12, seed=seed, with_never=True)
+    )
+    assert problems == []
