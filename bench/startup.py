@@ -56,13 +56,19 @@ def main() -> None:
     p.add_argument("--runs", type=int, default=21, help="processes per command (default 21)")
     p.add_argument("--count", type=int, default=1000, help="formulas in the file (default 1000)")
     args = p.parse_args()
+    report(args.runs, args.count)
+
+
+def report(runs: int, count: int) -> None:
+    """Print the startup medians over ``runs`` processes and the throughput on ``count``
+    formulas (also a section of ``bench/translate.py``)."""
     pin = _one_core()
     py = [*pin, sys.executable]
     cli = [*py, "-m", "ltlkit"]
     _wall([*cli, "translate", "a"], 1)  # warm the parser cache and the OS file cache
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(
-        f"startup, medians of {args.runs} runs{' on one core' if pin else ''} "
+        f"startup, medians of {runs} runs{' on one core' if pin else ''} "
         f"(load average {load:.1f} on {os.cpu_count()} CPUs):"
     )
     rows = [
@@ -71,20 +77,20 @@ def main() -> None:
         ("ltlkit translate a", [*cli, "translate", "a"]),
     ]
     for label, argv in rows:
-        wall, cpu = _wall(argv, args.runs)
+        wall, cpu = _wall(argv, runs)
         print(f"  {label:<22} {wall:6.3f} s wall  {cpu:6.3f} s CPU")
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "random.ltl"
         with path.open("w", encoding="utf-8") as fh:
             subprocess.run(
-                [sys.executable, str(HERE / "randformulas.py"), "--count", str(args.count)],
+                [sys.executable, str(HERE / "randformulas.py"), "--count", str(count)],
                 stdout=fh,
                 check=True,
             )
         wall, cpu = _wall([*cli, "translate", "-F", str(path), "--stats", "%s"], 1)
     print(
-        f"throughput: {args.count} random formulas (size 15, 4 atoms, seed 0) in one "
-        f"process: {wall:.2f} s wall, {cpu:.2f} s CPU ({args.count / wall:.0f} formulas/s)"
+        f"throughput: {count} random formulas (size 15, 4 atoms, seed 0) in one "
+        f"process: {wall:.2f} s wall, {cpu:.2f} s CPU ({count / wall:.0f} formulas/s)"
     )
 
 

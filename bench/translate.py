@@ -357,9 +357,20 @@ def section_tables(args: argparse.Namespace) -> None:
     print(f"(best of {repeat})")
 
 
+def section_startup(args: argparse.Namespace) -> None:
+    """Startup of the command and throughput of one ``translate -F`` process
+    (``bench/startup.py``; targets 0.25 s and 5 s per 1,000 formulas)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import startup
+
+    print()
+    startup.report(runs=5 if args.quick else 21, count=200 if args.quick else 1000)
+
+
 #: The sections of the report, in the order they are printed.
 SECTIONS: dict[str, Callable[[argparse.Namespace], None]] = {
     "spot": section_spot,
+    "startup": section_startup,
     "tables": section_tables,
 }
 
