@@ -20,6 +20,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from ltlkit.automaton import Automaton
+from ltlkit.decomposition import DecompositionReport
 from ltlkit.errors import AutomatonError, LtlkitError
 from ltlkit.mission import Mission
 
@@ -197,19 +198,23 @@ def task_of(mission: Mission) -> tuple[Automaton, tuple[tuple[str, ...], ...]] |
     return found.task, found.local_event_sets
 
 
-def task_monitor(mission: Mission) -> TaskMonitor | None:
-    """The monitors of ``mission``'s task (None if it has no ``[task]``).
+def task_monitor(
+    mission: Mission, report: DecompositionReport | None = None
+) -> TaskMonitor | None:
+    """The monitors of ``mission``'s task (None if it has no ``[task]``), built from
+    ``report`` when the mission was already checked, else from a new check.
 
     Raises :class:`LtlkitError` if the task does not decompose: there are then no
     subtasks P_i whose composition is A_S to hold the robots to.
     """
     from ltlkit.decomposition import decompose
 
-    found = task_of(mission)
-    if found is None:
-        return None
-    automaton, sets = found
-    report = decompose(automaton, sets, agents=mission.robot_names())
+    if report is None:
+        found = task_of(mission)
+        if found is None:
+            return None
+        automaton, sets = found
+        report = decompose(automaton, sets, agents=mission.robot_names())
     if not report.decomposable:
         failed = [c.name for c in (*report.conditions, report.marking) if not c.holds]
         raise LtlkitError(

@@ -74,7 +74,8 @@ def run_mission(
             return PipelineReport(mission, check, None)
     if db is None:
         result = simulate(
-            mission, method=method, seed=seed, failures=failures, frame_interval=frame_interval
+            mission, method=method, seed=seed, failures=failures, frame_interval=frame_interval,
+            check=check,
         )
     else:
         with Ledger(Path(db)) as ledger:
@@ -86,5 +87,6 @@ def run_mission(
                 frame_interval=frame_interval,
                 state=ledger_state(mission, ledger),
                 ledger=ledger,
+                check=check,
             )
     return PipelineReport(mission, check, result)

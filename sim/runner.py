@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
+from ltlkit.decomposition import DecompositionReport
 from ltlkit.errors import LtlkitError
 from ltlkit.mission import Mission, load_mission
 from reputation.allocators import METHODS, Assignment, Plan, Problem, make_allocator
@@ -108,6 +109,8 @@ def simulate(
     frame_interval: float | None = None,
     monitor: bool = True,
     settings: SimSettings | None = None,
+    plan: Plan | None = None,
+    check: DecompositionReport | None = None,
 ) -> SimulationResult:
     """Run ``mission`` once: allocate with ``method``, execute in pymunk, monitor.
 
@@ -124,6 +127,8 @@ def simulate(
         frame_interval=frame_interval,
         monitor=monitor,
         settings=settings,
+        plan=plan,
+        check=check,
     ).run()
 
 
@@ -139,6 +144,8 @@ def prepare(
     frame_interval: float | None = None,
     monitor: bool = True,
     settings: SimSettings | None = None,
+    plan: Plan | None = None,
+    check: DecompositionReport | None = None,
 ) -> Executor:
     """The run of ``mission``, allocated with ``method`` and ready to :meth:`~Executor.run`.
 
@@ -170,6 +177,12 @@ def prepare(
         ``[task]``; a task that does not decompose is an error).
     settings:
         Override the spec's ``[simulation]`` table.
+    plan:
+        The first assignment to execute (e.g. from :func:`reputation.allocate`)
+        instead of the method's; reallocations still follow ``method``.
+    check:
+        The mission's decomposition report, if already computed
+        (:func:`ltlkit.check`): the monitors are built from it, not decomposed again.
 
     Raises
     ------
@@ -209,12 +222,11 @@ def prepare(
     layout = make_layout(mission.robots, mission.boxes, distances, config)
     problem = with_approach(problem_from_mission(mission, time=t0), layout)
     allocator = make_allocator(name, interval=mission.allocation.interval)
-    homologous = config.opening == "homologous"
-    if homologous:
-        plan = homologous_plan(mission, t0, problem)
-    else:
-        plan = allocator.allocate(problem, state, seed=seed)
-    checker = task_monitor(mission) if monitor else None
+    homologous = plan is None and config.opening == "homologous"
+    if plan is None:
+        plan = (homologous_plan(mission, t0, problem) if homologous
+                else allocator.allocate(problem, state, seed=seed))
+    checker = task_monitor(mission, report=check) if monitor else None
     return Executor(
         mission,
         method=name,
