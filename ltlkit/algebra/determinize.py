@@ -29,7 +29,12 @@ from ltlkit.alphabet import Events
 from ltlkit.automaton import Automaton
 from ltlkit.errors import LimitError
 
-__all__ = ["determinize", "subset_construction", "epsilon_components"]
+__all__ = [
+    "determinize",
+    "subset_construction",
+    "epsilon_components",
+    "condensed_epsilon_graph",
+]
 
 
 def epsilon_components(lts: LTS, hidden: npt.NDArray[np.bool_]) -> tuple[int, IntArray]:
@@ -42,6 +47,36 @@ def epsilon_components(lts: LTS, hidden: npt.NDArray[np.bool_]) -> tuple[int, In
                        shape=(n, n))
     count, comp = connected_components(graph, directed=True, connection="strong")
     return int(count), comp.astype(np.int64)
+
+
+def condensed_epsilon_graph(
+    lts: LTS, new_event: Sequence[int], *, to_components: bool = True
+) -> tuple[int, IntArray, list[list[int]], list[list[tuple[int, int]]]]:
+    """The ε-graph of ``lts`` condensed to its strongly connected components.
+
+    ``new_event[e]`` is what event ``e`` becomes (``-1``: ε).  Returns
+    ``(k, component of each state, ε-successors of each component, observable
+    moves (event, target) of each component)``, the moves' targets as components
+    or, without ``to_components``, as states; each list sorted and unique.
+    """
+    remap = np.asarray(new_event, dtype=np.int64)
+    mapped = remap[lts.event] if lts.num_transitions else lts.event
+    hidden = mapped < 0
+    k, comp = epsilon_components(lts, hidden)
+    cs, cd = comp[lts.src], comp[lts.dst]
+    eps: list[list[int]] = [[] for _ in range(k)]
+    sel = hidden & (cs != cd)
+    if sel.any():
+        pairs = np.unique(np.stack((cs[sel], cd[sel])), axis=1)
+        for a, b in zip(pairs[0].tolist(), pairs[1].tolist(), strict=True):
+            eps[a].append(b)
+    obs: list[list[tuple[int, int]]] = [[] for _ in range(k)]
+    if (~hidden).any():
+        targets = cd if to_components else lts.dst
+        moves = np.unique(np.stack((cs[~hidden], mapped[~hidden], targets[~hidden])), axis=1)
+        for a, e, b in zip(*(row.tolist() for row in moves), strict=True):
+            obs[a].append((e, b))
+    return k, comp, eps, obs
 
 
 def subset_construction(
@@ -63,23 +98,7 @@ def subset_construction(
     acyclic ε-graph.  Time O(Σ_S (|S| + out(S) + closure work)) over the reachable
     subsets S, counted in components: exponential at worst, as it must be.
     """
-    remap = np.asarray(new_event, dtype=np.int64)
-    mapped = remap[lts.event] if lts.num_transitions else lts.event
-    hidden = mapped < 0
-    k, comp = epsilon_components(lts, hidden)
-    # Condensed ε-graph and observable moves, both between components.
-    cs, cd = comp[lts.src], comp[lts.dst]
-    eps: list[list[int]] = [[] for _ in range(k)]
-    sel = hidden & (cs != cd)
-    if sel.any():
-        pairs = np.unique(np.stack((cs[sel], cd[sel])), axis=1)
-        for a, b in zip(pairs[0].tolist(), pairs[1].tolist(), strict=True):
-            eps[a].append(b)
-    obs: list[list[tuple[int, int]]] = [[] for _ in range(k)]
-    if (~hidden).any():
-        moves3 = np.unique(np.stack((cs[~hidden], mapped[~hidden], cd[~hidden])), axis=1)
-        for a, e, b in zip(*(row.tolist() for row in moves3), strict=True):
-            obs[a].append((e, b))
+    k, comp, eps, obs = condensed_epsilon_graph(lts, new_event)
     members: list[list[int]] = [[] for _ in range(k)]
     for q, c in enumerate(comp.tolist()):
         members[c].append(q)

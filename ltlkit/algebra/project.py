@@ -17,7 +17,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from ltlkit.algebra.determinize import epsilon_components, subset_construction
+from ltlkit.algebra.determinize import condensed_epsilon_graph, subset_construction
 from ltlkit.algebra.lts import LTS, IntArray, as_lts
 from ltlkit.automaton import Automaton
 from ltlkit.errors import AutomatonError, LimitError
@@ -191,23 +191,8 @@ def _closure_posts(
     ``max_work`` bounds the closures' members plus the moves (LimitError).
     """
     where = {x: i for i, x in enumerate(names)}
-    new_event = np.asarray([where.get(x, -1) for x in lts.events], dtype=np.int64)
-    mapped = new_event[lts.event] if lts.num_transitions else lts.event
-    hidden = mapped < 0
-    k, comp = epsilon_components(lts, hidden)
-    cs, cd = comp[lts.src], comp[lts.dst]
-    eps: list[list[int]] = [[] for _ in range(k)]
-    sel = hidden & (cs != cd)
-    if sel.any():
-        pairs = np.unique(np.stack((cs[sel], cd[sel])), axis=1)
-        for a, b in zip(pairs[0].tolist(), pairs[1].tolist(), strict=True):
-            eps[a].append(b)
-    obs: list[list[tuple[int, int]]] = [[] for _ in range(k)]
-    if (~hidden).any():
-        targets = cd if to_components else lts.dst
-        moves = np.unique(np.stack((cs[~hidden], mapped[~hidden], targets[~hidden])), axis=1)
-        for a, e, b in zip(*(row.tolist() for row in moves), strict=True):
-            obs[a].append((e, b))
+    new_event = [where.get(x, -1) for x in lts.events]
+    k, comp, eps, obs = condensed_epsilon_graph(lts, new_event, to_components=to_components)
     marked_c = np.zeros(k, dtype=bool)
     marked_c[comp[lts.marked]] = True
     posts: list[list[tuple[int, int]]] = []
