@@ -49,6 +49,8 @@ class TaskInput:
     agents: tuple[str, ...]
     source: str
     notes: tuple[str, ...] = ()
+    #: ``[task] max_states``: the spec's bound on the checker's automata (None: default).
+    max_states: int | None = None
 
 
 def _json_line(text: str, key: str) -> int | None:
@@ -248,7 +250,7 @@ def task_from_mission(mission: Mission) -> TaskInput | None:
                 f"robot {robot.name} has no local event set (events = [...])", f"robots[{k}]"
             )
         sets.append(tuple(dict.fromkeys(robot.events)))
-    allowed = {"formula", "events", "automaton", "description", "reconstruction"}
+    allowed = {"formula", "events", "automaton", "description", "reconstruction", "max_states"}
     for key in task:
         if key not in allowed:
             raise mission.spec_error(
@@ -306,7 +308,13 @@ def task_from_mission(mission: Mission) -> TaskInput | None:
             name=mission.name,
             error=error,
         )
-    return TaskInput(aut, tuple(sets), mission.robot_names(), file, tuple(notes))
+    max_states = None
+    if "max_states" in task:
+        from ltlkit.mission.schema import check_integer
+
+        max_states = check_integer(task["max_states"], "task.max_states", mission.spec_error,
+                                   low=1)
+    return TaskInput(aut, tuple(sets), mission.robot_names(), file, tuple(notes), max_states)
 
 
 def _load_hoa(path: Path, text: str, local: Sequence[Sequence[str]] | None) -> TaskInput:

@@ -254,3 +254,18 @@ def test_max_states_option_gives_a_limit_error_naming_the_automaton(tmp_path, ca
     assert "projection onto R1's events" in err and "--max-states" in err
     assert main(["check", path, "--max-states", "0"]) == 2
     assert "command line" in capsys.readouterr().err
+
+
+def test_the_spec_key_task_max_states_bounds_the_checker(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from ltlkit.cli import main
+
+    text = (SPECS / "box_pushing.toml").read_text(encoding="utf-8")
+    spec = tmp_path / "bounded.toml"
+    spec.write_text(text.replace("[task]\n", "[task]\nmax_states = 5\n", 1), encoding="utf-8")
+    assert main(["check", str(spec)]) == 2
+    assert "[task] max_states" in capsys.readouterr().err
+    assert main(["check", str(spec), "--max-states", "100000"]) == 0  # the command line wins
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text.replace("[task]\n", "[task]\nmax_states = 0\n", 1), encoding="utf-8")
+    assert main(["check", str(bad)]) == 2
+    assert "'task.max_states' must be at least 1" in capsys.readouterr().err

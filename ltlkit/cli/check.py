@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import TYPE_CHECKING
 
 from ltlkit.cli._common import add_output_option, iter_nonempty, report
 from ltlkit.errors import LtlkitError
+
+if TYPE_CHECKING:
+    from ltlkit.taskfile import TaskInput
 
 __all__ = ["register", "add_task_options", "load_input"]
 
@@ -47,9 +51,12 @@ def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-
     return load_task(path, local=local)
 
 
-def limits(args: argparse.Namespace) -> dict[str, int]:
-    """The ``max_states`` keyword for :func:`~ltlkit.decomposition.decompose`, if given."""
+def limits(args: argparse.Namespace, item: TaskInput | None = None) -> dict[str, int]:
+    """The ``max_states`` keyword for :func:`~ltlkit.decomposition.decompose`, if given:
+    ``--max-states``, else the spec's ``[task] max_states``."""
     if args.max_states is None:
+        if item is not None and item.max_states is not None:
+            return {"max_states": item.max_states}
         return {}
     if args.max_states < 1:
         raise LtlkitError(
@@ -65,7 +72,7 @@ def _check_one(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-
     item = load_input(path, args)
     result = decompose(
         item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
-        **limits(args),
+        **limits(args, item),
     )
     repair = None
     if args.repair and not result.decomposable:

@@ -62,7 +62,7 @@ def _draw_task(path: str, args: argparse.Namespace) -> None:
     item = load_input(path, args)
     report = decompose(
         item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
-        **limits(args),
+        **limits(args, item),
     )
     marks = witness_highlights(report)
     out_dir = Path(args.output)

@@ -43,7 +43,7 @@ __all__ = ["check", "decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"
 MAX_STATES = 1_000_000
 #: An ε-closure view may hold this many transitions and closure members per state bound.
 EPSILON_FACTOR = 5
-_RAISE = "raise the bound with --max-states"
+_RAISE = "raise the bound with --max-states (or [task] max_states in the spec)"
 
 T = TypeVar("T")
 
@@ -213,13 +213,14 @@ def check(
     source: str | Path | Mission | TaskInput,
     *,
     projection: Projection = "observer",
-    max_states: int = MAX_STATES,
+    max_states: int | None = None,
 ) -> DecompositionReport:
     """Decompose a mission: a spec, JSON or HOA file's path, a loaded
     :class:`~ltlkit.mission.Mission`, or a :class:`~ltlkit.taskfile.TaskInput`.
 
     The robots' local event sets and names come with the mission; the options are
-    :func:`decompose`'s.
+    :func:`decompose`'s (``max_states`` by default the spec's ``[task] max_states``,
+    else :data:`MAX_STATES`).
 
     Raises
     ------
@@ -241,5 +242,6 @@ def check(
         item = found
     else:
         item = load_task(source)
+    bound = max_states or item.max_states or MAX_STATES
     return decompose(item.task, item.local_event_sets, agents=item.agents,
-                     projection=projection, max_states=max_states)
+                     projection=projection, max_states=bound)
