@@ -108,12 +108,6 @@ class DecompositionReport:
         """A_S ≅ ‖ of the determinised, minimised projections (observer reading)."""
         return self.observer_check.holds
 
-    def with_projection(self, projection: Projection) -> DecompositionReport:
-        """The same findings with the other reading as the headline."""
-        from dataclasses import replace
-
-        return replace(self, projection=projection)
-
     def to_json(self) -> dict[str, Any]:
         """The report as plain data (the ``--format json`` schema)."""
 
