@@ -13,7 +13,7 @@ give identical results for the same parameters.
   that scheduler (the ``ltlkit[distributed]`` extra, imported only then).  The workers
   must be able to import the job's module.
 
-A progress bar (:class:`sim.progress.ProgressBar`) is drawn on standard error while
+A progress bar (:class:`ltlkit.progress.ProgressBar`) is drawn on standard error while
 the jobs run, when ``progress`` is true and standard error is a terminal.
 """
 
@@ -26,7 +26,7 @@ from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from typing import Any, TextIO, TypeVar
 
 from ltlkit.errors import LtlkitError
-from sim.progress import ProgressBar
+from ltlkit.progress import ProgressBar
 
 __all__ = ["run_many", "default_workers", "DISTRIBUTED_HINT"]
 

@@ -1,4 +1,4 @@
-"""sim.parallel.run_many and sim.progress.ProgressBar, with a small stand-in job."""
+"""sim.parallel.run_many and ltlkit.progress.ProgressBar, with a small stand-in job."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import random
 import pytest
 
 from ltlkit.errors import LtlkitError
+from ltlkit.progress import ProgressBar, format_duration
 from sim.parallel import default_workers, run_many
-from sim.progress import ProgressBar, format_duration
 
 
 def seeded_job(seed: int) -> tuple[int, float]:

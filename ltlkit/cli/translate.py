@@ -14,8 +14,8 @@ from ltlkit.cli._common import (
     report,
     write_output,
 )
-from ltlkit.cli._progress import Progress
 from ltlkit.errors import LimitError, LtlkitError
+from ltlkit.progress import ProgressBar
 
 #: Default of ``--max-states`` (the library's ``ltlkit.translation.MAX_STATES``, spelt
 #: out so that ``--help`` does not import the translator).
@@ -137,7 +137,9 @@ def _run(args: argparse.Namespace) -> int:
         args.kind = "ba"  # a never claim is a state-based Büchi automaton
     inputs, bad = read_formulas(args, "translate")
     outputs: list[str | bytes] = []
-    with Progress(len(inputs), "translate") as progress:
+    with ProgressBar(
+        len(inputs), label="translate", enabled=len(inputs) > 1, erase=True
+    ) as progress:
         for item in inputs:
             try:
                 aut, seconds = translate_input(item, args)

@@ -1,8 +1,10 @@
-"""A small text progress bar for long runs, written to standard error.
+"""The one text progress bar of ltlkit, written to standard error.
 
 It draws only when enabled and its stream is a terminal, so piped or captured
 output (CI logs, tests, ``2> file``) stays clean.  No dependency: one carriage
-return and one line per redraw, redrawn at most every ``interval`` seconds.
+return and one line per redraw, redrawn at most every ``interval`` seconds.  The
+command line (``translate -F``) and the simulator's batches (:mod:`sim.parallel`)
+both use it; see ``docs/cli.md``.  A stream that fails (closed, full) turns it off.
 """
 
 from __future__ import annotations
@@ -28,8 +30,9 @@ class ProgressBar:
     """``label |#####.....| done/total pct elapsed, ~left`` on one terminal line.
 
     Use as a context manager and call :meth:`advance` as items finish; leaving the
-    context draws the final state and ends the line.  ``enabled=False``, or a stream
-    that is not a TTY, makes every call a no-op.
+    context draws the final state and ends the line (with ``erase``, clears it
+    instead).  ``enabled=False``, or a stream that is not a TTY, makes every call a
+    no-op.
     """
 
     def __init__(
@@ -42,12 +45,17 @@ class ProgressBar:
         width: int = 28,
         interval: float = 0.1,
         clock: Callable[[], float] = time.monotonic,
+        erase: bool = False,
     ) -> None:
         self.total = max(0, total)
         self.label = label
         self.stream = sys.stderr if stream is None else stream
         isatty = getattr(self.stream, "isatty", None)
-        self.enabled = bool(enabled and callable(isatty) and isatty())
+        try:
+            self.enabled = bool(enabled and callable(isatty) and isatty())
+        except (OSError, ValueError):
+            self.enabled = False
+        self.erase = erase
         self.width = width
         self.interval = interval
         self.clock = clock
@@ -82,15 +90,20 @@ class ProgressBar:
         self._closed = True
         if self.enabled:
             self._draw(self.clock())
-            self.stream.write("\n")
-            self.stream.flush()
+            self._write("\r\x1b[K" if self.erase else "\n")
 
     def _draw(self, now: float) -> None:
         if not self.enabled:
             return
         self._last_draw = now
-        self.stream.write("\r" + self.line() + "\x1b[K")
-        self.stream.flush()
+        self._write("\r" + self.line() + "\x1b[K")
+
+    def _write(self, text: str) -> None:
+        try:
+            self.stream.write(text)
+            self.stream.flush()
+        except (OSError, ValueError):
+            self.enabled = False
 
     def __enter__(self) -> ProgressBar:
         if self.enabled:
