@@ -15,7 +15,12 @@ from __future__ import annotations
 
 from ltlkit.automaton import Automaton, Edge
 from ltlkit.reduce import reduce_automaton
-from ltlkit.simulation import MAX_SIMULATION_STATES, direct_simulation, simulation_reduce
+from ltlkit.simulation import (
+    MAX_SIMULATION_STATES,
+    direct_simulation,
+    mutual_classes,
+    simulation_reduce,
+)
 
 __all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations"]
 
@@ -41,18 +46,8 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
     """The quotient of ``aut`` by mutual cosimulation (every member's edges kept)."""
     if aut.semantics != "omega" or aut.num_states < 2:
         return aut
-    sim = cosimulation(aut)
     n = aut.num_states
-    cls = [-1] * n
-    reps: list[int] = []
-    for p in range(n):
-        if cls[p] >= 0:
-            continue
-        cls[p] = len(reps)
-        for q in range(p + 1, n):
-            if cls[q] < 0 and sim[p] >> q & 1 and sim[q] >> p & 1:
-                cls[q] = len(reps)
-        reps.append(p)
+    cls, reps = mutual_classes(cosimulation(aut))
     if len(reps) == n:
         return aut
     grouped: dict[tuple[int, int, int], int] = {}

@@ -29,7 +29,7 @@ from collections import deque
 from ltlkit.automaton import Automaton, Edge
 from ltlkit.reduce import reduce_automaton
 
-__all__ = ["direct_simulation", "simulation_quotient", "simulation_reduce"]
+__all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simulation_reduce"]
 
 #: Automata larger than this are left alone (the fixpoint is quadratic in states).
 MAX_SIMULATION_STATES = 400
@@ -84,10 +84,11 @@ def direct_simulation(aut: Automaton) -> list[int]:
     return sim
 
 
-def simulation_quotient(aut: Automaton) -> Automaton:
-    """Merge mutually simulating states and prune dominated edges (one round)."""
-    sim = direct_simulation(aut)
-    n = aut.num_states
+def mutual_classes(sim: list[int]) -> tuple[list[int], list[int]]:
+    """The classes of mutual simulation (``p`` and ``q`` simulate each other) of a
+    preorder given as bitsets (``sim[p] >> q & 1``: ``q`` simulates ``p``):
+    ``(class of each state, the smallest member of each class)``."""
+    n = len(sim)
     cls = [-1] * n
     reps: list[int] = []
     for p in range(n):
@@ -98,6 +99,14 @@ def simulation_quotient(aut: Automaton) -> Automaton:
             if cls[q] < 0 and sim[p] >> q & 1 and sim[q] >> p & 1:
                 cls[q] = len(reps)
         reps.append(p)
+    return cls, reps
+
+
+def simulation_quotient(aut: Automaton) -> Automaton:
+    """Merge mutually simulating states and prune dominated edges (one round)."""
+    sim = direct_simulation(aut)
+    n = aut.num_states
+    cls, reps = mutual_classes(sim)
     k = len(reps)
     # The simulation between classes (members of a class simulate the same states).
     above = [0] * k
