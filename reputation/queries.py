@@ -17,7 +17,8 @@ allocators and :mod:`reputation.update` use them.  All values lie in [0, 1].
   dynamics uses Ω_i instead (so no robot prefers itself); the paper's is DRM[i][i] = 1.
 - Ω_j, eq. 8: state, constant between rounds; see :mod:`reputation.update`.
 - Ψ(D_a, D_b, t) = Ψ(D_a, D_b, t_ab) · γ(t − t_ab), eq. 9, with γ(·) the decay factor
-  of eq. 11 (γ(t_ab) = 1).
+  of eq. 11 (γ(t_ab) = 1).  For a unit of one robot i with itself the calibrated
+  dynamics uses Ω_i (its own DRM entry replaced as in Θ(i, i)): no self-preference.
 - Γ(i, j, t) = α·Θ(i, j, t) + β·Ω_j + θ·Ψ(D_i, D_j, t), eq. 6.
 """
 
@@ -107,11 +108,38 @@ def direct_block(
 def group_block(
     state: ReputationState, t: float, rows: ArrayLike | None = None, cols: ArrayLike | None = None
 ) -> FloatArray:
-    """Ψ(D_i, D_j, t) (eq. 9) for the units of raters ``rows`` × ratees ``cols``."""
+    """Ψ(D_i, D_j, t) (eq. 9) for the units of raters ``rows`` × ratees ``cols``;
+    calibrated: Ψ(D_i, D_i) = Ω_i for a unit of one robot (:func:`_psi_at`)."""
     r, c = _grid(state, rows, cols)
     a, b = state.unit_of[r], state.unit_of[c]
-    factor = decay_factor(t - state.psi_time[a, b], state.params)
-    return np.asarray(state.psi[a, b] * factor, dtype=float)
+    return _psi_at(state, t, a, b)
+
+
+def _psi_at(
+    state: ReputationState, t: float, a: NDArray[np.intp], b: NDArray[np.intp]
+) -> FloatArray:
+    """Ψ(D_a, D_b, t) = Ψ(D_a, D_b, t_ab) · γ(t − t_ab) (eq. 9) for unit indices a, b.
+
+    Ψ is reset to the mean DRM over the member pairs of the two units.  A unit of one
+    robot i (no group, or alone in its group) has, with itself, only the pair (i, i),
+    whose DRM entry is 1 by eq. 10: the paper's Ψ(D_i, D_i) = 1, a term in which i
+    scores itself as perfect.  The calibrated dynamics replaces a robot's own entry by
+    Ω_i wherever it scores itself (``docs/reputation.md``: Θ(i, i) = Ω_i, so no robot
+    prefers itself) and the diagonal never decays (γ_ii = 1), so there Ψ(D_i, D_i) = Ω_i.
+    """
+    value = np.asarray(state.psi[a, b] * decay_factor(t - state.psi_time[a, b], state.params))
+    if state.params.calibrated:
+        own = _singleton_omega(state)  # Ω of the member of a one-robot unit, else NaN
+        self_unit = (a == b) & ~np.isnan(own[a])
+        value = np.where(self_unit, own[a], value)
+    return np.asarray(value, dtype=float)
+
+
+def _singleton_omega(state: ReputationState) -> FloatArray:
+    """Per unit: Ω of its only member if it has exactly one, else NaN."""
+    sizes = state.membership.sum(axis=1)
+    member = np.argmax(state.membership, axis=1)
+    return np.where(sizes == 1, state.omega[member], np.nan)
 
 
 def overall_block(
@@ -146,8 +174,8 @@ def direct_matrix(state: ReputationState, t: float) -> FloatArray:
 
 def group_matrix(state: ReputationState, t: float) -> FloatArray:
     """Ψ(D_a, D_b, t) for every ordered pair of units, in ``state.units`` order (eq. 9)."""
-    factor = decay_factor(t - state.psi_time, state.params)
-    return np.asarray(state.psi * factor, dtype=float)
+    u = np.arange(len(state.units))
+    return _psi_at(state, t, u[:, None], u[None, :])
 
 
 def _pair(state: ReputationState, rater: str, ratee: str) -> tuple[int, int]:
@@ -181,7 +209,7 @@ def group(state: ReputationState, group_a: str, group_b: str, t: float) -> float
     """Ψ(D_a, D_b, t) (eq. 9) between two units (group names, or the name of a
     robot without a group)."""
     a, b = state.unit_index(group_a), state.unit_index(group_b)
-    return float(state.psi[a, b] * decay_factor(t - state.psi_time[a, b], state.params))
+    return float(_psi_at(state, t, np.array([a]), np.array([b]))[0])
 
 
 def overall(state: ReputationState, rater: str, ratee: str, t: float) -> float:

@@ -4,6 +4,8 @@ and the literal ``paper`` reading's collapse, kept on purpose (docs/reputation.m
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -200,6 +202,39 @@ def test_no_self_preference(case, data):
                 continue
             if state.omega[a] <= state.omega[b] and direct(state, i, j, t) >= state.omega[b]:
                 assert overall(state, i, i, t) <= overall(state, i, j, t) + 1e-12
+
+
+def _alone(state, robot):
+    """True when ``robot`` is a unit of one: no group, or alone in its group."""
+    g = state.groups[state.index(robot)]
+    return g is None or state.groups.count(g) == 1
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    fleets().flatmap(lambda s: st.tuples(st.just(s), tasks(s, (0, 8)))),
+    st.floats(0.0, 1.0),
+    st.data(),
+)
+def test_no_self_preference_without_a_group(case, omega, data):
+    """Calibrated: a robot without a group (or alone in its group) scores itself no
+    higher than an equal robot in the same position: another robot alone in its unit,
+    of the same Ω, that it knows no worse than that Ω (Θ(i, j) ≥ Ω_j).  Its own Ψ(D_i,
+    D_i) is Ω_i (its DRM entry replaced as in Θ(i, i)), not the paper's 1."""
+    state, history = case
+    state, t = _play(state, history)
+    t += data.draw(st.floats(0.0, 100.0))
+    alone = [r for r in state.robots if _alone(state, r)]
+    if len(alone) < 2:
+        return
+    i, j = data.draw(st.permutations(alone).map(lambda p: p[:2]))
+    a, b = state.index(i), state.index(j)
+    om = state.omega.copy()
+    om[a] = om[b] = omega
+    equal = replace(state, omega=om)
+    if direct(equal, i, j, t) >= omega:
+        assert overall(equal, i, i, t) <= overall(equal, i, j, t) + 1e-12
+    assert overall(equal, i, i, t) <= omega + 1e-12  # Γ(i, i) = Ω_i·(α + β) + θ·Ω_i
 
 
 def test_the_paper_reading_prefers_itself():

@@ -8,7 +8,8 @@ minimal coalition with the highest mean Γ (:mod:`.coalition`).  Γ is evaluated
 at the plan's time: the commander decides with the reputation it has then.
 
 The allocating robot may take a task itself; its Γ(i, i) uses Θ(i, i) = DRM[i][i] = 1
-(eq. 10) in the ``paper`` dynamics and Ω_i in the calibrated one.  In the three-robot
+(eq. 10) in the ``paper`` dynamics and Ω_i in the calibrated one (where a robot alone
+in its unit also has Ψ(D_i, D_i) = Ω_i, :mod:`reputation.queries`).  In the three-robot
 data this reproduces §4.1's story: R2 takes D1, D2 (6 N) goes to R1 + R3 (7 N)
 because R2 is busy, and D3 waits for R3.  The method ``reputation``
 (:mod:`.expected`) may instead wait for a busy reliable robot.
