@@ -1,6 +1,6 @@
 """Benchmark: strong bisimulation on random event automata, and task decomposition.
 
-Part 1 times :func:`ltlkit.algebra.bisimulation_classes` on seeded random event
+Part 1 times :func:`ltlkit.automata.bisimulation_classes` on seeded random event
 automata with m = 10³ … 10⁶ transitions (doubling steps), n = m/5 states, 10
 events and half of the states marked (target: 10⁶ transitions under 10 s), in
 1-2-5 steps, for the default engine (vectorised signature rounds, then Valmari)
@@ -38,9 +38,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ltlkit.algebra import LTS, bisimulation_classes, compose
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.bisimulation import bisimulation_classes
+from ltlkit.automata.compose import compose
+from ltlkit.automata.lts import LTS
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:

@@ -2,7 +2,7 @@
 
     python bench/randformulas.py [--count 1000] [--size 15] [--atoms 4] [--seed 0] > f.ltl
 
-The formulas come from :func:`ltlkit.randltl.random_formulas` (temporal operators
+The formulas come from :func:`ltlkit.ltl.randltl.random_formulas` (temporal operators
 weighted up, see ``docs/cli.md``); the same arguments always give the same file.
 """
 
@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import argparse
 
-from ltlkit.printer import to_spot
-from ltlkit.randltl import random_formulas
+from ltlkit.ltl.printer import to_spot
+from ltlkit.ltl.randltl import random_formulas
 
 
 def main() -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
-from ltlkit.mission import load_mission  # noqa: E402
+from ltlkit.spec import load_mission  # noqa: E402
 
 SPEC = Path(__file__).resolve().parent.parent / "specs" / "box_pushing.toml"
 TARGET = 20.0

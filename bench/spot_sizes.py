@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ltlkit.formula import Formula
+from ltlkit.ltl.formula import Formula
 
 __all__ = ["REFERENCE", "REFERENCE_FAMILY", "Reference", "Compared", "read_reference"]
 

@@ -47,16 +47,16 @@ if str(ROOT) not in sys.path:
 from spot_sizes import Compared, Reference, read_reference  # noqa: E402
 
 from ltlkit.errors import LtlkitError  # noqa: E402
-from ltlkit.formula import Formula  # noqa: E402
-from ltlkit.parser import parse_many  # noqa: E402
-from ltlkit.patterns import (  # noqa: E402
+from ltlkit.ltl.formula import Formula  # noqa: E402
+from ltlkit.ltl.parser import parse_many  # noqa: E402
+from ltlkit.ltl.printer import to_spot  # noqa: E402
+from ltlkit.patterns.library import (  # noqa: E402
     coverage,
     load_library,
     reach_avoid,
     recurrence,
     sequence,
 )
-from ltlkit.printer import to_spot  # noqa: E402
 
 FAMILY_DIR = Path(__file__).resolve().parent / "families"
 CLASSIC = ("dwyer", "eh", "sb")
@@ -238,7 +238,7 @@ def print_targets(results: dict[str, list[Row]], max_n: int) -> None:
     sizes = {"GFa & GFb": "1-state TGBA, 3-state BA", "F(a & F(b & Fc))": "4 states",
              "Fa & Fb & Fc": "8 states"}
     print("reference sizes from the issue (state-based BA unless said):")
-    from ltlkit.parser import parse
+    from ltlkit.ltl.parser import parse
 
     for text, want in sizes.items():
         row = measure(Case(text, parse(text), "propositional"), _translator(), 1)
@@ -248,10 +248,10 @@ def print_targets(results: dict[str, list[Row]], max_n: int) -> None:
 
 def _translator() -> Callable[..., object]:
     try:
-        from ltlkit.translation import translate
+        from ltlkit.translation.tableau import translate
     except ImportError as exc:
         print(
-            f"bench/translate.py: cannot import ltlkit.translation.translate ({exc}); "
+            f"bench/translate.py: cannot import ltlkit.translation.tableau.translate ({exc}); "
             "the translator is not installed in this tree yet",
             file=sys.stderr,
         )

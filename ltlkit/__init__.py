@@ -11,8 +11,8 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from ltlkit.automaton import Automaton as Automaton
-    from ltlkit.automaton import Edge as Edge
+    from ltlkit.automata.automaton import Automaton as Automaton
+    from ltlkit.automata.automaton import Edge as Edge
     from ltlkit.decomposition import DecompositionReport as DecompositionReport
     from ltlkit.decomposition import check as check
     from ltlkit.decomposition import decompose as decompose
@@ -20,31 +20,31 @@ if TYPE_CHECKING:
     from ltlkit.errors import LtlSyntaxError as LtlSyntaxError
     from ltlkit.formats.hoa import from_hoa as from_hoa
     from ltlkit.formats.hoa import to_hoa as to_hoa
-    from ltlkit.formula import Formula as Formula
-    from ltlkit.mission import Mission as Mission
-    from ltlkit.mission import load_mission as load_mission
-    from ltlkit.parser import parse as parse
-    from ltlkit.task import TaskAutomaton as TaskAutomaton
-    from ltlkit.task import task_automaton as task_automaton
-    from ltlkit.translation import translate as translate
+    from ltlkit.ltl.formula import Formula as Formula
+    from ltlkit.ltl.parser import parse as parse
+    from ltlkit.spec import Mission as Mission
+    from ltlkit.spec import load_mission as load_mission
+    from ltlkit.translation.tableau import translate as translate
+    from ltlkit.translation.task import TaskAutomaton as TaskAutomaton
+    from ltlkit.translation.task import task_automaton as task_automaton
 
 __version__ = "0.1.0"
 
 #: Each exported name and the module that defines it.
 _EXPORTS = {
-    "Automaton": "ltlkit.automaton",
-    "Edge": "ltlkit.automaton",
-    "Formula": "ltlkit.formula",
+    "Automaton": "ltlkit.automata.automaton",
+    "Edge": "ltlkit.automata.automaton",
+    "Formula": "ltlkit.ltl.formula",
     "LtlkitError": "ltlkit.errors",
     "LtlSyntaxError": "ltlkit.errors",
-    "parse": "ltlkit.parser",
-    "translate": "ltlkit.translation",
+    "parse": "ltlkit.ltl.parser",
+    "translate": "ltlkit.translation.tableau",
     "to_hoa": "ltlkit.formats.hoa",
     "from_hoa": "ltlkit.formats.hoa",
-    "Mission": "ltlkit.mission",
-    "load_mission": "ltlkit.mission",
-    "TaskAutomaton": "ltlkit.task",
-    "task_automaton": "ltlkit.task",
+    "Mission": "ltlkit.spec",
+    "load_mission": "ltlkit.spec",
+    "TaskAutomaton": "ltlkit.translation.task",
+    "task_automaton": "ltlkit.translation.task",
     "DecompositionReport": "ltlkit.decomposition",
     "check": "ltlkit.decomposition",
     "decompose": "ltlkit.decomposition",

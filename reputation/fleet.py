@@ -1,4 +1,4 @@
-"""From a mission spec (:class:`ltlkit.mission.Mission`) to the values of this package.
+"""From a mission spec (:class:`ltlkit.spec.Mission`) to the values of this package.
 
 - :func:`params_from_mission`: the ``[reputation]`` table validated as
   :class:`ReputationParams`; mistakes are :class:`SpecError` with the spec's line.
@@ -18,7 +18,7 @@ from dataclasses import replace
 import numpy as np
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import Mission
+from ltlkit.spec import Mission
 from reputation.allocators.base import Problem, Robot, Task
 from reputation.params import ReputationParams
 from reputation.state import DEFAULT_DRM, ReputationState, group_means

@@ -31,7 +31,7 @@ from types import MappingProxyType
 from typing import Any
 
 from ltlkit.errors import LtlkitError, SpecError
-from ltlkit.mission.schema import check_choice, check_number, plain_error
+from ltlkit.spec.schema import check_choice, check_number, plain_error
 
 __all__ = ["ReputationParams", "GroupType", "GROUP_TYPES", "SUM_TOLERANCE", "DYNAMICS"]
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ltlkit.mission import Mission, load_mission
+from ltlkit.spec import Mission, load_mission
 from reputation.allocators import METHODS, Plan, make_allocator
 from reputation.fleet import (
     merge_state,

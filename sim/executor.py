@@ -25,7 +25,7 @@ import math
 import random
 from dataclasses import replace
 
-from ltlkit.mission import Mission
+from ltlkit.spec import Mission
 from reputation.allocators import Allocator, Assignment, Plan, Problem
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
@@ -322,7 +322,7 @@ class Executor:
                 isinstance(behaviour, Travel) and behaviour.arrived
             )
             if holding and world.robot_speed(robot.index) < PARK_SPEED:
-                world.drive(robot.index, 0.0, 0.0)
+                world.park(robot.index)
                 robot.moving = False
 
     def _frame(self) -> Frame:

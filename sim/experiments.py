@@ -29,7 +29,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import BoxSpec, Mission, load_mission, parse_mission
+from ltlkit.spec import BoxSpec, Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from sim.comparison import Comparison, MethodRuns, RunRecord
 from sim.parallel import run_many

@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ltlkit.errors import SpecError
-from ltlkit.mission import BoxSpec, RobotSpec
+from ltlkit.spec import BoxSpec, RobotSpec
 from sim.settings import SimSettings
 
 __all__ = ["Rect", "Layout", "make_layout"]

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import Mission, load_mission, parse_mission
+from ltlkit.spec import Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from reputation.params import DYNAMICS
 from sim.parallel import run_many

@@ -19,10 +19,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from ltlkit.automaton import Automaton
+from ltlkit.automata.automaton import Automaton
 from ltlkit.decomposition import DecompositionReport
 from ltlkit.errors import AutomatonError, LtlkitError
-from ltlkit.mission import Mission
+from ltlkit.spec import Mission
 
 __all__ = [
     "Rejection",
@@ -189,8 +189,8 @@ class TaskMonitor:
 
 def task_of(mission: Mission) -> tuple[Automaton, tuple[tuple[str, ...], ...]] | None:
     """A_S and the local event sets of a mission with a ``[task]`` table (None without);
-    see :func:`ltlkit.taskfile.task_from_mission`."""
-    from ltlkit.taskfile import task_from_mission
+    see :func:`ltlkit.formats.taskfile.task_from_mission`."""
+    from ltlkit.formats.taskfile import task_from_mission
 
     found = task_from_mission(mission)
     if found is None:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ltlkit.decomposition import DecompositionReport, decompose
-from ltlkit.mission import Mission, load_mission
+from ltlkit.spec import Mission, load_mission
 from reputation.fleet import merge_state, params_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.state import ReputationState

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ltlkit.decomposition import DecompositionReport
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import Mission, load_mission
+from ltlkit.spec import Mission, load_mission
 from reputation.allocators import METHODS, Assignment, Plan, Problem, make_allocator
 from reputation.fleet import params_from_mission, problem_from_mission, state_from_mission
 from reputation.ledger import Ledger
@@ -152,7 +152,7 @@ def prepare(
     Parameters
     ----------
     mission:
-        A :class:`~ltlkit.mission.Mission` or the path of its spec file.
+        A :class:`~ltlkit.spec.Mission` or the path of its spec file.
     method:
         An allocation method (:data:`reputation.METHODS`); default: the spec's.
     seed:

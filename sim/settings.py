@@ -61,8 +61,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from ltlkit.mission import Mission
-from ltlkit.mission.schema import (
+from ltlkit.spec import Mission
+from ltlkit.spec.schema import (
     ErrorFactory,
     check_bool,
     check_choice,
@@ -158,7 +158,7 @@ class SimSettings:
 
 
 def _validate(table: Mapping[str, Any], error: ErrorFactory) -> dict[str, Any]:
-    """The checked values of a ``[simulation]`` table (``ltlkit.mission.schema``'s rules)."""
+    """The checked values of a ``[simulation]`` table (``ltlkit.spec.schema``'s rules)."""
     allowed = sorted(SimSettings.__dataclass_fields__)
     check_keys(table, allowed, "simulation", error)
     out: dict[str, Any] = {}

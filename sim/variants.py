@@ -10,7 +10,7 @@ against the priors.
 from __future__ import annotations
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import Mission
+from ltlkit.spec import Mission
 
 __all__ = ["UNRELATED", "unrelated_reliabilities"]
 

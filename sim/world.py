@@ -42,7 +42,7 @@ import pymunk
 from sim.layout import Layout
 from sim.settings import SimSettings
 
-__all__ = ["World", "ROBOT_CATEGORY", "BOX_CATEGORY", "FRICTION_ARM"]
+__all__ = ["World", "ROBOT_CATEGORY", "BOX_CATEGORY", "FRICTION_ARM", "SLEEP_TIME", "IDLE_SPEED"]
 
 ROBOT_CATEGORY = 0b01
 BOX_CATEGORY = 0b10
@@ -50,6 +50,12 @@ ROBOT_TYPE, BOX_TYPE = 1, 2
 #: Mean distance from the centre of a unit square to its points: a square of side s
 #: pressed uniformly on the floor with friction force F resists turning with F·0.383·s.
 FRICTION_ARM = 0.3826
+#: s a body joined only to the floor (a parked robot, a box) must be idle before
+#: pymunk puts it to sleep (out of the solver until something touches it).
+SLEEP_TIME = 0.25
+#: m/s under which such a body counts as idle (parked robots and resting boxes are
+#: at 0 exactly: their joints take the last of their velocity in one step).
+IDLE_SPEED = 1e-6
 
 Point = tuple[float, float]
 
@@ -76,6 +82,10 @@ class World:
         space.collision_slop = settings.robot_radius / 100
         if hasattr(pymunk, "SolverMode"):  # pymunk >= 7.4: pin the solver for determinism
             space.solver_mode = pymunk.SolverMode.BASELINE
+        # sleeping: a body held still by joints to the floor only (a parked robot, a
+        # box at rest) leaves the solver and is woken, within the step, by a touch
+        space.sleep_time_threshold = SLEEP_TIME
+        space.idle_speed_threshold = IDLE_SPEED
         self.space = space
         r = settings.robot_radius
         self.radius = r
@@ -87,6 +97,11 @@ class World:
         self.robots: list[pymunk.Body] = []
         self.controls: list[pymunk.Body] = []
         self.drives: list[pymunk.PivotJoint] = []
+        self._drive_parts: list[tuple[pymunk.Body, pymunk.Constraint, pymunk.Constraint]] = []
+        #: the joints that hold a parked robot: to the floor, as its control at rest did
+        self._holds: list[tuple[pymunk.PivotJoint, pymunk.GearJoint]] = []
+        #: robots parked (see :meth:`park`)
+        self.parked = [False] * len(thrusts)
         robot_filter = pymunk.ShapeFilter(
             categories=ROBOT_CATEGORY, mask=ROBOT_CATEGORY | BOX_CATEGORY
         )
@@ -110,6 +125,13 @@ class World:
             self.robots.append(body)
             self.controls.append(control)
             self.drives.append(pivot)
+            self._drive_parts.append((control, pivot, gear))
+            hold = pymunk.PivotJoint(space.static_body, body, (0.0, 0.0), (0.0, 0.0))
+            hold.max_bias = 0.0
+            hold_turn = pymunk.GearJoint(space.static_body, body, 0.0, 1.0)
+            hold_turn.max_bias = 0.0
+            hold_turn.max_force = gear.max_force
+            self._holds.append((hold, hold_turn))
         s = settings.box_size
         self.box_size = s
         self.needs = [float(x) for x in needs]
@@ -120,7 +142,6 @@ class World:
         self.present = [False] * len(needs)
         #: present boxes taken out of the solver while nothing touches them (doze)
         self.dozing = [False] * len(needs)
-        self._tail: list[float] = []
         box_filter = pymunk.ShapeFilter(categories=BOX_CATEGORY, mask=ROBOT_CATEGORY | BOX_CATEGORY)
         for need in self.needs:
             box = pymunk.Body()
@@ -150,7 +171,11 @@ class World:
 
         space.on_collision(ROBOT_TYPE, BOX_TYPE, begin=begin)
         self.force = list(self.thrust)
-        self._state: list[float] = []
+        #: every body's (angle, x, y, vx, vy), read once per step (see :meth:`refresh`)
+        self._state: Sequence[float] = []
+        self._ids = b""
+        #: (angle, x, y) of the dozing boxes
+        self._still: dict[int, tuple[float, float, float]] = {}
         self._robot_at: list[int] = []
         self._box_at: list[int] = [-1] * len(self.boxes)
         self._reindex = True
@@ -238,14 +263,20 @@ class World:
     def box_position(self, k: int) -> Point:
         """Box k's centre (box k must be present)."""
         at = self._box_at[k]
+        if at < 0:
+            _, x, y = self._still[k]
+            return (x, y)
         state = self._state
         return (state[at + 1], state[at + 2])
 
     def box_angle(self, k: int) -> float:
-        return self._state[self._box_at[k]]
+        at = self._box_at[k]
+        return self._still[k][0] if at < 0 else self._state[at]
 
     def box_speed(self, k: int) -> float:
         at = self._box_at[k]
+        if at < 0:
+            return 0.0
         return math.hypot(self._state[at + 3], self._state[at + 4])
 
     def extent(self, k: int, ux: float, uy: float) -> float:
@@ -288,6 +319,8 @@ class World:
         acceleration cap away from its actual velocity (so a blocked robot does not
         wind its command up); the drive force follows the motor line, scaled by
         ``effort`` in [0, 1] (a push leans in gradually)."""
+        if self.parked[i]:
+            self._unpark(i)
         speed = self.speed[i]
         norm = math.hypot(vx, vy)
         if norm > speed:
@@ -310,6 +343,29 @@ class World:
             self.force[i] = force
             self.drives[i].max_force = force
 
+    def park(self, i: int) -> None:
+        """Command robot i to stand still and hold it there until it is driven again:
+        its drive's joints go from the control body (now at rest) to the floor, with
+        the same force caps, so the robot, joined to nothing that moves, can sleep."""
+        if self.parked[i]:
+            return
+        self.drive(i, 0.0, 0.0)
+        control, pivot, gear = self._drive_parts[i]
+        hold, hold_turn = self._holds[i]
+        hold.max_force = pivot.max_force
+        self.space.remove(control, pivot, gear)
+        self.space.add(hold, hold_turn)
+        self.parked[i] = True
+        self._reindex = True
+
+    def _unpark(self, i: int) -> None:
+        control, pivot, gear = self._drive_parts[i]
+        self.space.remove(*self._holds[i])
+        control.velocity = (0.0, 0.0)  # = self.command[i] (see park)
+        self.space.add(control, pivot, gear)
+        self.parked[i] = False
+        self._reindex = True
+
     def stopped(self, i: int) -> bool:
         """Robot i is commanded to stand still and has stopped."""
         c = self.command[i]
@@ -323,43 +379,45 @@ class World:
         self.refresh()
 
     def refresh(self) -> None:
-        """Read the bodies' angle, position and velocity into one flat list (one
-        batch call per step instead of a property read per use)."""
+        """Read every body's angle, position and velocity: one batch call per step,
+        kept as a view of pymunk's buffer (floats are made only where they are read)."""
         if self._batch is None:  # the same layout, read body by body
-            bodies = [*self.robots, *self.boxes]
-            self._state = [
-                x
-                for b in bodies
-                for x in (b.angle, b.position.x, b.position.y, b.velocity.x, b.velocity.y)
-            ]
-            n = len(self.robots)
-            self._robot_at = [5 * i for i in range(n)]
-            self._box_at = [5 * (n + k) if self.present[k] else -1 for k in range(len(self.boxes))]
+            self._read_bodies()
             return
         batch, fields, buffer = self._batch
         buffer.clear()
         batch.get_space_bodies(self.space, fields, buffer)
-        self._state = memoryview(buffer.float_buf()).cast("d").tolist()  # type: ignore[assignment]
-        if self._reindex:
-            ids = memoryview(buffer.int_buf()).cast("q").tolist()
-            where = {body_id: 5 * n for n, body_id in enumerate(ids)}
+        self._state = memoryview(buffer.float_buf()).cast("d")
+        ids = bytes(buffer.int_buf())
+        if self._reindex or ids != self._ids:  # bodies added, removed, asleep or woken
+            self._ids = ids
+            order = memoryview(ids).cast("q").tolist()
+            where = {body_id: 5 * n for n, body_id in enumerate(order)}
             self._robot_at = [where[b.id] for b in self.robots]
-            tail: list[float] = []
-            base = 5 * len(ids)
             at = []
             for k, b in enumerate(self.boxes):
                 if not self.present[k]:
                     at.append(-1)
-                elif self.dozing[k]:  # out of the space: its fixed pose after the rest
-                    at.append(base + len(tail))
-                    tail += [b.angle, b.position.x, b.position.y, 0.0, 0.0]
+                elif self.dozing[k]:  # out of the space: its fixed pose
+                    at.append(-2)
+                    self._still[k] = (b.angle, b.position.x, b.position.y)
                 else:
                     at.append(where[b.id])
             self._box_at = at
-            self._tail = tail
             self._reindex = False
-        if self._tail:
-            self._state += self._tail
+
+    def _read_bodies(self) -> None:  # pragma: no cover - pymunk < 6.6 has no batch API
+        n = len(self.robots)
+        self._state = [
+            x
+            for b in [*self.robots, *self.boxes]
+            for x in (b.angle, b.position.x, b.position.y, b.velocity.x, b.velocity.y)
+        ]
+        self._robot_at = [5 * i for i in range(n)]
+        at = []
+        for k, b in enumerate(self.boxes):
+            at.append(5 * (n + k) if self.present[k] else -1)
+        self._box_at = at
 
     def snapshot(self) -> tuple[tuple[Point, ...], tuple[tuple[float, float, float] | None, ...]]:
         """Robot positions and (x, y, angle) of the boxes in the world (None: absent)."""

@@ -15,8 +15,8 @@ from typing import Literal
 
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Alphabet, Events, Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Alphabet, Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
 
 __all__ = ["alphabets", "automata", "SIMPLE_NAMES", "TRICKY_NAMES"]
 

@@ -5,7 +5,7 @@ independent verdicts must agree:
 
 * the product of A(φ) and A(¬φ) is empty (no word is accepted by both);
 * on random lasso words u·v^ω, A(φ) accepts exactly when the LTL evaluator
-  (:func:`ltlkit.lasso.satisfies`) says φ holds, and A(¬φ) exactly when it does not;
+  (:func:`ltlkit.ltl.semantics.satisfies`) says φ holds, and A(¬φ) exactly when it does not;
 * (with ``with_never``) the Promela never claim of A(φ), read back, accepts the same words.
 
 :func:`crosscheck` returns the list of disagreements (empty when all agree).
@@ -16,11 +16,12 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.emptiness import accepting_lasso, is_empty, product
-from ltlkit.formula import Formula, Not
-from ltlkit.lasso import Lasso, accepts, satisfies
-from ltlkit.translation import translate
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.emptiness import accepting_lasso, is_empty, product
+from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.semantics import Lasso, satisfies
+from ltlkit.translation.tableau import translate
 from tests.never_reader import read_never
 
 

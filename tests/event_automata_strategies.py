@@ -1,8 +1,8 @@
 """Hypothesis strategies for small random event automata, and brute-force oracles.
 
 Everything is drawn directly (``st.composite``), never filtered.  Event automata
-are finite-word :class:`~ltlkit.automaton.Automaton` values over an
-:class:`~ltlkit.alphabet.Events` alphabet; nondeterministic ones come from the
+are finite-word :class:`~ltlkit.automata.automaton.Automaton` values over an
+:class:`~ltlkit.automata.alphabet.Events` alphabet; nondeterministic ones come from the
 shared :func:`tests.automaton_strategies.automata`, deterministic ones are drawn
 here (one optional target per state and event, edges sometimes merged into
 multi-event labels).
@@ -18,8 +18,8 @@ from itertools import product
 
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
 from tests.automaton_strategies import automata
 
 __all__ = [

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Alphabet
-from ltlkit.formula import (
+from ltlkit.automata.alphabet import Alphabet
+from ltlkit.ltl.formula import (
     FALSE,
     TRUE,
     And,
@@ -24,7 +24,7 @@ from ltlkit.formula import (
     Xor,
     ap,
 )
-from ltlkit.lasso import Lasso
+from ltlkit.ltl.semantics import Lasso
 
 ATOMS = ("a", "b", "c", "d")
 

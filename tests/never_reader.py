@@ -4,16 +4,16 @@ Only for the tests: it checks that what the never claim says is what the
 automaton it was printed from accepts.  States are the labels (``T0_init``,
 ``accept_S3``, ``accept_all``, ...); a label starting with ``accept`` is accepting;
 ``skip`` is a ``true`` self-loop; ``false;`` is a state without edges.  Conditions
-are Boolean formulas in Spin syntax, which :func:`ltlkit.parser.parse` reads.
+are Boolean formulas in Spin syntax, which :func:`ltlkit.ltl.parser.parse` reads.
 """
 
 from __future__ import annotations
 
 import re
 
-from ltlkit.alphabet import Alphabet, label_of_formula
-from ltlkit.automaton import Automaton, Edge
-from ltlkit.parser import parse
+from ltlkit.automata.alphabet import Alphabet, label_of_formula
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.ltl.parser import parse
 
 _LABEL = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*):\s*$")
 _EDGE = re.compile(r"^::\s*(.*?)\s*->\s*goto\s+([A-Za-z_][A-Za-z0-9_]*)\s*$")

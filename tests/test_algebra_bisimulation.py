@@ -9,10 +9,12 @@ import numpy as np
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.algebra import LTS, bisimilar, bisimulation_classes, minimize, quotient
-from ltlkit.algebra.refinement import coarsest_partition, hopcroft, valmari
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.bisimulation import bisimilar, bisimulation_classes, quotient
+from ltlkit.automata.lts import LTS
+from ltlkit.automata.minimize import minimize
+from ltlkit.automata.refinement import coarsest_partition, hopcroft, valmari
 from tests.event_automata_strategies import (
     all_words,
     deterministic_event_automata,

@@ -8,19 +8,19 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.algebra import (
-    LTS,
-    bisimilar,
-    compose,
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.compose import compose
+from ltlkit.automata.language import shortest_difference
+from ltlkit.automata.lts import LTS, events_alphabet_union
+from ltlkit.automata.minimize import minimize
+from ltlkit.automata.project import (
+    epsilon_closure_quotient,
     epsilon_projection,
-    events_alphabet_union,
-    minimize,
+    epsilon_projection_lts,
     project,
-    shortest_difference,
 )
-from ltlkit.algebra.project import epsilon_closure_quotient, epsilon_projection_lts
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError, LimitError
 from tests.event_automata_strategies import (
     all_words,

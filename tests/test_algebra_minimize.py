@@ -8,11 +8,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.algebra import LTS, bisimilar, determinize, minimize, trim
-from ltlkit.algebra.minimize import nondeterminism
-from ltlkit.algebra.trim import coreachable_states
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.determinize import determinize
+from ltlkit.automata.lts import LTS
+from ltlkit.automata.minimize import minimize, nondeterminism
+from ltlkit.automata.trim import coreachable_states, trim
 from ltlkit.errors import AutomatonError, LimitError
 from tests.event_automata_strategies import (
     all_words,

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import LimitError, LtlkitError
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from reputation.allocators import (
     METHODS,
     AuctionAllocator,

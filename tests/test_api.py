@@ -18,7 +18,7 @@ def test_root_exports_the_main_flows() -> None:
 
 
 def test_check_takes_a_path_a_mission_or_a_task_input() -> None:
-    from ltlkit.taskfile import load_task
+    from ltlkit.formats.taskfile import load_task
 
     path = SPECS / "box_pushing.toml"
     by_path = ltlkit.check(path)
@@ -47,7 +47,7 @@ def test_check_of_a_mission_without_a_task_names_the_key() -> None:
 def test_the_root_translate_stays_a_function_after_its_module_is_imported() -> None:
     import importlib
 
-    importlib.import_module("ltlkit.translation")
+    importlib.import_module("ltlkit.translation.tableau")
     importlib.import_module("ltlkit.decomposition")
     assert callable(ltlkit.translate) and callable(ltlkit.check)
     assert ltlkit.translate("GFa").num_states == 1

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from ltlkit.formula import Formula
-from ltlkit.parser import parse, parse_many
+from ltlkit.ltl.formula import Formula
+from ltlkit.ltl.parser import parse, parse_many
 
 FAMILIES = Path(__file__).resolve().parent.parent / "bench" / "families"
 SIZES = {"dwyer": 55, "eh": 12, "sb": 27}

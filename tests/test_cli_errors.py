@@ -161,7 +161,7 @@ def test_formula_files_name_the_file(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 
 def test_long_flat_conjunction_and_deep_nesting(capsys: pytest.CaptureFixture[str]) -> None:
-    from ltlkit.parser import MAX_DEPTH, parse
+    from ltlkit.ltl.parser import MAX_DEPTH, parse
 
     assert len(parse(" & ".join(f"p{i}" for i in range(500))).args) == 500
     code, _, err = run(capsys, "parse", " U ".join(["a", "b"] * MAX_DEPTH))

@@ -7,8 +7,8 @@ import json
 import pytest
 
 from ltlkit.cli import main
-from ltlkit.parser import parse
-from ltlkit.patterns import load_library
+from ltlkit.ltl.parser import parse
+from ltlkit.patterns.library import load_library
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -7,9 +7,10 @@ from pathlib import Path
 
 import pytest
 
+from ltlkit.automata.acceptance import accepts
 from ltlkit.cli import main
 from ltlkit.formats import from_hoa
-from ltlkit.lasso import Lasso, accepts
+from ltlkit.ltl.semantics import Lasso
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

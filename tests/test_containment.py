@@ -1,4 +1,4 @@
-"""Rewriting by language containment (ltlkit.containment): equivalence, and the cases it finds.
+"""Rewriting by language containment (translation.containment): equivalence, and the cases it finds.
 
 Checked: the rewritten formula is equivalent to the original on random lasso words
 (the LTL evaluator), in both alphabets, with the translator's own emptiness
@@ -15,14 +15,14 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Alphabet, Events, Propositional
-from ltlkit.containment import simplify_by_containment
-from ltlkit.emptiness import is_empty
-from ltlkit.formula import FALSE, TRUE, Formula
-from ltlkit.lasso import satisfies
-from ltlkit.parser import parse
-from ltlkit.simplify import nnf, simplify
-from ltlkit.translation import translate_tgba
+from ltlkit.automata.alphabet import Alphabet, Events, Propositional
+from ltlkit.automata.emptiness import is_empty
+from ltlkit.ltl.formula import FALSE, TRUE, Formula
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.semantics import satisfies
+from ltlkit.ltl.simplify import nnf, simplify
+from ltlkit.translation.containment import simplify_by_containment
+from ltlkit.translation.tableau import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

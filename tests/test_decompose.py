@@ -9,11 +9,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.decomposition import decompose
 from ltlkit.errors import AutomatonError
-from ltlkit.taskfile import load_task
+from ltlkit.formats.taskfile import load_task
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 
@@ -64,7 +64,10 @@ def test_merged_quotient_counterexample_decomposes_with_our_projections() -> Non
     assert report.decomposable and report.bisimilar
     # The literal reading "merge the ε-related states" joins q2 and q1 for R1
     # (E_1 = {a, b}, c is ε for R1), and that quotient allows "b a":
-    from ltlkit.algebra import bisimilar, compose, minimize, project
+    from ltlkit.automata.bisimulation import bisimilar
+    from ltlkit.automata.compose import compose
+    from ltlkit.automata.minimize import minimize
+    from ltlkit.automata.project import project
 
     r1_merged = dfa("ab", [(0, "a", 1), (1, "a", 0), (0, "b", 1)])  # {q0}, {q1, q2}
     r2 = minimize(project(report.task, ["a", "c"]))

@@ -11,8 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from lark import Lark
 
-from ltlkit.alphabet import Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Propositional
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError, LtlkitError
 from ltlkit.formats.dot import dot_string, marks_html, to_dot
 from ltlkit.formats.hoa import from_hoa

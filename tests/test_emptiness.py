@@ -9,9 +9,10 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Alphabet, Events, Propositional
-from ltlkit.automaton import Automaton, Edge
-from ltlkit.emptiness import (
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Alphabet, Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.emptiness import (
     accepting_lasso,
     complement_deterministic,
     is_empty,
@@ -19,9 +20,9 @@ from ltlkit.emptiness import (
     shortest_form,
 )
 from ltlkit.errors import AutomatonError
-from ltlkit.formula import Formula, Not
-from ltlkit.lasso import Lasso, accepts
-from ltlkit.translation import translate
+from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.semantics import Lasso
+from ltlkit.translation.tableau import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import formulas, lassos
 

@@ -7,8 +7,8 @@ import pickle
 import pytest
 from hypothesis import given, settings
 
-from ltlkit.formula import FALSE, TRUE, And, F, Formula, G, Not, Op, Or, U, ap
-from ltlkit.parser import parse
+from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Not, Op, Or, U, ap
+from ltlkit.ltl.parser import parse
 from tests.formula_strategies import formulas
 
 a, b, c = ap("a"), ap("b"), ap("c")

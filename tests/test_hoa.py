@@ -6,8 +6,8 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import FormatError
 from ltlkit.formats.hoa import from_hoa, from_hoa_many, to_hoa
 from tests.automaton_strategies import TRICKY_NAMES, automata
@@ -496,7 +496,7 @@ def test_mutated_hoa_parses_or_raises_format_error(text: str, semantics) -> None
 @pytest.mark.parametrize("alphabet", ["propositional", "events"])
 @pytest.mark.parametrize("kind", ["tgba", "ba"])
 def test_translated_automata_round_trip(formula: str, alphabet: str, kind: str) -> None:
-    from ltlkit.translation import translate
+    from ltlkit.translation.tableau import translate
 
     aut = translate(formula, alphabet=alphabet, kind=kind)
     assert same_automaton(round_trip(aut), aut)

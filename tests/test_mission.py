@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import SpecError
-from ltlkit.mission import SourceMap, load_mission, parse_mission
+from ltlkit.spec import SourceMap, load_mission, parse_mission
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 

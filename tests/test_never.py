@@ -8,12 +8,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional, label_of_formula
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events, Propositional, label_of_formula
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError
 from ltlkit.formats.hoa import from_hoa
 from ltlkit.formats.never import promela_names, to_never
-from ltlkit.parser import parse
+from ltlkit.ltl.parser import parse
 from tests.automaton_strategies import TRICKY_NAMES, automata
 from tests.test_hoa import SPOT_F_A_FB
 

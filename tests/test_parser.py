@@ -7,9 +7,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import LtlSyntaxError
-from ltlkit.formula import FALSE, TRUE, And, Equiv, F, G, Implies, Not, Or, U, W, X, Xor, ap
-from ltlkit.parser import parse, parse_many
-from ltlkit.printer import to_spot, to_unicode
+from ltlkit.ltl.formula import FALSE, TRUE, And, Equiv, F, G, Implies, Not, Or, U, W, X, Xor, ap
+from ltlkit.ltl.parser import parse, parse_many
+from ltlkit.ltl.printer import to_spot, to_unicode
 from tests.formula_strategies import formulas
 
 a, b, c = ap("a"), ap("b"), ap("c")

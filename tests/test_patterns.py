@@ -1,7 +1,7 @@
-"""Tests of the task patterns and the pattern library (ltlkit.patterns, ltlkit.pattern_template).
+"""Tests of the task patterns and the pattern library (ltlkit.patterns).
 
 The semantic tests evaluate patterns on event lassos (exactly one event per step)
-with :func:`ltlkit.lasso.satisfies` and compare with a direct reading of each
+with :func:`ltlkit.ltl.semantics.satisfies` and compare with a direct reading of each
 pattern's definition on the word.
 """
 
@@ -13,13 +13,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events
+from ltlkit.automata.alphabet import Events
 from ltlkit.errors import LtlkitError, SpecError
-from ltlkit.formula import And, F, Formula, G, Not, Op, Or, U, ap
-from ltlkit.lasso import Lasso, satisfies
-from ltlkit.parser import parse
-from ltlkit.pattern_template import TemplateError, compile_template
-from ltlkit.patterns import (
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, ap
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.printer import to_spot
+from ltlkit.ltl.semantics import Lasso, satisfies
+from ltlkit.patterns.library import (
     FAMILIES,
     coverage,
     instantiate,
@@ -28,7 +28,7 @@ from ltlkit.patterns import (
     recurrence,
     sequence,
 )
-from ltlkit.printer import to_spot
+from ltlkit.patterns.template import TemplateError, compile_template
 
 EVENTS = ("a", "b", "c", "d")
 ALPHABET = Events(EVENTS)

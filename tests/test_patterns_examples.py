@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from ltlkit.parser import parse
-from ltlkit.patterns import FAMILIES, load_library
+from ltlkit.ltl.parser import parse
+from ltlkit.patterns.library import FAMILIES, load_library
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "specs" / "patterns"
 PREFIX = "# ltlkit patterns instantiate "

@@ -1,4 +1,4 @@
-"""Postponed suspendable obligations (ltlkit.translation._postponed) against the semantics.
+"""Postponed suspendable obligations (ltlkit.translation.tableau._postponed) against the semantics.
 
 A state made of a suspendable ``F u`` and of ``F p`` obligations with Boolean ``p``
 lets ``F u`` wait until the ``F p`` are fulfilled.  Checked on random formulas of
@@ -14,9 +14,9 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.formula import And, F, Formula, G, Not, Or, ap
-from ltlkit.parser import parse
-from ltlkit.translation import translate
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Or, ap
+from ltlkit.ltl.parser import parse
+from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import nested_formulas
 

@@ -1,4 +1,4 @@
-"""The choices of ltlkit.postprocess: a BA read as a one-set TGBA, and the result's size.
+"""The choices of translation.postprocess: a BA read as a one-set TGBA, and the result's size.
 
 Checked: a state-based BA read as a TGBA (edges leaving accepting states marked)
 accepts exactly the words the BA accepts (lasso oracle) on random formulas in
@@ -13,12 +13,12 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.formula import Formula
-from ltlkit.lasso import accepts
-from ltlkit.parser import parse
-from ltlkit.postprocess import _as_tgba
-from ltlkit.translation import translate
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.ltl.formula import Formula
+from ltlkit.ltl.parser import parse
+from ltlkit.translation.postprocess import _as_tgba
+from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import lassos, nested_formulas
 

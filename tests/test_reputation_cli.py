@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from ltlkit.cli import EXIT_STATUS_HELP, main
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from reputation.fleet import params_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.update import Outcome

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import parse_mission
+from ltlkit.spec import parse_mission
 from reputation.fleet import merge_state, problem_from_mission, state_from_mission
 from reputation.queries import overall
 from reputation.update import Outcome, observe

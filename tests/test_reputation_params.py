@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import SpecError
-from ltlkit.mission import parse_mission
+from ltlkit.spec import parse_mission
 from reputation.fleet import params_from_mission
 from reputation.params import _RANGES, GROUP_TYPES, ReputationParams
 

@@ -1,4 +1,4 @@
-"""ltlkit.scc against networkx's SCCs, on random graphs (order included)."""
+"""ltlkit.automata.scc against networkx's SCCs, on random graphs (order included)."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import networkx as nx
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit.scc import strongly_connected_components
+from ltlkit.automata.scc import strongly_connected_components
 
 
 @st.composite

@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ltlkit.errors import SpecError
-from ltlkit.mission.schema import (
+from ltlkit.spec.schema import (
     check_bool,
     check_choice,
     check_integer,

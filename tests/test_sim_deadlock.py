@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from ltlkit.mission import parse_mission
+from ltlkit.spec import parse_mission
 from reputation.allocators import METHODS
 from sim import settings_from_mission, simulate
 from sim.experiments import build_mission

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ltlkit.errors import LtlkitError, SpecError
-from ltlkit.mission import load_mission, parse_mission
+from ltlkit.spec import load_mission, parse_mission
 from reputation.ledger import Ledger
 from sim import SimSettings, simulate
 

@@ -12,7 +12,7 @@ from types import MappingProxyType
 import pytest
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from sim.experiments import (
     SCENARIOS,
     Comparison,

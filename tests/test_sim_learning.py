@@ -12,7 +12,7 @@ import pytest
 import sim.runner
 from ltlkit.cli import main
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from reputation.ranking import spearman
 from sim.experiments import build_mission, unrelated_reliabilities
 from sim.learning import (

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from ltlkit.errors import LtlkitError
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from sim.monitor import TaskMonitor, check_trace, task_monitor, task_of
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from sim import simulate
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ltlkit.mission import load_mission
+from ltlkit.spec import load_mission
 from sim import simulate
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
@@ -160,7 +160,7 @@ def test_the_core_never_imports_the_renderer() -> None:
     import sys
 
     code = (
-        "import sys, sim; from ltlkit.mission import load_mission; "
+        "import sys, sim; from ltlkit.spec import load_mission; "
         f"sim.simulate(load_mission({str(SPECS / 'box_pushing.toml')!r}), frame_interval=5.0); "
         "print('sim.render' in sys.modules, 'matplotlib' in sys.modules)"
     )

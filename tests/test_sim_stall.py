@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from ltlkit.mission import Mission, parse_mission
+from ltlkit.spec import Mission, parse_mission
 from sim import simulate
 
 

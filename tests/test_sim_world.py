@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import pytest
 
-from ltlkit.mission import BoxSpec, RobotSpec
+from ltlkit.spec import BoxSpec, RobotSpec
 from sim.behaviours import Dock, Push, offsets, place
 from sim.layout import make_layout
 from sim.settings import SimSettings

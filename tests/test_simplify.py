@@ -6,12 +6,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Propositional
-from ltlkit.eventual import is_eventual, is_suspendable, is_universal
-from ltlkit.formula import F, Formula, G, Op
-from ltlkit.lasso import satisfies
-from ltlkit.parser import parse
-from ltlkit.simplify import nnf, simplify
+from ltlkit.automata.alphabet import Propositional
+from ltlkit.ltl.eventual import is_eventual, is_suspendable, is_universal
+from ltlkit.ltl.formula import F, Formula, G, Op
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.semantics import satisfies
+from ltlkit.ltl.simplify import nnf, simplify
 from tests.formula_strategies import formulas, lassos
 
 SIGMA = Propositional(("a", "b", "c", "d"))
@@ -68,7 +68,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F a | F b | c", "F(a | b) | c"),
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
-        # pure eventualities, universalities, suspendable formulas (ltlkit.eventual)
+        # pure eventualities, universalities, suspendable formulas (ltlkit.ltl.eventual)
         ("G(a & X F b)", "G a & G F b"),
         ("G(a & XF(b & XFc))", "G a & G F b & G F c"),
         ("G X F a", "G F a"),
@@ -83,7 +83,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F(a & F(b & F c))", "!a U (a & (!b U (b & F c)))"),
         ("G !a | F(a & F b)", "!a W (a & F b)"),
         ("G F(a & F b)", "G F a & G F b"),
-        # folded by syntactic implication (ltlkit.implied)
+        # folded by syntactic implication (ltlkit.ltl.implied)
         ("G a & F a", "G a"),
         ("F a | G a", "F a"),
         ("G a & (F !a | X b)", "G a & X b"),

@@ -1,4 +1,4 @@
-"""Direct simulation (ltlkit.simulation): the relation's definition and language preservation.
+"""Direct simulation (automata.simulation): the relation's definition and language preservation.
 
 Checked: the computed relation satisfies the definition of a direct simulation
 (every edge of ``p`` matched letter by letter by edges of ``q`` with at least its
@@ -15,16 +15,16 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.automaton import Automaton, Edge
-from ltlkit.degeneralize import degeneralize
-from ltlkit.emptiness import is_empty, product
-from ltlkit.formula import Formula, Not
-from ltlkit.lasso import accepts
-from ltlkit.reduce import reduce_automaton
-from ltlkit.simplify import nnf
-from ltlkit.simulation import direct_simulation, simulation_reduce
-from ltlkit.translation import translate_tgba
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.emptiness import is_empty, product
+from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.simulation import direct_simulation, simulation_reduce
+from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.simplify import nnf
+from ltlkit.translation.degeneralize import degeneralize
+from ltlkit.translation.tableau import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

@@ -6,8 +6,8 @@ import networkx as nx
 import pytest
 from hypothesis import given, settings
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import LtlkitError
 from ltlkit.formats.hoa import from_hoa
 from ltlkit.formats.stats import DEFAULT_STATS, format_stats, nondeterministic_states

@@ -9,24 +9,26 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.algebra import minimize, trim
-from ltlkit.alphabet import Events
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.acceptance import accepts, accepts_finite
+from ltlkit.automata.alphabet import Events
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.minimize import minimize
+from ltlkit.automata.trim import trim
 from ltlkit.errors import AutomatonError, LtlkitError
-from ltlkit.formula import F, Formula, G, Not, Or
-from ltlkit.lasso import Lasso, accepts, accepts_finite, satisfies
-from ltlkit.parser import parse
-from ltlkit.patterns import coverage, reach_avoid, recurrence, sequence
-from ltlkit.task import (
+from ltlkit.ltl.formula import F, Formula, G, Not, Or
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.semantics import Lasso, satisfies
+from ltlkit.patterns.library import coverage, reach_avoid, recurrence, sequence
+from ltlkit.translation.candidates import candidates as _candidates
+from ltlkit.translation.cosafe import translated as _translate
+from ltlkit.translation.task import (
     NoDeterministicAutomatonError,
     TaskAutomaton,
     co_safety_counterexample,
     good_prefixes,
     task_automaton,
 )
-from ltlkit.task.build import _refute
-from ltlkit.task.candidates import candidates as _candidates
-from ltlkit.task.cosafe import translated as _translate
+from ltlkit.translation.task_build import _refute
 from tests.formula_strategies import formulas, lassos
 
 SETTINGS = settings(
@@ -242,7 +244,7 @@ def test_dba_accepts_exactly_the_models(
 def test_exact_constructions_are_never_refuted(f: Formula, events: tuple[str, ...]) -> None:
     sigma = Events(events)
     pos, neg = _translate(f, sigma, "tgba"), _translate(Not(f), sigma, "ba")
-    from ltlkit.task.candidates import as_dba as _as_dba
+    from ltlkit.translation.candidates import as_dba as _as_dba
 
     for how, build in _candidates(f, sigma, _translate(f, sigma, "tgba"), 512):
         if how not in ("translation", "product of parts"):

@@ -19,16 +19,17 @@ import pytest
 from hypothesis import HealthCheck, example, given, reject, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.emptiness import is_empty, product
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.emptiness import is_empty, product
 from ltlkit.errors import LimitError
 from ltlkit.formats.never import to_never
-from ltlkit.formula import Formula, Not
-from ltlkit.lasso import Lasso, accepts
-from ltlkit.parser import parse, parse_many
-from ltlkit.patterns import coverage, reach_avoid, recurrence, sequence
-from ltlkit.printer import to_spin
-from ltlkit.translation import translate
+from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.parser import parse, parse_many
+from ltlkit.ltl.printer import to_spin
+from ltlkit.ltl.semantics import Lasso
+from ltlkit.patterns.library import coverage, reach_avoid, recurrence, sequence
+from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import FIVE_ATOMS, nested_formulas
 from tests.never_reader import read_never

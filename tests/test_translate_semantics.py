@@ -7,10 +7,11 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.formula import Formula, Not
-from ltlkit.lasso import accepts, satisfies
-from ltlkit.translation import translate
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.semantics import satisfies
+from ltlkit.translation.tableau import translate
 from tests.formula_strategies import ATOMS, formulas, lassos
 
 SETTINGS = settings(

@@ -1,4 +1,4 @@
-"""The minimal weak deterministic Büchi automaton (ltlkit.wdba) against the automaton it came from.
+"""The minimal weak deterministic Büchi automaton (translation.wdba) against its source.
 
 Definitions checked: the candidate is deterministic; when :func:`equivalent` accepts
 it, it accepts exactly the words the original automaton accepts (the lasso
@@ -16,14 +16,14 @@ import os
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlkit.alphabet import Events, Propositional
-from ltlkit.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
-from ltlkit.lasso import accepts
-from ltlkit.parser import parse
-from ltlkit.reduce import reduce_automaton
-from ltlkit.simplify import nnf
-from ltlkit.translation import translate_tgba
-from ltlkit.wdba import equivalent, minimize_wdba, powerset
+from ltlkit.automata.acceptance import accepts
+from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.ltl.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.simplify import nnf
+from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.wdba import equivalent, minimize_wdba, powerset
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(

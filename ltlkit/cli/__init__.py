@@ -120,7 +120,7 @@ def _locate(exc: LtlkitError, spec: str) -> None:
     exc.file = spec
     if exc.key and exc.line is None and spec.endswith(".toml"):
         try:
-            from ltlkit.mission import load_mission
+            from ltlkit.spec import load_mission
 
             exc.line = load_mission(spec).source.line_of(exc.key)
         except (LtlkitError, OSError):

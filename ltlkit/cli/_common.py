@@ -13,7 +13,7 @@ from ltlkit.cli._atomic import write_file
 from ltlkit.errors import LtlkitError, LtlSyntaxError
 
 if TYPE_CHECKING:  # the parser (and lark) is imported by the verbs that read formulas
-    from ltlkit.formula import Formula
+    from ltlkit.ltl.formula import Formula
 
 __all__ = [
     "FormulaInput",
@@ -151,7 +151,7 @@ def read_formulas(args: argparse.Namespace, verb: str) -> tuple[list[FormulaInpu
     ``command line``), an unreadable file or a file without formulas is reported
     the same way; the caller decides the exit status.
     """
-    from ltlkit.parser import parse, parse_many
+    from ltlkit.ltl.parser import parse, parse_many
 
     out: list[FormulaInput] = []
     bad = 0

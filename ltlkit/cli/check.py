@@ -10,7 +10,7 @@ from ltlkit.cli._common import add_output_option, iter_nonempty, report
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:
-    from ltlkit.taskfile import TaskInput
+    from ltlkit.formats.taskfile import TaskInput
 
 __all__ = ["register", "add_task_options", "load_input"]
 
@@ -45,7 +45,7 @@ def add_task_options(p: argparse.ArgumentParser) -> None:
 
 def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
     """The task and local event sets of one file."""
-    from ltlkit.taskfile import load_task
+    from ltlkit.formats.taskfile import load_task
 
     local = [list(iter_nonempty([item])) for item in args.local] or None
     return load_task(path, local=local)

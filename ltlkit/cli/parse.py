@@ -8,14 +8,14 @@ from typing import TYPE_CHECKING
 from ltlkit.cli._common import add_formula_options, add_output_option, read_formulas
 
 if TYPE_CHECKING:
-    from ltlkit.formula import Formula
+    from ltlkit.ltl.formula import Formula
 
 __all__ = ["register", "tree_text"]
 
 
 def tree_text(f: Formula, indent: str = "") -> str:
     """The formula as an indented tree, one operator or atom a line."""
-    from ltlkit.printer import atom_text
+    from ltlkit.ltl.printer import atom_text
 
     head = atom_text(f.name) if f.name is not None else f.op.value
     lines = [indent + head]
@@ -24,8 +24,8 @@ def tree_text(f: Formula, indent: str = "") -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ltlkit.printer import to_spot, to_unicode
-    from ltlkit.simplify import nnf, simplify
+    from ltlkit.ltl.printer import to_spot, to_unicode
+    from ltlkit.ltl.simplify import nnf, simplify
 
     inputs, bad = read_formulas(args, "parse")
     show = to_unicode if args.unicode else to_spot

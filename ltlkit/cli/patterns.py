@@ -1,6 +1,6 @@
 """``ltlkit patterns``: list, show and instantiate the specification patterns.
 
-The patterns are those of :mod:`ltlkit.patterns` (the seed paper's four and the
+The patterns are those of :mod:`ltlkit.patterns.library` (the seed paper's four and the
 22 of Menghi et al. 2019); this module only parses arguments and prints.
 """
 
@@ -15,7 +15,7 @@ from ltlkit.cli._common import add_output_option
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:  # the library is imported by the sub-verbs, not by --help
-    from ltlkit.patterns import Pattern
+    from ltlkit.patterns.library import Pattern
 
 __all__ = ["register"]
 
@@ -80,7 +80,7 @@ def _no_subverb(parser: argparse.ArgumentParser) -> int:
 
 
 def _record(p: Pattern) -> dict[str, Any]:
-    from ltlkit.printer import to_spot
+    from ltlkit.ltl.printer import to_spot
 
     return {
         "name": p.name,
@@ -98,7 +98,7 @@ def _record(p: Pattern) -> dict[str, Any]:
 
 
 def _list(args: argparse.Namespace) -> int:
-    from ltlkit.patterns import load_library
+    from ltlkit.patterns.library import load_library
 
     patterns = list(load_library().values())
     if args.family is not None:
@@ -119,7 +119,7 @@ def _list(args: argparse.Namespace) -> int:
 
 
 def _show(args: argparse.Namespace) -> int:
-    from ltlkit.patterns import find, load_library
+    from ltlkit.patterns.library import find, load_library
 
     p = find(load_library(), args.name)
     record = _record(p)
@@ -145,8 +145,8 @@ def _split(text: str) -> tuple[str, str]:
 
 
 def _instantiate(args: argparse.Namespace) -> int:
-    from ltlkit.patterns import find, load_library
-    from ltlkit.printer import to_spot, to_unicode
+    from ltlkit.ltl.printer import to_spot, to_unicode
+    from ltlkit.patterns.library import find, load_library
 
     p = find(load_library(), args.name)
     bare: list[str] = []

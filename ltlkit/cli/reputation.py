@@ -37,7 +37,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ltlkit.mission import load_mission
+    from ltlkit.spec import load_mission
     from reputation.plot import plot_attenuation
     from reputation.ranking import learned_ranking
     from reputation.report import (

@@ -110,7 +110,7 @@ def _status(result) -> int:  # type: ignore[no-untyped-def]
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from ltlkit.mission import load_mission
+    from ltlkit.spec import load_mission
     from reputation.ledger import Ledger
     from sim.pipeline import ledger_state
     from sim.report import format_summary, format_trace, result_dict

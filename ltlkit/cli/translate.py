@@ -17,7 +17,7 @@ from ltlkit.cli._common import (
 from ltlkit.errors import LimitError, LtlkitError
 from ltlkit.progress import ProgressBar
 
-#: Default of ``--max-states`` (the library's ``ltlkit.translation.MAX_STATES``, spelt
+#: Default of ``--max-states`` (the library's ``ltlkit.translation.tableau.MAX_STATES``, spelt
 #: out so that ``--help`` does not import the translator).
 MAX_STATES = 50_000
 
@@ -67,7 +67,7 @@ def add_max_states_option(p: argparse.ArgumentParser) -> None:
 
 def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: ignore[no-untyped-def]
     """Translate one formula with the command line's options; returns (automaton, seconds)."""
-    from ltlkit.translation import translate
+    from ltlkit.translation.tableau import translate
 
     events = command_line_events(args.events)
     limit = getattr(args, "max_states", None) or MAX_STATES

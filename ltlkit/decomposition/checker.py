@@ -17,9 +17,14 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, TypeVar
 
-from ltlkit.algebra import bisimilar, compose, minimize, project, trim
-from ltlkit.alphabet import Events, bits
-from ltlkit.automaton import Automaton
+from ltlkit.automata.alphabet import Events, bits
+from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.compose import compose
+from ltlkit.automata.minimize import minimize
+from ltlkit.automata.project import project
+from ltlkit.automata.reduce import merge_parallel_edges
+from ltlkit.automata.trim import trim
 from ltlkit.decomposition.conditions import (
     Condition,
     check_dc1,
@@ -31,11 +36,10 @@ from ltlkit.decomposition.conditions import (
 )
 from ltlkit.decomposition.report import PROJECTIONS, DecompositionReport, Projection, Subtask
 from ltlkit.errors import AutomatonError, LimitError
-from ltlkit.reduce import merge_parallel_edges
 
 if TYPE_CHECKING:
-    from ltlkit.mission import Mission
-    from ltlkit.taskfile import TaskInput
+    from ltlkit.formats.taskfile import TaskInput
+    from ltlkit.spec import Mission
 
 __all__ = ["check", "decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
 
@@ -216,7 +220,7 @@ def check(
     max_states: int | None = None,
 ) -> DecompositionReport:
     """Decompose a mission: a spec, JSON or HOA file's path, a loaded
-    :class:`~ltlkit.mission.Mission`, or a :class:`~ltlkit.taskfile.TaskInput`.
+    :class:`~ltlkit.spec.Mission`, or a :class:`~ltlkit.formats.taskfile.TaskInput`.
 
     The robots' local event sets and names come with the mission; the options are
     :func:`decompose`'s (``max_states`` by default the spec's ``[task] max_states``,
@@ -229,8 +233,8 @@ def check(
         any error of :func:`decompose`.
     """
     from ltlkit.errors import SpecError
-    from ltlkit.mission import Mission
-    from ltlkit.taskfile import TaskInput, load_task, task_from_mission
+    from ltlkit.formats.taskfile import TaskInput, load_task, task_from_mission
+    from ltlkit.spec import Mission
 
     if isinstance(source, TaskInput):
         item = source

@@ -16,11 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ltlkit.algebra import LTS, bisimulation_classes, shortest_difference
-from ltlkit.algebra.lts import quotient_by
-from ltlkit.algebra.project import epsilon_closure_quotient
-from ltlkit.alphabet import bits
-from ltlkit.automaton import Automaton
+from ltlkit.automata.alphabet import bits
+from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.bisimulation import bisimulation_classes
+from ltlkit.automata.language import shortest_difference
+from ltlkit.automata.lts import LTS, quotient_by
+from ltlkit.automata.project import epsilon_closure_quotient
 from ltlkit.decomposition.witnesses import (
     ChoiceWitness,
     InterleavingWitness,
@@ -209,7 +210,7 @@ def epsilon_view(
 ) -> EpsilonView:
     """The ε-closure projection of ``aut`` onto ``local`` with its bisimulation quotient.
 
-    Built on the ε-components (:func:`~ltlkit.algebra.project.epsilon_closure_quotient`),
+    Built on the ε-components (:func:`~ltlkit.automata.project.epsilon_closure_quotient`),
     never as the up to n² transitions of the full projection.
     """
     lts, comp = epsilon_closure_quotient(aut, local, max_transitions=max_transitions)

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.decomposition.report import DecompositionReport
 from ltlkit.decomposition.witnesses import (
     ChoiceWitness,

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ltlkit.automaton import Automaton
+from ltlkit.automata.automaton import Automaton
 from ltlkit.decomposition.checker import decompose
 from ltlkit.decomposition.report import DecompositionReport, Projection
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from ltlkit.algebra.bisimulation import BisimulationResult
-from ltlkit.automaton import Automaton
+from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.bisimulation import BisimulationResult
 from ltlkit.decomposition.conditions import Condition
 
 __all__ = ["Projection", "Subtask", "DecompositionReport", "PROJECTIONS"]

@@ -8,8 +8,8 @@ proposition, ``alive``, true along the word and false for ever after it (see
 
 from __future__ import annotations
 
-from ltlkit.alphabet import Alphabet
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Alphabet
+from ltlkit.automata.automaton import Automaton, Edge
 
 __all__ = ["decode_finite"]
 

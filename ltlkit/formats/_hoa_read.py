@@ -1,4 +1,4 @@
-"""One HOA parse tree to an :class:`~ltlkit.automaton.Automaton`.
+"""One HOA parse tree to an :class:`~ltlkit.automata.automaton.Automaton`.
 
 Checks what the grammar cannot (counts, indices, duplicate header items),
 evaluates labels over the chosen alphabet, maps the acceptance condition to
@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from ltlkit.alphabet import Alphabet, Events, Propositional
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Alphabet, Events, Propositional
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import LtlkitError
 from ltlkit.formats._hoa_finite import decode_finite
 from ltlkit.formats._hoa_raw import (

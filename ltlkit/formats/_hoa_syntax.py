@@ -4,7 +4,7 @@ The grammar is ``grammars/hoa.lark`` (LALR).  Before parsing, comments (which
 nest) and automata cut short by ``--ABORT--`` are replaced by blanks, keeping
 every line and column where it was, so error positions point into the
 original text.  Each :class:`lark.Tree` returned is one automaton; turning it
-into an :class:`~ltlkit.automaton.Automaton` is the job of
+into an :class:`~ltlkit.automata.automaton.Automaton` is the job of
 :mod:`ltlkit.formats.hoa`.
 """
 

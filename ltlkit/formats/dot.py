@@ -20,8 +20,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from ltlkit.alphabet import bits
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import bits
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError
 
 __all__ = ["to_dot", "dot_string", "marks_html", "MARK_COLORS"]
@@ -92,7 +92,7 @@ def to_dot(aut: Automaton, *, title: str | None = None,
         The diagram's heading (default: the automaton's name, if any), shown
         above the acceptance condition.
     highlight_states, highlight_edges:
-        States, and edges (an :class:`~ltlkit.automaton.Edge`, or ``(src, dst)``
+        States, and edges (an :class:`~ltlkit.automata.automaton.Edge`, or ``(src, dst)``
         for every edge between the two states) to draw bold in ``color``.
 
     Raises

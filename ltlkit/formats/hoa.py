@@ -25,8 +25,8 @@ still reads exactly the same language, and a header ``ltlkit-semantics:``
 
 Examples
 --------
->>> from ltlkit.alphabet import Propositional
->>> from ltlkit.automaton import Automaton, Edge
+>>> from ltlkit.automata.alphabet import Propositional
+>>> from ltlkit.automata.automaton import Automaton, Edge
 >>> ab = Propositional(("a",))
 >>> aut = Automaton(alphabet=ab, num_states=1, initial=(0,), num_sets=1,
 ...                 edges=(Edge(0, ab.atom("a"), 0, 1), Edge(0, ab.negate(ab.atom("a")), 0)))
@@ -53,8 +53,8 @@ import re
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from ltlkit.alphabet import Alphabet, Cube, bits
-from ltlkit.automaton import Automaton
+from ltlkit.automata.alphabet import Alphabet, Cube, bits
+from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import FormatError
 
 if TYPE_CHECKING:  # the reader (and lark) is imported by from_hoa, not by to_hoa
@@ -119,7 +119,7 @@ def to_hoa(aut: Automaton) -> str:
     The ``properties:`` line lists ``trans-labels explicit-labels``, then
     ``state-acc`` (no edge carries marks) or ``trans-acc`` (no state does),
     ``deterministic`` and ``complete`` when they hold, and the automaton's own
-    :attr:`~ltlkit.automaton.Automaton.properties` that are HOA identifiers.
+    :attr:`~ltlkit.automata.automaton.Automaton.properties` that are HOA identifiers.
     """
     alphabet = aut.alphabet
     finite = aut.semantics == "finite"

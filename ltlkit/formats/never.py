@@ -42,8 +42,8 @@ from __future__ import annotations
 
 import re
 
-from ltlkit.alphabet import Alphabet, Cube, bits
-from ltlkit.automaton import Automaton, Edge
+from ltlkit.automata.alphabet import Alphabet, Cube, bits
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError
 from ltlkit.formats.hoa import cube_order
 

@@ -24,8 +24,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ltlkit.alphabet import popcount
-from ltlkit.automaton import Automaton
+from ltlkit.automata.alphabet import popcount
+from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import LtlkitError
 
 __all__ = ["format_stats", "DEFAULT_STATS", "nondeterministic_states"]

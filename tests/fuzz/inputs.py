@@ -149,8 +149,8 @@ _TOKENS = [
 def _formula_text(draw: st.DrawFn) -> str:
     import random
 
-    from ltlkit.printer import to_spot, to_unicode
-    from ltlkit.randltl import random_formula
+    from ltlkit.ltl.printer import to_spot, to_unicode
+    from ltlkit.ltl.randltl import random_formula
 
     rng = random.Random(draw(st.integers(0, 2**32)))
     f = random_formula(rng, draw(st.integers(1, 12)), ATOMS)
@@ -168,7 +168,7 @@ FORMULAS = st.one_of(
 @st.composite
 def _hoa_text(draw: st.DrawFn) -> str:
     from ltlkit.formats import to_hoa
-    from ltlkit.translation import translate
+    from ltlkit.translation.tableau import translate
 
     text = draw(_formula_text())
     try:

@@ -1,0 +1,76 @@
+"""Backward direct simulation (cosimulation): merge states that co-simulate each other.
+
+``q`` *co-simulates* ``p`` when ``q`` is initial if ``p`` is, carries at least
+the state marks of ``p``, and every edge ``p' --a, M--> p`` into ``p`` is matched
+by edges ``q' --a, M'--> q`` into ``q`` with ``M ⊆ M'`` and ``q'`` co-simulating
+``p'``: the direct simulation of the reversed automaton, initial states marked.
+States that co-simulate each other can be merged without changing the language
+(Somenzi & Bloem, *Efficient Büchi automata from LTL formulae*, CAV 2000,
+"reverse simulation"; Clemente & Mayr, LMCS 2019, backward direct simulation;
+Spot alternates it with forward simulation).  Only the quotient is used: pruning
+edges with a backward simulation is not sound on its own.
+"""
+
+from __future__ import annotations
+
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.simulation import (
+    MAX_SIMULATION_STATES,
+    direct_simulation,
+    mutual_classes,
+    simulation_reduce,
+)
+
+__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations"]
+
+
+def cosimulation(aut: Automaton) -> list[int]:
+    """For each state ``p`` the bitset of the states that co-simulate it."""
+    flag = 1 << aut.num_sets
+    init = set(aut.initial)
+    reverse = Automaton(
+        alphabet=aut.alphabet,
+        num_states=aut.num_states,
+        initial=tuple(range(min(1, aut.num_states))),
+        edges=tuple(Edge(e.dst, e.label, e.src, e.marks) for e in aut.edges),
+        num_sets=aut.num_sets + 1,
+        state_marks=tuple(
+            m | (flag if q in init else 0) for q, m in enumerate(aut.state_marks)
+        ),
+    )
+    return direct_simulation(reverse)
+
+
+def cosimulation_quotient(aut: Automaton) -> Automaton:
+    """The quotient of ``aut`` by mutual cosimulation (every member's edges kept)."""
+    if aut.semantics != "omega" or aut.num_states < 2:
+        return aut
+    n = aut.num_states
+    cls, reps = mutual_classes(cosimulation(aut))
+    if len(reps) == n:
+        return aut
+    grouped: dict[tuple[int, int, int], int] = {}
+    for e in aut.edges:
+        key = (cls[e.src], cls[e.dst], e.marks)
+        grouped[key] = grouped.get(key, 0) | e.label
+    return aut.replace(
+        num_states=len(reps),
+        initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
+        edges=tuple(Edge(s, label, d, m) for (s, d, m), label in grouped.items()),
+        state_marks=tuple(aut.state_marks[p] for p in reps),
+        state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
+    )
+
+
+def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
+    """Forward (:func:`~ltlkit.automata.simulation.simulation_reduce`) and backward reductions in
+    turn, each followed by :func:`~ltlkit.automata.reduce.reduce_automaton`, until stable."""
+    while True:
+        before = (aut.num_states, len(aut.edges), aut.num_sets)
+        aut = simulation_reduce(aut, keep_acceptance=keep_acceptance)
+        if aut.num_states > MAX_SIMULATION_STATES:
+            return aut
+        aut = reduce_automaton(cosimulation_quotient(aut), keep_acceptance=keep_acceptance)
+        if (aut.num_states, len(aut.edges), aut.num_sets) == before:
+            return aut

@@ -1,0 +1,152 @@
+"""Direct simulation: merge simulation-equivalent states and prune dominated edges.
+
+A state ``q`` *directly simulates* ``p`` (``p ≤ q``) when ``q`` carries at least
+the state marks of ``p`` and every edge ``p --a, M--> p'`` is matched, letter by
+letter, by edges ``q --a, M'--> q'`` with ``M ⊆ M'`` and ``p' ≤ q'`` (marks of an
+edge include its source's state marks).  The relation is the greatest fixpoint
+of that condition (Dill, Hu & Wong-Toi 1991; for transition-based generalized
+Büchi automata as in Somenzi & Bloem, *Efficient Büchi automata from LTL
+formulae*, CAV 2000, and Spot's iterated simulation, Babiak et al., TACAS 2013).
+
+Two reductions follow, both language preserving for direct simulation:
+
+* states that simulate each other are merged (the quotient keeps every edge of
+  every member);
+* on each letter an edge is dropped when another edge of the same state goes to
+  a state that strictly simulates its target with at least its marks, or to the
+  same target with strictly more marks ("little brothers", Somenzi & Bloem §4;
+  Clemente & Mayr, *Efficient reduction of nondeterministic automata with
+  application to language inclusion testing*, LMCS 2019, pruning with the
+  strict direct simulation on targets).
+
+:func:`simulation_reduce` applies both, trims, and iterates until nothing changes.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.reduce import reduce_automaton
+
+__all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simulation_reduce"]
+
+#: Automata larger than this are left alone (the fixpoint is quadratic in states).
+MAX_SIMULATION_STATES = 400
+
+
+def direct_simulation(aut: Automaton) -> list[int]:
+    """For each state ``p`` the bitset of the states ``q`` with ``p ≤ q``.
+
+    A pair is checked again only when a pair of successors of its two states has
+    just been removed (the usual worklist refinement of the greatest fixpoint).
+    """
+    n = aut.num_states
+    sm = aut.state_marks
+    out = [[(e.label, e.marks | sm[e.src], e.dst) for e in aut.out[p]] for p in range(n)]
+    preds: list[set[int]] = [set() for _ in range(n)]
+    for e in aut.edges:
+        preds[e.dst].add(e.src)
+    enabled = [0] * n
+    for p in range(n):
+        for label, _, _ in out[p]:
+            enabled[p] |= label
+    sim = [0] * n
+    for p in range(n):
+        for q in range(n):
+            if sm[p] & ~sm[q] == 0 and enabled[p] & ~enabled[q] == 0:
+                sim[p] |= 1 << q
+
+    def matched(p: int, q: int) -> bool:
+        for label, marks, dst in out[p]:
+            cover = 0
+            better = sim[dst]
+            for label2, marks2, dst2 in out[q]:
+                if marks & ~marks2 == 0 and better >> dst2 & 1:
+                    cover |= label2
+            if label & ~cover:
+                return False
+        return True
+
+    work = deque((p, q) for p in range(n) for q in range(n) if q != p and sim[p] >> q & 1)
+    queued = [sim[p] & ~(1 << p) for p in range(n)]
+    while work:
+        p, q = work.popleft()
+        queued[p] &= ~(1 << q)
+        if matched(p, q):
+            continue
+        sim[p] &= ~(1 << q)
+        for p2 in preds[p]:
+            for q2 in preds[q]:
+                if p2 != q2 and sim[p2] >> q2 & 1 and not queued[p2] >> q2 & 1:
+                    queued[p2] |= 1 << q2
+                    work.append((p2, q2))
+    return sim
+
+
+def mutual_classes(sim: list[int]) -> tuple[list[int], list[int]]:
+    """The classes of mutual simulation (``p`` and ``q`` simulate each other) of a
+    preorder given as bitsets (``sim[p] >> q & 1``: ``q`` simulates ``p``):
+    ``(class of each state, the smallest member of each class)``."""
+    n = len(sim)
+    cls = [-1] * n
+    reps: list[int] = []
+    for p in range(n):
+        if cls[p] >= 0:
+            continue
+        cls[p] = len(reps)
+        for q in range(p + 1, n):
+            if cls[q] < 0 and sim[p] >> q & 1 and sim[q] >> p & 1:
+                cls[q] = len(reps)
+        reps.append(p)
+    return cls, reps
+
+
+def simulation_quotient(aut: Automaton) -> Automaton:
+    """Merge mutually simulating states and prune dominated edges (one round)."""
+    sim = direct_simulation(aut)
+    n = aut.num_states
+    cls, reps = mutual_classes(sim)
+    k = len(reps)
+    # The simulation between classes (members of a class simulate the same states).
+    above = [0] * k
+    for c, p in enumerate(reps):
+        for q in range(n):
+            if sim[p] >> q & 1:
+                above[c] |= 1 << cls[q]
+    grouped: dict[tuple[int, int, int], int] = {}
+    for e in aut.edges:
+        key = (cls[e.src], cls[e.dst], e.marks | aut.state_marks[e.src])
+        grouped[key] = grouped.get(key, 0) | e.label
+    by_src: list[list[tuple[int, int, int]]] = [[] for _ in range(k)]
+    for (s, d, m), label in grouped.items():
+        by_src[s].append((label, d, m))
+    edges: list[Edge] = []
+    for s in range(k):
+        for label, d, m in by_src[s]:
+            for label2, d2, m2 in by_src[s]:
+                if (d2, m2) == (d, m) or m & ~m2 or not above[d] >> d2 & 1:
+                    continue
+                # (d2, m2) dominates (d, m): d2 simulates d, and the pair differs.
+                label &= ~label2
+            if label:
+                edges.append(Edge(s, label, d, m & ~aut.state_marks[reps[s]]))
+    return aut.replace(
+        num_states=k,
+        initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
+        edges=tuple(edges),
+        state_marks=tuple(aut.state_marks[p] for p in reps),
+        state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
+    )
+
+
+def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
+    """Alternate :func:`simulation_quotient` and :func:`~.reduce.reduce_automaton` until stable."""
+    if aut.semantics != "omega":
+        return aut
+    while aut.num_states <= MAX_SIMULATION_STATES:
+        before = (aut.num_states, len(aut.edges), aut.num_sets)
+        aut = reduce_automaton(simulation_quotient(aut), keep_acceptance=keep_acceptance)
+        if (aut.num_states, len(aut.edges), aut.num_sets) == before:
+            break
+    return aut

@@ -1,0 +1,1 @@
+"""LTL formulas: syntax tree, parser, printers, simplification, implication, lasso semantics."""

@@ -1,0 +1,172 @@
+"""Pure eventualities, pure universalities and the rewriting rules they allow.
+
+Etessami & Holzmann (*Optimizing Büchi automata*, CONCUR 2000) and Somenzi &
+Bloem (CAV 2000) call a formula a *pure eventuality* when it is equivalent to
+``F`` of itself (whether it holds does not depend on any finite prefix being
+skipped), and a *pure universality* when it is equivalent to ``G`` of itself;
+Babiak, Křetínský, Řehák & Strejček (*LTL to Büchi automata translation: fast and
+more deterministic*, TACAS 2012) add *suspendable* formulas, both at once (such as
+``G F a`` and ``F G a``), which may be moved in and out of any temporal context.
+The syntactic classes (sound, not complete) are those of Spot's
+``is_eventual`` / ``is_universal``.
+
+The rules, each an LTL equivalence, in the orientation that gives the translator
+fewer states (``G F a`` costs no state at all, only an acceptance set):
+
+* ``G(a & e) = G a & G F e`` and ``G X e = G F X e`` for a pure eventuality ``e``;
+* ``F X u = F G X u`` for a pure universality ``u``;
+* ``G F(a & e) = G F a & G F e``;
+* ``G F X a = G F a``, ``F G X a = F G a`` (``X`` is suspended under ``GF``/``FG``),
+  ``G F(a U b) = G F b``;
+* ``X s = s``, ``F(a & s) = F a & s``, ``G(a | s) = G a | s`` for a suspendable ``s``;
+* last (:func:`first_occurrences`, outside ``G F``): ``F(a & e) = !a U (a & e)``
+  for a Boolean ``a`` (its first occurrence will do), and ``G a | (a U b) = a W b``.
+"""
+
+from __future__ import annotations
+
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, W, make
+
+__all__ = ["is_eventual", "is_universal", "is_suspendable", "EVENTUAL_RULES", "first_occurrences"]
+
+
+def is_eventual(f: Formula) -> bool:
+    """A pure eventuality (``f`` ≡ ``F f``), shown syntactically."""
+    op = f.op
+    if op is Op.F:
+        return True
+    if op in (Op.AND, Op.OR):
+        return all(is_eventual(a) for a in f.args)
+    if op is Op.X:
+        return is_eventual(f.args[0])
+    if op is Op.U:  # a U e = e when e is a pure eventuality
+        return is_eventual(f.args[1])
+    if op is Op.G:  # G e for an eventuality e is G F ..., a suspendable formula
+        return is_eventual(f.args[0])
+    return False
+
+
+def is_universal(f: Formula) -> bool:
+    """A pure universality (``f`` ≡ ``G f``), shown syntactically."""
+    op = f.op
+    if op is Op.G:
+        return True
+    if op in (Op.AND, Op.OR):
+        return all(is_universal(a) for a in f.args)
+    if op is Op.X:
+        return is_universal(f.args[0])
+    if op is Op.R:  # a R u = u when u is a pure universality
+        return is_universal(f.args[1])
+    if op is Op.F:  # F u for a universality u is F G ..., a suspendable formula
+        return is_universal(f.args[0])
+    return False
+
+
+def is_suspendable(f: Formula) -> bool:
+    """Both a pure eventuality and a pure universality (e.g. ``G F a``, ``F G a``)."""
+    return is_eventual(f) and is_universal(f)
+
+
+def _temporal(f: Formula) -> bool:
+    return not f.is_boolean
+
+
+def _g_eventual(f: Formula) -> Formula | None:
+    """G X e = G F X e; G(a & e) = G a & G F e (e a pure eventuality); then
+    ``G F X e = G F e``."""
+    if f.op is not Op.G:
+        return None
+    a = f.args[0]
+    if a.op is Op.X and is_eventual(a):
+        return G(F(a))
+    if a.op is Op.AND:
+        ev = [x for x in a.args if is_eventual(x) and x.op is not Op.G]
+        if ev and len(ev) < len(a.args) or len(ev) > 1:
+            rest = [x for x in a.args if x not in ev]
+            return And(G(And(*rest)), *(G(F(x)) if x.op is not Op.F else G(x) for x in ev))
+    return None
+
+
+def _f_universal(f: Formula) -> Formula | None:
+    """F X u = F G X u (u a pure universality); then ``F G X u = F G u``."""
+    if f.op is Op.F and f.args[0].op is Op.X and is_universal(f.args[0]):
+        return F(G(f.args[0]))
+    return None
+
+
+def _gf_fg(f: Formula) -> Formula | None:
+    """G F X a = G F a; F G X a = F G a; G F(a U b) = G F b; G F(a & e) = G F a & G F e."""
+    if f.op not in (Op.G, Op.F) or f.args[0].op not in (Op.F, Op.G) or f.args[0].op is f.op:
+        return None
+    inner = f.args[0].args[0]
+    outer, middle = (G, F) if f.op is Op.G else (F, G)
+    if inner.op is Op.X:
+        return outer(middle(inner.args[0]))
+    if f.op is Op.G and inner.op is Op.U:  # G F(a U b) = G F b
+        return G(F(inner.args[1]))
+    if f.op is Op.G and inner.op is Op.AND:
+        picked = [x for x in inner.args if is_eventual(x)]
+        if picked and len(picked) < len(inner.args) or len(picked) > 1:
+            rest = [x for x in inner.args if x not in picked]
+            return And(G(F(And(*rest))), *(G(F(x)) for x in picked))
+    return None
+
+
+def _suspended(f: Formula) -> Formula | None:
+    """X s = s; F(a & s) = F a & s; G(a | s) = G a | s (s suspendable)."""
+    if f.op is Op.X and is_suspendable(f.args[0]):
+        return f.args[0]
+    if f.op is Op.F and f.args[0].op is Op.AND:
+        s = [x for x in f.args[0].args if _temporal(x) and is_suspendable(x)]
+        if s and len(s) < len(f.args[0].args):
+            rest = [x for x in f.args[0].args if x not in s]
+            return And(F(And(*rest)), *s)
+    if f.op is Op.G and f.args[0].op is Op.OR:
+        s = [x for x in f.args[0].args if _temporal(x) and is_suspendable(x)]
+        if s and len(s) < len(f.args[0].args):
+            rest = [x for x in f.args[0].args if x not in s]
+            return Or(G(Or(*rest)), *s)
+    return None
+
+
+def first_occurrences(f: Formula) -> Formula:
+    """The last rewriting, top-down, outside ``G F`` (where ``F`` is cheaper):
+    ``F(a & e) = !a U (a & e)`` for a Boolean ``a`` and a pure eventuality ``e``
+    (the first ``a`` will do, as ``e`` still holds there), which makes the
+    automaton wait on ``!a`` deterministically; then ``G a | (a U b) = a W b``."""
+    memo: dict[Formula, Formula] = {}
+
+    def walk(g: Formula) -> Formula:
+        found = memo.get(g)
+        if found is not None:
+            return found
+        if g.is_boolean or not g.args or (g.op is Op.G and g.args[0].op is Op.F):
+            out = g
+        else:
+            out = g
+            if g.op is Op.F and g.args[0].op is Op.AND and not g.args[0].is_boolean:
+                parts = g.args[0].args
+                boolean = [x for x in parts if x.is_boolean]
+                if boolean and all(x.is_boolean or is_eventual(x) for x in parts):
+                    out = U(Not(And(*boolean)), g.args[0])  # decided on the original children
+            out = make(out.op, (walk(a) for a in out.args))
+            if out.op is Op.OR:
+                out = _fold_weak_until(out)
+        memo[g] = out
+        return out
+
+    return walk(f)
+
+
+def _fold_weak_until(f: Formula) -> Formula:
+    for g in f.args:
+        if g.op is Op.G:
+            for u in f.args:
+                if u.op is Op.U and u.args[0] is g.args[0]:
+                    rest = [x for x in f.args if x is not g and x is not u]
+                    return Or(W(u.args[0], u.args[1]), *rest)
+    return f
+
+
+#: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
+EVENTUAL_RULES = (_suspended, _gf_fg, _g_eventual, _f_universal)

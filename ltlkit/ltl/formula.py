@@ -1,0 +1,320 @@
+"""LTL formulas: an immutable, hash-consed abstract syntax tree.
+
+Equal formulas are one object (as in Spot), so ``f is g`` is structural equality
+and formulas are cheap dictionary keys.  The constructors normalise only what is
+free and obviously equivalent: n-ary ``&`` and ``|`` are flattened, their operands
+sorted and deduplicated, ``true``/``false`` absorbed, ``x & !x`` and ``x | !x``
+folded, and ``!!x`` is ``x``.  Every other rewriting lives in
+:mod:`ltlkit.ltl.simplify`, one tested rule at a time.
+
+Examples
+--------
+>>> a, b = ap("a"), ap("b")
+>>> And(b, a) is And(a, And(b, a))
+True
+>>> str(U(a, F(b)))
+'a U Fb'
+"""
+
+from __future__ import annotations
+
+import enum
+import weakref
+from collections.abc import Iterable, Iterator
+from typing import ClassVar
+
+__all__ = [
+    "Op",
+    "Formula",
+    "TRUE",
+    "FALSE",
+    "ap",
+    "Not",
+    "And",
+    "Or",
+    "Xor",
+    "Implies",
+    "Equiv",
+    "X",
+    "F",
+    "G",
+    "U",
+    "R",
+    "W",
+    "M",
+    "make",
+]
+
+
+class Op(enum.Enum):
+    """The operators of LTL; the value is the Spot-syntax spelling."""
+
+    TRUE = "true"
+    FALSE = "false"
+    AP = "ap"
+    NOT = "!"
+    AND = "&"
+    OR = "|"
+    XOR = "xor"
+    IMPLIES = "->"
+    EQUIV = "<->"
+    X = "X"
+    F = "F"
+    G = "G"
+    U = "U"
+    R = "R"
+    W = "W"
+    M = "M"
+
+
+UNARY_OPS = frozenset({Op.NOT, Op.X, Op.F, Op.G})
+BINARY_OPS = frozenset({Op.XOR, Op.IMPLIES, Op.EQUIV, Op.U, Op.R, Op.W, Op.M})
+NARY_OPS = frozenset({Op.AND, Op.OR})
+TEMPORAL_OPS = frozenset({Op.X, Op.F, Op.G, Op.U, Op.R, Op.W, Op.M})
+
+# Sort rank of operators inside & and |: atoms and Boolean parts first, as Spot does.
+_RANK = {op: i for i, op in enumerate(Op)}
+
+
+class Formula:
+    """One node of an LTL formula.  Build formulas with the module's constructors.
+
+    Attributes
+    ----------
+    op : Op
+        The operator at the root.
+    args : tuple[Formula, ...]
+        The operands (empty for constants and atoms).
+    name : str | None
+        The atom's name when ``op is Op.AP``.
+    """
+
+    __slots__ = ("op", "args", "name", "key", "size", "_hash", "_boolean", "__weakref__")
+
+    op: Op
+    args: tuple[Formula, ...]
+    name: str | None
+    key: str
+    size: int
+    _hash: int
+    _boolean: bool
+
+    _table: ClassVar[weakref.WeakValueDictionary[tuple[object, ...], Formula]] = (
+        weakref.WeakValueDictionary()
+    )
+
+    def __new__(cls, op: Op, args: tuple[Formula, ...] = (), name: str | None = None) -> Formula:
+        ident = (op, name, args)
+        found = cls._table.get(ident)
+        if found is not None:
+            return found
+        self = object.__new__(cls)
+        object.__setattr__(self, "op", op)
+        object.__setattr__(self, "args", args)
+        object.__setattr__(self, "name", name)
+        if op is Op.AP:
+            key = "a" + repr(name)
+        else:
+            key = op.value + "(" + ",".join(a.key for a in args) + ")"
+        object.__setattr__(self, "key", key)
+        object.__setattr__(self, "size", 1 + sum(a.size for a in args))
+        object.__setattr__(self, "_hash", hash(key))
+        boolean = op not in TEMPORAL_OPS and all(a._boolean for a in args)
+        object.__setattr__(self, "_boolean", boolean)
+        cls._table[ident] = self
+        return self
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("formulas are immutable")
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __lt__(self, other: Formula) -> bool:
+        return sort_key(self) < sort_key(other)
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (Formula, (self.op, self.args, self.name))
+
+    def __repr__(self) -> str:
+        return f"Formula({str(self)!r})"
+
+    def __str__(self) -> str:
+        from ltlkit.ltl.printer import to_spot
+
+        return to_spot(self)
+
+    # Queries -----------------------------------------------------------------
+
+    @property
+    def is_boolean(self) -> bool:
+        """True when the formula has no temporal operator."""
+        return self._boolean
+
+    @property
+    def is_literal(self) -> bool:
+        """An atom or a negated atom."""
+        return self.op is Op.AP or (self.op is Op.NOT and self.args[0].op is Op.AP)
+
+    def atoms(self) -> tuple[str, ...]:
+        """The atomic propositions, in order of first appearance (left to right)."""
+        seen: dict[str, None] = {}
+        for node in self.walk():
+            if node.op is Op.AP:
+                assert node.name is not None
+                seen.setdefault(node.name, None)
+        return tuple(seen)
+
+    def walk(self) -> Iterator[Formula]:
+        """Every node, pre-order, each distinct subformula once."""
+        seen: set[int] = set()
+        stack = [self]
+        while stack:
+            node = stack.pop()
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+            yield node
+            stack.extend(reversed(node.args))
+
+
+def sort_key(f: Formula) -> tuple[int, int, str]:
+    """Order of operands inside ``&``/``|``: Boolean first, then by size and text."""
+    return (0 if f.is_boolean else 1, f.size, f.key)
+
+
+TRUE = Formula(Op.TRUE)
+FALSE = Formula(Op.FALSE)
+
+
+def ap(name: str) -> Formula:
+    """The atomic proposition (or event) called ``name``."""
+    if not isinstance(name, str) or not name:
+        raise ValueError("an atomic proposition needs a non-empty name")
+    return Formula(Op.AP, (), name)
+
+
+def Not(f: Formula) -> Formula:
+    """``!f``, with ``!true = false``, ``!false = true`` and ``!!f = f``."""
+    if f is TRUE:
+        return FALSE
+    if f is FALSE:
+        return TRUE
+    if f.op is Op.NOT:
+        return f.args[0]
+    return Formula(Op.NOT, (f,))
+
+
+def _nary(op: Op, unit: Formula, zero: Formula, operands: Iterable[Formula]) -> Formula:
+    flat: set[Formula] = set()
+    for f in operands:
+        if f is zero:
+            return zero
+        if f is unit:
+            continue
+        if f.op is op:
+            flat.update(f.args)
+        else:
+            flat.add(f)
+    for f in flat:
+        if f.op is Op.NOT and f.args[0] in flat:
+            return zero
+    if not flat:
+        return unit
+    if len(flat) == 1:
+        return next(iter(flat))
+    return Formula(op, tuple(sorted(flat, key=sort_key)))
+
+
+def And(*operands: Formula) -> Formula:
+    """Conjunction of any number of formulas (``And()`` is ``true``)."""
+    return _nary(Op.AND, TRUE, FALSE, operands)
+
+
+def Or(*operands: Formula) -> Formula:
+    """Disjunction of any number of formulas (``Or()`` is ``false``)."""
+    return _nary(Op.OR, FALSE, TRUE, operands)
+
+
+def _ordered(a: Formula, b: Formula) -> tuple[Formula, Formula]:
+    return (a, b) if sort_key(a) <= sort_key(b) else (b, a)
+
+
+def Xor(a: Formula, b: Formula) -> Formula:
+    """``a xor b`` (commutative: operands are kept in canonical order)."""
+    return Formula(Op.XOR, _ordered(a, b))
+
+
+def Equiv(a: Formula, b: Formula) -> Formula:
+    """``a <-> b`` (commutative: operands are kept in canonical order)."""
+    return Formula(Op.EQUIV, _ordered(a, b))
+
+
+def Implies(a: Formula, b: Formula) -> Formula:
+    """``a -> b``."""
+    return Formula(Op.IMPLIES, (a, b))
+
+
+def X(f: Formula) -> Formula:
+    """Next: ``X f``."""
+    return Formula(Op.X, (f,))
+
+
+def F(f: Formula) -> Formula:
+    """Eventually: ``F f``."""
+    return Formula(Op.F, (f,))
+
+
+def G(f: Formula) -> Formula:
+    """Always: ``G f``."""
+    return Formula(Op.G, (f,))
+
+
+def U(a: Formula, b: Formula) -> Formula:
+    """Strong until: ``a U b``."""
+    return Formula(Op.U, (a, b))
+
+
+def R(a: Formula, b: Formula) -> Formula:
+    """Weak release: ``a R b``, the dual of U."""
+    return Formula(Op.R, (a, b))
+
+
+def W(a: Formula, b: Formula) -> Formula:
+    """Weak until: ``a W b = (a U b) | G a``."""
+    return Formula(Op.W, (a, b))
+
+
+def M(a: Formula, b: Formula) -> Formula:
+    """Strong release: ``a M b = b U (a & b)``."""
+    return Formula(Op.M, (a, b))
+
+
+_BUILDERS = {
+    Op.NOT: Not,
+    Op.X: X,
+    Op.F: F,
+    Op.G: G,
+    Op.XOR: Xor,
+    Op.EQUIV: Equiv,
+    Op.IMPLIES: Implies,
+    Op.U: U,
+    Op.R: R,
+    Op.W: W,
+    Op.M: M,
+}
+
+
+def make(op: Op, args: Iterable[Formula]) -> Formula:
+    """Rebuild a node of operator ``op`` over new operands (used by rewriters)."""
+    args = tuple(args)
+    if op is Op.AND:
+        return And(*args)
+    if op is Op.OR:
+        return Or(*args)
+    if op in (Op.TRUE, Op.FALSE, Op.AP):
+        raise ValueError(f"{op.name} has no operands")
+    return _BUILDERS[op](*args)  # type: ignore[operator]

@@ -1,0 +1,123 @@
+"""Rewriting rules folded by syntactic implication (Somenzi & Bloem, CAV 2000, §3).
+
+When :class:`~ltlkit.ltl.implication.Implication` shows ``a -> b`` the following are
+equivalences of LTL, each making the formula smaller:
+
+* ``a & b = a`` and ``a | b = b``;
+* ``a & (b | c) = a & c`` when ``a -> !b``; ``a | (b & c) = a | c`` when ``!a -> b``;
+* ``a & ((b & c) | d) = a & (c | d)`` when ``a -> b`` (``b`` is known in ``a``'s context);
+* ``a U b = b`` and ``a W b = b`` when ``a -> b``; ``a R b = b`` and ``a M b = b``
+  when ``b -> a``; ``a U b = F b`` (and ``a W b = true``) when ``!a -> b``;
+  ``a R b = G b`` (and ``a M b = false``) when ``b -> !a``.
+
+Implications are decided over the propositional alphabet of the formula's atoms,
+which makes them valid for the event alphabet as well (every event letter is a
+valuation).  Formulas with more atoms than a propositional alphabet holds are
+left alone.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from ltlkit.automata.alphabet import MAX_ATOMS, Propositional
+from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or
+from ltlkit.ltl.implication import Implication
+
+__all__ = ["IMPLIED_RULES"]
+
+#: Operands of ``&`` / ``|`` beyond which the quadratic rules are not tried.
+MAX_OPERANDS = 16
+
+
+@lru_cache(maxsize=64)
+def _checker(atoms: tuple[str, ...]) -> Implication:
+    return Implication(Propositional(atoms))
+
+
+def _implies(a: Formula, b: Formula, atoms: tuple[str, ...]) -> bool:
+    return _checker(atoms).implies(a, b)
+
+
+def _negation(f: Formula) -> Formula:
+    from ltlkit.ltl.simplify import nnf
+
+    return nnf(Formula(Op.NOT, (f,)))
+
+
+def _atoms(f: Formula) -> tuple[str, ...] | None:
+    atoms = tuple(sorted(f.atoms()))
+    return atoms if len(atoms) <= MAX_ATOMS else None
+
+
+def _connective(f: Formula) -> Formula | None:
+    """The rules for ``&`` and ``|``."""
+    if f.op not in (Op.AND, Op.OR) or len(f.args) > MAX_OPERANDS or f.is_boolean:
+        return None
+    atoms = _atoms(f)
+    if atoms is None:
+        return None
+    args = list(f.args)
+    conj = f.op is Op.AND
+    for i, a in enumerate(args):
+        for j, b in enumerate(args):
+            if i == j:
+                continue
+            # a & b = a when a -> b;  a | b = b when a -> b (drop a).
+            if conj and _implies(a, b, atoms):
+                return And(*(x for k, x in enumerate(args) if k != j))
+            if not conj and _implies(a, b, atoms):
+                return Or(*(x for k, x in enumerate(args) if k != i))
+    for i, a in enumerate(args):
+        for j, b in enumerate(args):
+            if i == j or b.op is not (Op.OR if conj else Op.AND):
+                continue
+            new = _in_context(a, b, conj, atoms)
+            if new is not None:
+                return (And if conj else Or)(*(new if k == j else x for k, x in enumerate(args)))
+    return None
+
+
+def _in_context(a: Formula, b: Formula, conj: bool, atoms: tuple[str, ...]) -> Formula | None:
+    """``b`` (a ``|`` under ``&``, or a ``&`` under ``|``) simplified knowing ``a`` (or ``!a``)."""
+    if conj:
+        parts = list(b.args)
+        for k, c in enumerate(parts):
+            if _implies(a, _negation(c), atoms):  # a & (c | d) = a & d when a -> !c
+                return Or(*(x for m, x in enumerate(parts) if m != k))
+            if c.op is Op.AND:  # a & ((c1 & c2) | d) = a & (c2 | d) when a -> c1
+                kept = [x for x in c.args if not _implies(a, x, atoms)]
+                if len(kept) < len(c.args):
+                    return Or(*(And(*kept) if m == k else x for m, x in enumerate(parts)))
+        return None
+    na = _negation(a)
+    parts = list(b.args)
+    for k, c in enumerate(parts):
+        if _implies(na, c, atoms):  # a | (c & d) = a | d when !a -> c
+            return And(*(x for m, x in enumerate(parts) if m != k))
+    return None
+
+
+def _binary(f: Formula) -> Formula | None:
+    """The rules for ``U``, ``W``, ``R`` and ``M``."""
+    if f.op not in (Op.U, Op.W, Op.R, Op.M) or f.is_boolean:
+        return None
+    atoms = _atoms(f)
+    if atoms is None:
+        return None
+    a, b = f.args
+    if f.op in (Op.U, Op.W):
+        if _implies(a, b, atoms):
+            return b
+        if _implies(_negation(a), b, atoms):
+            return F(b) if f.op is Op.U else TRUE
+        return None
+    if _implies(b, a, atoms):
+        return b
+    if _implies(b, _negation(a), atoms):
+        return G(b) if f.op is Op.R else FALSE
+    return None
+
+
+#: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
+IMPLIED_RULES = (_connective, _binary)

@@ -1,0 +1,125 @@
+"""Ultimately periodic words u·v^ω and the semantics oracles on them.
+
+:func:`accepts` decides whether an automaton accepts a lasso word; :func:`satisfies`
+evaluates an LTL formula on it directly from the semantics.  Together they are
+the oracle that the translator is tested against.  Letters are indices of the
+automaton's alphabet (see :mod:`ltlkit.automata.alphabet`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ltlkit.ltl.formula import Formula, Op
+
+if TYPE_CHECKING:
+    from ltlkit.automata.alphabet import Alphabet
+
+__all__ = ["Lasso", "satisfies"]
+
+
+@dataclass(frozen=True)
+class Lasso:
+    """The infinite word ``prefix · cycle^ω`` (``cycle`` must not be empty)."""
+
+    prefix: tuple[int, ...]
+    cycle: tuple[int, ...]
+
+    def __post_init__(self) -> None:
+        if not self.cycle:
+            raise ValueError("the cycle of a lasso word cannot be empty")
+
+    def __len__(self) -> int:
+        return len(self.prefix) + len(self.cycle)
+
+    def letter(self, i: int) -> int:
+        """The letter at position ``i`` (0 <= i < len)."""
+        p = len(self.prefix)
+        return self.prefix[i] if i < p else self.cycle[i - p]
+
+    def successor(self, i: int) -> int:
+        """The position after ``i`` in the folded word."""
+        return i + 1 if i + 1 < len(self) else len(self.prefix)
+
+    def text(self, alphabet: Alphabet) -> str:
+        """``a; b; (c; d)^ω`` for people."""
+        pre = "; ".join(alphabet.letter_text(x) for x in self.prefix)
+        cyc = "; ".join(alphabet.letter_text(x) for x in self.cycle)
+        return (pre + "; " if pre else "") + "(" + cyc + ")^ω"
+
+
+def satisfies(f: Formula, word: Lasso, alphabet: Alphabet) -> bool:
+    """Does ``word`` satisfy ``f`` (standard LTL semantics on infinite words)?
+
+    Each subformula is evaluated at every position of the folded word; U and M are
+    least fixpoints, R and W greatest ones, computed by iterating backwards.
+    """
+    return _values(f, word, alphabet, {})[0]
+
+
+def _values(
+    f: Formula, word: Lasso, alphabet: Alphabet, memo: dict[Formula, list[bool]]
+) -> list[bool]:
+    if f in memo:
+        return memo[f]
+    n = len(word)
+    op = f.op
+    succ = [word.successor(i) for i in range(n)]
+    if op is Op.TRUE:
+        out = [True] * n
+    elif op is Op.FALSE:
+        out = [False] * n
+    elif op is Op.AP:
+        assert f.name is not None
+        out = [alphabet.holds(f.name, word.letter(i)) for i in range(n)]
+    else:
+        args = [_values(a, word, alphabet, memo) for a in f.args]
+        if op is Op.NOT:
+            out = [not v for v in args[0]]
+        elif op is Op.AND:
+            out = [all(a[i] for a in args) for i in range(n)]
+        elif op is Op.OR:
+            out = [any(a[i] for a in args) for i in range(n)]
+        elif op is Op.XOR:
+            out = [args[0][i] != args[1][i] for i in range(n)]
+        elif op is Op.IMPLIES:
+            out = [(not args[0][i]) or args[1][i] for i in range(n)]
+        elif op is Op.EQUIV:
+            out = [args[0][i] == args[1][i] for i in range(n)]
+        elif op is Op.X:
+            out = [args[0][succ[i]] for i in range(n)]
+        elif op is Op.F:
+            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: args[0][i] or nxt)
+        elif op is Op.G:
+            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: args[0][i] and nxt)
+        elif op is Op.U:
+            a, b = args
+            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: b[i] or (a[i] and nxt))
+        elif op is Op.W:
+            a, b = args
+            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: b[i] or (a[i] and nxt))
+        elif op is Op.R:
+            a, b = args
+            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: b[i] and (a[i] or nxt))
+        elif op is Op.M:
+            a, b = args
+            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: b[i] and (a[i] or nxt))
+        else:  # pragma: no cover
+            raise AssertionError(op)
+    memo[f] = out
+    return out
+
+
+def _fixpoint(n: int, succ: list[int], init: list[bool], step) -> list[bool]:  # type: ignore[no-untyped-def]
+    """Iterate ``val[i] = step(i, val[succ(i)])`` from ``init`` until it is stable."""
+    val = list(init)
+    changed = True
+    while changed:
+        changed = False
+        for i in range(n - 1, -1, -1):
+            v = step(i, val[succ[i]])
+            if v != val[i]:
+                val[i] = v
+                changed = True
+    return val

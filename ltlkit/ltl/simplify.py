@@ -1,0 +1,313 @@
+"""Negation normal form and equivalence-preserving simplifications of LTL formulas.
+
+:func:`nnf` pushes negations down to the atoms and removes ``->``, ``<->`` and
+``xor``.  :func:`simplify` rewrites bottom-up with the rules of :data:`RULES`
+until none applies; each rule is an equivalence of LTL (tested one by one in
+``tests/test_simplify.py``) and each makes the formula, or the automaton the
+translator builds for it, no larger.  Most are the "basic" rewritings of Spot
+(Duret-Lutz, *Manipulating LTL formulas using Spot 1.0*, ATVA 2013) and of
+Somenzi & Bloem (CAV 2000).
+
+``F(a | b) = F a | F b`` is used in the merging direction (``Fa | Fb -> F(a | b)``):
+one obligation instead of two is a smaller automaton in our translation.  Dually
+``G a & G b -> G(a & b)``, except for ``GF`` terms, which are kept apart (and
+``G(Fa & Fb) -> GFa & GFb``), because the translator gives each ``GF p`` a single
+acceptance set without extra states.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ltlkit.ltl.eventual import EVENTUAL_RULES, first_occurrences
+from ltlkit.ltl.formula import (
+    FALSE,
+    TRUE,
+    And,
+    F,
+    Formula,
+    G,
+    M,
+    Not,
+    Op,
+    Or,
+    R,
+    U,
+    W,
+    X,
+    make,
+)
+from ltlkit.ltl.implied import IMPLIED_RULES
+
+__all__ = ["nnf", "simplify", "RULES", "is_gf"]
+
+
+def nnf(f: Formula) -> Formula:
+    """The negation normal form: ``!`` only on atoms, no ``->``, ``<->``, ``xor``.
+
+    >>> from ltlkit.ltl.parser import parse
+    >>> str(nnf(parse("!(a U b)")))
+    '!a R !b'
+    """
+    return _nnf(f, False, {})
+
+
+def _nnf(f: Formula, neg: bool, memo: dict[tuple[Formula, bool], Formula]) -> Formula:
+    key = (f, neg)
+    if key in memo:
+        return memo[key]
+    op = f.op
+    args = f.args
+    if op is Op.TRUE:
+        out = FALSE if neg else TRUE
+    elif op is Op.FALSE:
+        out = TRUE if neg else FALSE
+    elif op is Op.AP:
+        out = Not(f) if neg else f
+    elif op is Op.NOT:
+        out = _nnf(args[0], not neg, memo)
+    elif op in (Op.AND, Op.OR):
+        parts = [_nnf(a, neg, memo) for a in args]
+        out = And(*parts) if (op is Op.AND) != neg else Or(*parts)
+    elif op is Op.IMPLIES:
+        a, b = args
+        # a -> b  =  !a | b
+        out = (And if neg else Or)(_nnf(a, not neg, memo), _nnf(b, neg, memo))
+    elif op in (Op.EQUIV, Op.XOR):
+        a, b = args
+        same = (op is Op.EQUIV) != neg  # true: (a & b) | (!a & !b)
+        pa, na = _nnf(a, False, memo), _nnf(a, True, memo)
+        pb, nb = _nnf(b, False, memo), _nnf(b, True, memo)
+        out = Or(And(pa, pb), And(na, nb)) if same else Or(And(pa, nb), And(na, pb))
+    elif op is Op.X:
+        out = X(_nnf(args[0], neg, memo))
+    elif op is Op.F:
+        inner = _nnf(args[0], neg, memo)
+        out = G(inner) if neg else F(inner)
+    elif op is Op.G:
+        inner = _nnf(args[0], neg, memo)
+        out = F(inner) if neg else G(inner)
+    else:
+        a, b = (_nnf(x, neg, memo) for x in args)
+        if not neg:
+            out = make(op, (a, b))
+        elif op is Op.U:  # !(a U b) = !a R !b
+            out = R(a, b)
+        elif op is Op.R:  # !(a R b) = !a U !b
+            out = U(a, b)
+        elif op is Op.W:  # !(a W b) = !a M !b
+            out = M(a, b)
+        else:  # !(a M b) = !a W !b
+            out = W(a, b)
+    memo[key] = out
+    return out
+
+
+def is_gf(f: Formula) -> bool:
+    """``G F p`` with ``p`` Boolean: the translator's one-set, no-state case."""
+    return f.op is Op.G and f.args[0].op is Op.F and f.args[0].args[0].is_boolean
+
+
+Rule = Callable[[Formula], Formula | None]
+
+
+def _x_constant(f: Formula) -> Formula | None:
+    """X true = true, X false = false."""
+    if f.op is Op.X and f.args[0] in (TRUE, FALSE):
+        return f.args[0]
+    return None
+
+
+def _f_rules(f: Formula) -> Formula | None:
+    """F true = true; F false = false; F F a = F a; F(a U b) = F b; F(a M b) = F(a & b);
+    F G F a = G F a."""
+    if f.op is not Op.F:
+        return None
+    a = f.args[0]
+    if a in (TRUE, FALSE):
+        return a
+    if a.op is Op.F:
+        return a
+    if a.op is Op.U:
+        return F(a.args[1])
+    if a.op is Op.M:
+        return F(And(*a.args))
+    if a.op is Op.G and a.args[0].op is Op.F:
+        return a
+    return None
+
+
+def _g_rules(f: Formula) -> Formula | None:
+    """G true = true; G false = false; G G a = G a; G(a R b) = G b; G(a W b) = G(a | b);
+    G F G a = F G a; G(a & F b & F c) = G a & G F b & G F c."""
+    if f.op is not Op.G:
+        return None
+    a = f.args[0]
+    if a in (TRUE, FALSE):
+        return a
+    if a.op is Op.G:
+        return a
+    if a.op is Op.R:
+        return G(a.args[1])
+    if a.op is Op.W:
+        return G(Or(*a.args))
+    if a.op is Op.F and a.args[0].op is Op.G:
+        return a
+    if a.op is Op.AND:
+        eventual = [x for x in a.args if x.op is Op.F]
+        if eventual:
+            rest = [x for x in a.args if x.op is not Op.F]
+            return And(G(And(*rest)), *(G(x) for x in eventual))
+    return None
+
+
+def _until_rules(f: Formula) -> Formula | None:
+    """a U true = true; a U false = false; false U a = a; true U a = F a; a U a = a;
+    X a U X b = X(a U b); a U (b | G a) = a W b."""
+    if f.op is not Op.U:
+        return None
+    a, b = f.args
+    if b in (TRUE, FALSE):
+        return b
+    if a is FALSE or a is b:
+        return b
+    if a is TRUE:
+        return F(b)
+    if a.op is Op.X and b.op is Op.X:
+        return X(U(a.args[0], b.args[0]))
+    return _weakened(f)
+
+
+def _weakened(f: Formula) -> Formula | None:
+    """a U (b | G a) = a W b, a W (b | G a) = a W b; a R (b & F a) = a M b,
+    a M (b & F a) = a M b (the dual)."""
+    a, b = f.args
+    if f.op in (Op.U, Op.W) and b.op is Op.OR and G(a) in b.args:
+        return W(a, Or(*(x for x in b.args if x is not G(a))))
+    if f.op in (Op.R, Op.M) and b.op is Op.AND and F(a) in b.args:
+        return M(a, And(*(x for x in b.args if x is not F(a))))
+    return None
+
+
+def _release_rules(f: Formula) -> Formula | None:
+    """a R true = true; a R false = false; true R a = a; false R a = G a; a R a = a;
+    X a R X b = X(a R b)."""
+    if f.op is not Op.R:
+        return None
+    a, b = f.args
+    if b in (TRUE, FALSE):
+        return b
+    if a is TRUE or a is b:
+        return b
+    if a is FALSE:
+        return G(b)
+    if a.op is Op.X and b.op is Op.X:
+        return X(R(a.args[0], b.args[0]))
+    return _weakened(f)
+
+
+def _weak_until_rules(f: Formula) -> Formula | None:
+    """a W true = true; false W a = a; a W false = G a; true W a = true; a W a = a."""
+    if f.op is not Op.W:
+        return None
+    a, b = f.args
+    if b is TRUE or a is TRUE:
+        return TRUE
+    if a is FALSE or a is b:
+        return b
+    if b is FALSE:
+        return G(a)
+    return _weakened(f)
+
+
+def _strong_release_rules(f: Formula) -> Formula | None:
+    """a M false = false; false M a = false; true M a = a; a M true = F a; a M a = a."""
+    if f.op is not Op.M:
+        return None
+    a, b = f.args
+    if b is FALSE or a is FALSE:
+        return FALSE
+    if a is TRUE or a is b:
+        return b
+    if b is TRUE:
+        return F(a)
+    return _weakened(f)
+
+
+def _and_rules(f: Formula) -> Formula | None:
+    """G a & G b = G(a & b) (not for G F terms); X a & X b = X(a & b)."""
+    if f.op is not Op.AND:
+        return None
+    gs = [x for x in f.args if x.op is Op.G and x.args[0].op is not Op.F]
+    xs = [x for x in f.args if x.op is Op.X]
+    if len(gs) < 2 and len(xs) < 2:
+        return None
+    merged = set(gs if len(gs) >= 2 else []) | set(xs if len(xs) >= 2 else [])
+    rest = [x for x in f.args if x not in merged]
+    if len(gs) >= 2:
+        rest.append(G(And(*(g.args[0] for g in gs))))
+    if len(xs) >= 2:
+        rest.append(X(And(*(x.args[0] for x in xs))))
+    return And(*rest)
+
+
+def _or_rules(f: Formula) -> Formula | None:
+    """F a | F b = F(a | b); X a | X b = X(a | b)."""
+    if f.op is not Op.OR:
+        return None
+    fs = [x for x in f.args if x.op is Op.F]
+    xs = [x for x in f.args if x.op is Op.X]
+    if len(fs) < 2 and len(xs) < 2:
+        return None
+    merged = set(fs if len(fs) >= 2 else []) | set(xs if len(xs) >= 2 else [])
+    rest = [x for x in f.args if x not in merged]
+    if len(fs) >= 2:
+        rest.append(F(Or(*(x.args[0] for x in fs))))
+    if len(xs) >= 2:
+        rest.append(X(Or(*(x.args[0] for x in xs))))
+    return Or(*rest)
+
+
+#: The rewriting rules, each a function returning the rewritten formula or None.
+RULES: tuple[Rule, ...] = (
+    _x_constant,
+    _f_rules,
+    _g_rules,
+    _until_rules,
+    _release_rules,
+    _weak_until_rules,
+    _strong_release_rules,
+    _and_rules,
+    _or_rules,
+    *EVENTUAL_RULES,
+    *IMPLIED_RULES,
+)
+
+
+def simplify(f: Formula) -> Formula:
+    """Apply :data:`RULES` bottom-up until no rule applies, then
+    :func:`ltlkit.ltl.eventual.first_occurrences` (the result is equivalent).
+
+    >>> from ltlkit.ltl.parser import parse
+    >>> str(simplify(parse("F F a | F b")))
+    'F(a | b)'
+    """
+    return first_occurrences(_simplify(f, {}))
+
+
+def _simplify(f: Formula, memo: dict[Formula, Formula]) -> Formula:
+    if f in memo:
+        return memo[f]
+    out = f
+    if f.args:
+        out = make(f.op, (_simplify(a, memo) for a in f.args))
+    for _ in range(1000):  # every rule shrinks or reshapes towards a normal form
+        for rule in RULES:
+            new = rule(out)
+            if new is not None and new is not out:
+                out = _simplify(new, memo) if new.args else new
+                break
+        else:
+            break
+    memo[f] = out
+    return out

@@ -1,0 +1,4 @@
+"""LTL to automata: the TGBA/BA route and the task-automaton constructions.
+
+See ``docs/translator.md`` and ``docs/task-automata.md``.
+"""

@@ -1,0 +1,88 @@
+"""Formula rewriting by language containment, decided with the translator itself.
+
+Syntactic implication (:mod:`ltlkit.ltl.implied`) misses implications such as the
+validity of ``(X a U b) | !X(a U (a & b))``.  Spot's simplifier checks them on
+automata (its "containment checks", Duret-Lutz, *Manipulating LTL formulas
+using Spot 1.0*, ATVA 2013, after Somenzi & Bloem, CAV 2000): ``f -> g`` holds
+iff the automaton of ``f & !g`` is empty.  Here, bottom-up over the formula, on
+the ``&`` and ``|`` with at least two temporal operands,
+
+an ``|`` whose negation is unsatisfiable is ``true`` and an ``&`` that is
+unsatisfiable is ``false`` (pairwise implications between operands were tried
+as well and gained nothing on the benchmark families, at twice the cost).
+
+Each check translates a small formula (no recursion into this module), over the
+alphabet of the formula being translated, so implications true of single events
+count under the event alphabet.  Subformulas larger than :data:`MAX_SIZE` nodes
+are not checked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ltlkit.automata.alphabet import Alphabet
+from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, make
+
+__all__ = ["simplify_by_containment", "unsatisfiable_over", "MAX_SIZE", "CHECK_MAX_STATES"]
+
+#: Largest subformula (in nodes) that a containment check is tried on.
+MAX_SIZE = 20
+#: Largest automaton built to decide one check.
+CHECK_MAX_STATES = 500
+
+
+def unsatisfiable_over(sigma: Alphabet) -> Callable[[Formula], bool]:
+    """A test of unsatisfiability of NNF formulas over ``sigma`` by the translator's
+    own automata (False when the automaton grows beyond :data:`CHECK_MAX_STATES`)."""
+    from ltlkit.automata.emptiness import is_empty
+    from ltlkit.errors import LimitError
+    from ltlkit.ltl.simplify import simplify
+    from ltlkit.translation.tableau import translate_tgba  # translate imports this module
+
+    def empty(g: Formula) -> bool:
+        try:
+            aut = translate_tgba(simplify(g), sigma, max_states=CHECK_MAX_STATES, names=False)
+        except LimitError:
+            return False
+        return is_empty(aut)
+
+    return empty
+
+
+def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> Formula:
+    """``f`` (in NNF) with the rewritings of this module applied bottom-up.
+
+    ``empty(g)`` must decide whether the NNF formula ``g`` is unsatisfiable over
+    the alphabet of the translation (the translator passes its own automata);
+    it may answer False when it cannot tell.
+    """
+    memo: dict[Formula, bool] = {}
+
+    def unsat(g: Formula) -> bool:
+        found = memo.get(g)
+        if found is None:
+            found = memo[g] = empty(g)
+        return found
+
+    def walk(g: Formula) -> Formula:
+        if g.is_boolean or not g.args:
+            return g
+        g = make(g.op, (walk(a) for a in g.args))
+        if g.op not in (Op.AND, Op.OR) or g.size > MAX_SIZE:
+            return g
+        if sum(not a.is_boolean for a in g.args) < 2:
+            return g  # one temporal operand: left to the rules of ltlkit.ltl.implied
+        if g.op is Op.AND and unsat(g):
+            return FALSE
+        if g.op is Op.OR and unsat(_neg(g)):
+            return TRUE
+        return g
+
+    return walk(f)
+
+
+def _neg(f: Formula) -> Formula:
+    from ltlkit.ltl.simplify import nnf
+
+    return nnf(Not(f))

@@ -1,0 +1,165 @@
+"""Degeneralization: a generalized Büchi automaton into a state-based Büchi automaton.
+
+The classic counter construction (Courcoubetis et al. 1992; Gastin & Oddoux 2001)
+with the refinements of Babiak et al., *Effective translation of LTL to
+deterministic Rabin automata: beyond the (F,G)-fragment* and Spot's ``degen``:
+
+* a BA state is ``(q, level)``, ``level`` = how many sets (in a fixed order) have
+  been seen since the last accepting visit; ``level == k`` is accepting;
+* an edge advances the level over *every* consecutive set it carries (level
+  jumping), so an edge with all marks goes straight to the accepting level;
+* levels are kept only inside accepting SCCs: states of other SCCs get one copy;
+* the initial state and every state entered from another SCC start at the
+  accepting level ``k``: one visit more or less of an accepting state does not
+  change Büchi acceptance, and from level ``k`` the count restarts at 0 exactly
+  as from level 0, so the entry copy coincides with the copy reached after a
+  completed round (Spot's degeneralization does the same);
+* then every edge entering an SCC from another one (and the initial state) is
+  sent to a copy of its target that the SCC's own edges reach, when there is one
+  (Spot's level cache, Babiak et al., *Compact and efficient LTL to Büchi
+  translation*, 2013): the level a run enters an SCC with does not change
+  acceptance, as every copy ``(q, level)`` of ``q`` accepts the words ``q``
+  accepts.  Copies no longer reached are dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from itertools import permutations
+
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.reduce import reachable_part, scc_info
+
+__all__ = ["degeneralize", "permute_sets", "smallest_degeneralization"]
+
+#: Up to this many acceptance sets, every order of the sets is tried.
+MAX_ORDERED_SETS = 4
+
+
+def degeneralize(aut: Automaton) -> Automaton:
+    """A state-based Büchi automaton (one set, on states) with the language of ``aut``."""
+    if aut.semantics != "omega":
+        raise ValueError("degeneralize() needs an ω-automaton")
+    k = aut.num_sets
+    if k == 0:
+        # Every infinite run accepts: every state is accepting.
+        return aut.replace(
+            num_sets=1,
+            edges=tuple(e._replace(marks=0) for e in aut.edges),
+            state_marks=(1,) * aut.num_states,
+        )
+    scc_of, accepting = scc_info(aut)
+
+    def step(level: int, marks: int) -> int:
+        if level == k:
+            level = 0
+        while level < k and marks >> level & 1:
+            level += 1
+        return level
+
+    def entry_level(q: int, level: int, e: Edge) -> int:
+        if not accepting[scc_of[e.dst]]:
+            return 0
+        if scc_of[e.src] != scc_of[e.dst]:
+            return k
+        return step(level, e.marks | aut.state_marks[e.src])
+
+    start = [(q, k if accepting[scc_of[q]] else 0) for q in aut.initial]
+    number: dict[tuple[int, int], int] = {}
+    order: list[tuple[int, int]] = []
+    for s in start:
+        if s not in number:
+            number[s] = len(order)
+            order.append(s)
+    edges: list[Edge] = []
+    i = 0
+    while i < len(order):
+        q, level = order[i]
+        for e in aut.out[q]:
+            target = (e.dst, entry_level(q, level, e))
+            if target not in number:
+                number[target] = len(order)
+                order.append(target)
+            edges.append(Edge(i, e.label, number[target], 0))
+        i += 1
+    names = None
+    if aut.state_names is not None:
+        names = tuple(
+            aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] and k > 1 else "")
+            for q, lv in order
+        )
+    initial, edges = _enter_reached_copies(
+        [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
+    )
+    return reachable_part(
+        aut.replace(
+            num_states=len(order),
+            initial=tuple(initial),
+            edges=tuple(edges),
+            num_sets=1,
+            state_marks=tuple(1 if lv == k else 0 for _, lv in order),
+            state_names=names,
+        )
+    )
+
+
+def _enter_reached_copies(
+    state_of: list[int], scc_of: list[int], initial: list[int], edges: list[Edge]
+) -> tuple[list[int], list[Edge]]:
+    """Send the initial states and the edges that enter an SCC to a copy of the same
+    state that an edge inside the SCC reaches (the lowest such copy), if any."""
+    inner: dict[int, int] = {}  # original state -> a copy reached from inside its SCC
+    for e in edges:
+        q = state_of[e.dst]
+        if scc_of[state_of[e.src]] == scc_of[q]:
+            inner[q] = min(inner.get(q, e.dst), e.dst)
+
+    def target(copy: int) -> int:
+        return inner.get(state_of[copy], copy)
+
+    new_edges = [
+        e if scc_of[state_of[e.src]] == scc_of[state_of[e.dst]] else e._replace(dst=target(e.dst))
+        for e in edges
+    ]
+    return list(dict.fromkeys(target(i) for i in initial)), new_edges
+
+
+def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
+    """The same automaton with set ``order[i]`` renamed ``i``."""
+    new_of = {old: new for new, old in enumerate(order)}
+
+    def rename(m: int) -> int:
+        out = 0
+        for old, new in new_of.items():
+            if m >> old & 1:
+                out |= 1 << new
+        return out
+
+    return aut.replace(
+        edges=tuple(e._replace(marks=rename(e.marks)) for e in aut.edges),
+        state_marks=tuple(rename(m) for m in aut.state_marks),
+    )
+
+
+def smallest_degeneralization(
+    aut: Automaton, reduce: Callable[[Automaton], Automaton]
+) -> Automaton:
+    """The smallest ``reduce(degeneralize(...))`` over every order of the acceptance
+    sets (the level counter visits them in that order; up to :data:`MAX_ORDERED_SETS`
+    sets, otherwise the given order); ties go to the deterministic one, then to the
+    first order."""
+    orders = (
+        list(permutations(range(aut.num_sets)))
+        if 2 <= aut.num_sets <= MAX_ORDERED_SETS
+        else [tuple(range(aut.num_sets))]
+    )
+    best: Automaton | None = None
+    for order in orders:
+        ba = reduce(degeneralize(permute_sets(aut, order)))
+        if best is None or (ba.num_states, not ba.is_deterministic) < (
+            best.num_states,
+            not best.is_deterministic,
+        ):
+            best = ba
+    assert best is not None
+    return best

@@ -1,0 +1,89 @@
+"""After the translation: the smallest TGBA or BA the reductions find, deterministic when free.
+
+Given the TGBA of a formula (already trimmed and reduced by simulation), this
+module picks what :func:`ltlkit.translation.tableau.translate` returns (see
+``docs/translator.md``):
+
+* for a BA, the smallest degeneralisation over the orders of the acceptance sets
+  (:func:`ltlkit.translation.degeneralize.smallest_degeneralization`), each reduced by
+  :func:`ltlkit.automata.cosimulation.iterated_simulations`; for a TGBA with two sets or
+  more, its BA (sets in their own order) read as a one-set TGBA when smaller;
+* the minimal weak deterministic automaton (:mod:`ltlkit.translation.wdba`) instead, when it
+  has fewer states, or as many and is deterministic where the other is not
+  (determinism where it is free).  It is exact for syntactic obligation
+  formulas; for any other formula it is kept only when both inclusions hold,
+  checked against the TGBA and against the automaton of the negation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Literal
+
+from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.cosimulation import iterated_simulations
+from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.ltl.formula import Formula
+from ltlkit.translation.degeneralize import degeneralize, smallest_degeneralization
+from ltlkit.translation.wdba import included, is_syntactic_obligation, minimize_wdba
+
+__all__ = ["finish", "better", "WDBA_MAX_STATES"]
+
+#: Largest subset construction tried when looking for a weak deterministic automaton
+#: (and at most 4 times the states of the TGBA, plus 4).
+WDBA_MAX_STATES = 256
+
+
+def better(new: Automaton, old: Automaton) -> bool:
+    """Fewer states, or as many and deterministic where the other is not."""
+    if new.num_states != old.num_states:
+        return new.num_states < old.num_states
+    return new.is_deterministic and not old.is_deterministic
+
+
+def _reduce_ba(ba: Automaton) -> Automaton:
+    return iterated_simulations(reduce_automaton(ba, keep_acceptance=True), keep_acceptance=True)
+
+
+def _as_tgba(ba: Automaton) -> Automaton:
+    """A state-based BA as a one-set TGBA (the edges leaving accepting states marked),
+    reduced as TGBAs are."""
+    marked = ba.replace(
+        edges=tuple(e._replace(marks=ba.state_marks[e.src] & 1) for e in ba.edges),
+        state_marks=(0,) * ba.num_states,
+    )
+    return iterated_simulations(reduce_automaton(marked))
+
+
+def finish(
+    nnf_formula: Formula,
+    tgba: Automaton,
+    kind: Literal["tgba", "ba"],
+    negation: Callable[[], Automaton],
+    max_states: int,
+) -> Automaton:
+    """The automaton to return for ``nnf_formula`` (whose reduced TGBA is ``tgba``);
+    ``negation()`` builds a TGBA of its negation, only when a check needs it."""
+    if kind == "ba":
+        best = smallest_degeneralization(tgba, _reduce_ba)
+    else:
+        best = tgba
+        if tgba.num_sets >= 2:  # the BA, read as a one-set TGBA, is sometimes smaller
+            via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
+            if better(via_ba, best):
+                best = via_ba
+    limit = min(max_states, WDBA_MAX_STATES, 4 * tgba.num_states + 4)
+    candidate = minimize_wdba(tgba, max_states=limit)
+    if candidate is None:
+        return best
+    if kind == "tgba":
+        shaped = reduce_automaton(candidate)
+    else:
+        shaped = _reduce_ba(degeneralize(candidate))
+    if not better(shaped, best):
+        return best
+    if is_syntactic_obligation(nnf_formula):
+        return shaped  # the subset construction is exact (Dax et al.), no check needed
+    if included(tgba, candidate) and included(candidate, negation(), disjoint=True):
+        return shaped
+    return best

@@ -1,0 +1,423 @@
+"""LTL → transition-based generalized Büchi automaton (TGBA) → state-based Büchi (BA).
+
+The construction follows Gastin & Oddoux (*Fast LTL to Büchi automata
+translation*, CAV 2001): each temporal subformula of the negation normal form is
+a state of a very weak alternating automaton whose transitions are computed
+symbolically; a TGBA state is a set of those states (a conjunction of
+obligations) and its edges are products of their transitions.  Acceptance is on
+transitions, one set per eventuality (``U``, ``F``, ``M``): an edge is in the set
+of ``η`` when ``η`` is not among its targets or the edge fulfils ``η``.  Two
+refinements keep automata small:
+
+* ``G F p`` (``p`` Boolean) is one state-less obligation whose set is visited
+  exactly when ``p`` holds (as in Couvreur's and Spot's translations), so
+  ``GFa & GFb`` is a one-state TGBA;
+* an edge is never kept on letters where another edge of the same state goes
+  to fewer obligations with at least the same marks (Gastin & Oddoux's
+  simplification, applied to labels rather than only to whole edges), which
+  makes ``F a``'s waiting loop ``!a`` rather than ``true``.
+
+The formula is rewritten first (:mod:`ltlkit.ltl.simplify`,
+:mod:`ltlkit.translation.containment`), the TGBA reduced afterwards
+(:mod:`ltlkit.automata.cosimulation`, :mod:`ltlkit.translation.postprocess`); see
+``docs/translator.md``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+from ltlkit.automata.alphabet import Alphabet, Events, Propositional, bits, label_of_formula
+from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.cosimulation import iterated_simulations
+from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.errors import LimitError
+from ltlkit.ltl.eventual import is_suspendable
+from ltlkit.ltl.formula import TRUE, And, Formula, Not, Op
+from ltlkit.ltl.implication import Implication
+from ltlkit.ltl.parser import parse
+from ltlkit.ltl.printer import to_spot
+from ltlkit.ltl.simplify import is_gf, nnf, simplify
+from ltlkit.translation.containment import simplify_by_containment, unsatisfiable_over
+from ltlkit.translation.postprocess import finish
+
+__all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
+
+#: Default bound on TGBA states before the translation gives up with a LimitError.
+MAX_STATES = 50_000
+
+# A transition of the alternating automaton: (label, target states, fulfilled eventualities),
+# the last two as bitsets over the indices of :class:`_Builder`'s states.
+_Trans = tuple[int, int, int]
+
+
+def make_alphabet(
+    formula: Formula,
+    kind: Literal["propositional", "events"] = "propositional",
+    events: Sequence[str] | None = None,
+) -> Alphabet:
+    """The alphabet of ``formula``: its atoms, or ``events`` (which must contain them)."""
+    atoms = formula.atoms()
+    if kind == "propositional":
+        names = tuple(events) if events is not None else atoms
+        missing = [a for a in atoms if a not in names]
+        if missing:
+            raise LimitError(f"atoms {missing} of the formula are not in the given propositions")
+        return Propositional(names)
+    names = tuple(events) if events is not None else atoms
+    missing = [a for a in atoms if a not in names]
+    if missing:
+        raise LimitError(
+            f"the formula names {', '.join(map(repr, missing))}, which "
+            f"{'is' if len(missing) == 1 else 'are'} not among the events {list(names)}"
+        )
+    if not names:
+        names = ("e",)  # a formula without atoms still needs one letter per step
+    return Events(names)
+
+
+@dataclass
+class _Builder:
+    """Symbolic transitions of the alternating automaton of one NNF formula."""
+
+    alphabet: Alphabet
+    states: list[Formula] = field(default_factory=list)
+    index: dict[Formula, int] = field(default_factory=dict)
+    eventualities: int = 0  # bitset of states that are U / F / M / GF obligations
+    memo: dict[Formula, tuple[_Trans, ...]] = field(default_factory=dict)
+    implication: Implication | None = None
+    # For each state bit g: (number of states checked, bitset of the states f with f -> g).
+    implied_by: dict[int, tuple[int, int]] = field(default_factory=dict)
+
+    def weaker(self, strong: int, weak: int) -> bool:
+        """Does the conjunction of the states ``strong`` imply that of ``weak``?"""
+        missing = weak & ~strong
+        if not missing:
+            return True
+        if self.implication is None:
+            return False
+        for g in bits(missing):
+            checked, mask = self.implied_by.get(g, (0, 0))
+            if checked < len(self.states):
+                goal = self.states[g]
+                for f in range(checked, len(self.states)):
+                    if self.implication.implies(self.states[f], goal):
+                        mask |= 1 << f
+                self.implied_by[g] = (len(self.states), mask)
+            if not mask & strong:
+                return False
+        return True
+
+    def bit(self, f: Formula) -> int:
+        i = self.index.get(f)
+        if i is None:
+            i = len(self.states)
+            self.index[f] = i
+            self.states.append(f)
+            if f.op in (Op.U, Op.F, Op.M) or is_gf(f):
+                self.eventualities |= 1 << i
+        return 1 << i
+
+    def bar(self, f: Formula) -> list[int]:
+        """``f`` as a disjunction of conjunctions of states (target sets)."""
+        if f is TRUE:
+            return [0]
+        if f.op is Op.FALSE:
+            return []
+        if f.op is Op.AND:
+            out = [0]
+            for a in f.args:
+                out = _minimal({x | y for x in out for y in self.bar(a)})
+            return out
+        if f.op is Op.OR:
+            return _minimal({t for a in f.args for t in self.bar(a)})
+        return [self.bit(f)]
+
+    def delta(self, f: Formula) -> tuple[_Trans, ...]:
+        """The transitions of ``f`` (Gastin & Oddoux's δ, extended to W, M and GF)."""
+        found = self.memo.get(f)
+        if found is not None:
+            return found
+        full = self.alphabet.full
+        op = f.op
+        out: list[_Trans]
+        if f.is_boolean:
+            label = label_of_formula(self.alphabet, f)
+            out = [(label, 0, 0)] if label else []
+        elif op is Op.AND:
+            out = [(full, 0, 0)]
+            for a in f.args:
+                out = _product(out, self.delta(a))
+        elif op is Op.OR:
+            out = [t for a in f.args for t in self.delta(a)]
+        elif op is Op.X:
+            out = [(full, t, 0) for t in self.bar(f.args[0])]
+        else:
+            me = self.bit(f)
+            stay = ((full, me, 0),)
+            if is_gf(f):
+                p = label_of_formula(self.alphabet, f.args[0].args[0])
+                out = [(full, me, 0)] + ([(p, me, me)] if p else [])
+            elif op is Op.F:
+                out = _fulfil(self.delta(f.args[0]), me) + list(stay)
+            elif op is Op.G:
+                out = _product(self.delta(f.args[0]), stay)
+            elif op is Op.U:
+                a, b = f.args
+                out = _fulfil(self.delta(b), me) + _product(self.delta(a), stay)
+            elif op is Op.W:
+                a, b = f.args
+                out = list(self.delta(b)) + _product(self.delta(a), stay)
+            elif op is Op.R:
+                a, b = f.args
+                both = _product(self.delta(a), self.delta(b))
+                out = both + _product(self.delta(b), stay)
+            elif op is Op.M:
+                a, b = f.args
+                both = _product(self.delta(a), self.delta(b))
+                out = _fulfil(both, me) + _product(self.delta(b), stay)
+            else:  # pragma: no cover - nnf leaves no other operator
+                raise AssertionError(op)
+        result = tuple(_prune_alternating(out))
+        self.memo[f] = result
+        return result
+
+    def marks(self, targets: int, fulfilled: int) -> int:
+        """Eventualities whose set an edge visits: not pending after it, or fulfilled by it."""
+        return self.eventualities & (~targets | fulfilled)
+
+    def name(self, targets: int) -> str:
+        if not targets:
+            return "true"
+        return to_spot(And(*(self.states[i] for i in bits(targets))))
+
+
+def _fulfil(trans: Iterable[_Trans], me: int) -> list[_Trans]:
+    return [(c, t, f | me) for c, t, f in trans]
+
+
+def _product(xs: Iterable[_Trans], ys: Iterable[_Trans]) -> list[_Trans]:
+    ys = tuple(ys)
+    out = []
+    for c1, t1, f1 in xs:
+        for c2, t2, f2 in ys:
+            c = c1 & c2
+            if c:
+                out.append((c, t1 | t2, f1 | f2))
+    return out
+
+
+def _minimal(sets: Iterable[int]) -> list[int]:
+    """The subset-minimal elements (a conjunction implies its sub-conjunctions)."""
+    ordered = sorted(set(sets), key=lambda s: (s.bit_count(), s))
+    out: list[int] = []
+    for s in ordered:
+        if not any(m & ~s == 0 for m in out):
+            out.append(s)
+    return out
+
+
+def _prune_alternating(trans: list[_Trans]) -> list[_Trans]:
+    """Merge transitions that differ only in label; drop dominated ones.
+
+    ``(c, t, f)`` is dominated by ``(c', t', f')`` when ``c ⊆ c'``, ``t' ⊆ t`` and every
+    eventuality fulfilled by the first is fulfilled or not pending in the second
+    (Gastin & Oddoux, §4 "simplification").
+    """
+    merged: dict[tuple[int, int], int] = {}
+    for c, t, f in trans:
+        merged[(t, f)] = merged.get((t, f), 0) | c
+    items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
+    kept: list[_Trans] = []
+    for c, t, f in items:
+        if any(c & ~c2 == 0 and t2 & ~t == 0 and f & ~f2 & t2 == 0 for c2, t2, f2 in kept):
+            continue
+        kept = [
+            (c2, t2, f2)
+            for c2, t2, f2 in kept
+            if not (c2 & ~c == 0 and t & ~t2 == 0 and f2 & ~f & t == 0)
+        ]
+        kept.append((c, t, f))
+    return kept
+
+
+def _postponed(builder: _Builder, members: list[int]) -> set[int]:
+    """Suspendable ``F`` obligations that wait while the rest of the state is ``F p``
+    obligations with Boolean ``p``: a suspendable formula holds at a position iff
+    it holds at any later one, and those ``F p`` leave the state for good once
+    fulfilled (an accepting run fulfils them), so committing later loses no word
+    (Babiak et al., TACAS 2012, suspension)."""
+    states = builder.states
+    waiting = {i for i in members if states[i].op is Op.F and is_suspendable(states[i])}
+    rest = [i for i in members if i not in waiting]
+    if not waiting or not rest:
+        return set()
+    if all(states[i].op is Op.F and states[i].args[0].is_boolean for i in rest):
+        return waiting
+    return set()
+
+
+def _edges_of_state(
+    builder: _Builder, targets_of_state: Iterable[int]
+) -> list[tuple[int, int, int]]:
+    """The TGBA edges ``(label, target set, fulfilled eventualities)`` of that state.
+
+    The marks are not returned: they depend on every eventuality of the formula,
+    and eventualities nested under ``X`` or inside another eventuality are only
+    discovered when a later state is expanded.  :func:`translate_tgba` computes the
+    marks once the whole automaton is built.  (Within this function the marks
+    only decide between edges of the same state through bits of their targets,
+    which are all known, so the partial view is exact there.)
+    """
+    members = list(targets_of_state)
+    waiting = _postponed(builder, members)
+    trans: list[_Trans] = [(builder.alphabet.full, 0, 0)]
+    for i in members:
+        own = ((builder.alphabet.full, 1 << i, 0),) if i in waiting else None
+        trans = _prune_alternating(_product(trans, own or builder.delta(builder.states[i])))
+    # Edges with the same target and marks are one; keep the union of what they fulfil.
+    by_key: dict[tuple[int, int], tuple[int, int]] = {}
+    for c, t, f in trans:
+        key = (t, builder.marks(t, f))
+        c0, f0 = by_key.get(key, (0, 0))
+        by_key[key] = (c0 | c, f0 | (f & builder.eventualities))
+    items = [(c, t, m, f) for (t, m), (c, f) in by_key.items()]
+    # Restrict each edge to the letters where no better edge is kept: one towards
+    # weaker obligations (implied by its own) that visits every set of an
+    # eventuality the first one fulfils and the second still has pending.  Then,
+    # for every word, the edges that fulfil all they can are kept or replaced by
+    # better ones, which is what an accepting run needs (the argument of Gastin &
+    # Oddoux's simplification, with implication in place of inclusion).  Only kept
+    # edges restrict others, so no letter is lost; weak targets go first.
+    weakness = [sum(builder.weaker(t2, t) for _, t2, _, _ in items) for _, t, _, _ in items]
+    order = sorted(
+        range(len(items)),
+        key=lambda i: (
+            -weakness[i],
+            items[i][1].bit_count(),
+            -items[i][2].bit_count(),
+            items[i][1:3],
+        ),
+    )
+    out: list[tuple[int, int, int]] = []
+    kept_marks: list[int] = []
+    for i in order:
+        c, t, m, f = items[i]
+        for (c2, t2, _), m2 in zip(out, kept_marks, strict=True):
+            if c & c2 and f & t2 & ~m2 == 0 and builder.weaker(t, t2):
+                c &= ~c2
+                if not c:
+                    break
+        if c:
+            out.append((c, t, f))
+            kept_marks.append(m)
+    return out
+
+
+def translate_tgba(
+    formula: Formula,
+    alphabet: Alphabet,
+    *,
+    max_states: int = MAX_STATES,
+    names: bool = True,
+) -> Automaton:
+    """The TGBA of an NNF ``formula`` over ``alphabet``, before reduction (its states
+    named by their obligations unless ``names`` is false)."""
+    builder = _Builder(alphabet, implication=Implication(alphabet))
+    # One initial state: the conjunction of obligations of the formula, or, for a
+    # disjunction, the formula itself as a state (its transitions are δ(formula)).
+    start = builder.bar(formula)
+    init = start[0] if len(start) == 1 else builder.bit(formula)
+    number: dict[int, int] = {init: 0}
+    order = [init]
+    raw_edges: list[tuple[int, int, int, int]] = []
+    k = 0
+    while k < len(order):
+        s = order[k]
+        for label, t, fulfilled in _edges_of_state(builder, bits(s)):
+            if t not in number:
+                if len(order) >= max_states:
+                    raise LimitError(
+                        f"the automaton of {to_spot(formula)} exceeds {max_states} states; "
+                        "simplify the formula or raise the limit"
+                    )
+                number[t] = len(order)
+                order.append(t)
+            raw_edges.append((number[s], label, t, fulfilled))
+        k += 1
+    # Acceptance sets: one per eventuality, numbered in order of first appearance.
+    ev_bits = list(bits(builder.eventualities))
+    set_of = {b: i for i, b in enumerate(ev_bits)}
+    edges = []
+    for src, label, targets, fulfilled in raw_edges:
+        m = 0
+        for b in bits(builder.marks(targets, fulfilled)):
+            m |= 1 << set_of[b]
+        edges.append(Edge(src, label, number[targets], m))
+    return Automaton(
+        alphabet=alphabet,
+        num_states=len(order),
+        initial=(0,),
+        edges=tuple(edges),
+        num_sets=len(ev_bits),
+        state_names=tuple(builder.name(s) for s in order) if names else None,
+        name=to_spot(formula),
+    )
+
+
+def translate(
+    formula: Formula | str,
+    *,
+    alphabet: Literal["propositional", "events"] = "propositional",
+    kind: Literal["tgba", "ba"] = "tgba",
+    events: Sequence[str] | None = None,
+    simplify_formula: bool = True,
+    max_states: int = MAX_STATES,
+) -> Automaton:
+    """Translate an LTL formula into a reduced TGBA or state-based BA.
+
+    Parameters
+    ----------
+    formula:
+        A :class:`Formula` or its text.
+    alphabet:
+        ``"propositional"`` (letters are valuations of the atoms) or ``"events"``
+        (exactly one event per step).
+    kind:
+        ``"tgba"`` (transition-based generalized Büchi) or ``"ba"`` (state-based Büchi).
+    events:
+        The alphabet's names (a superset of the formula's atoms); by default the atoms.
+    simplify_formula:
+        Rewrite the formula with :func:`ltlkit.ltl.simplify.simplify` first.
+    max_states:
+        Give up with :class:`~ltlkit.errors.LimitError` beyond this many TGBA states.
+
+    Examples
+    --------
+    >>> aut = translate("GFa & GFb")
+    >>> aut.num_states, aut.num_sets
+    (1, 2)
+    >>> translate("GFa & GFb", kind="ba").num_states
+    3
+    """
+    f = parse(formula) if isinstance(formula, str) else formula
+    sigma = make_alphabet(f, alphabet, events)
+    try:
+        g = nnf(f)
+        if simplify_formula:
+            g = simplify(simplify_by_containment(simplify(g), unsatisfiable_over(sigma)))
+        tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
+        tgba = iterated_simulations(tgba)
+
+        def negation() -> Automaton:  # built only if a check of postprocess needs it
+            h = simplify(nnf(Not(f))) if simplify_formula else nnf(Not(f))
+            return reduce_automaton(translate_tgba(h, sigma, max_states=max_states, names=False))
+
+        return finish(nnf(f), tgba, kind, negation, max_states).replace(name=to_spot(f))
+    except RecursionError:
+        raise LimitError(
+            f"the formula is nested too deeply to translate ({f.size} nodes); "
+            "flatten it or split it into several formulas"
+        ) from None
