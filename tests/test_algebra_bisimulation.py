@@ -11,7 +11,8 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import bisimilar, bisimulation_classes, quotient
+from ltlkit.automata.bisimulation import bisimulation_classes, quotient, signature_classes
+from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.lts import LTS
 from ltlkit.automata.minimize import minimize
 from ltlkit.automata.refinement import coarsest_partition, hopcroft, valmari
@@ -103,6 +104,17 @@ def test_bisimulation_agrees_with_naive_refinement(a: Automaton) -> None:
     marks = lts.marked.astype(int)
     assert same_partition(valmari(lts, marks), want)  # Valmari alone
     assert same_partition(coarsest_partition(lts, marks, max_rounds=1, min_growth=1.0), want)
+    assert same_partition(signature_classes(a), want)  # the labelled refinement ω-automata use
+
+
+@SETTINGS
+@given(event_automata(max_states=6, max_edges=14, max_initial=2))
+def test_labelled_quotient_of_an_omega_reading_keeps_the_classes(a: Automaton) -> None:
+    """Read as a Büchi automaton (marked = accepting), the quotient merges the same states."""
+    omega = a.replace(semantics="omega", num_sets=1)
+    cls = bisimulation_classes(omega)
+    assert same_partition(cls, naive_levels(a)[-1])
+    assert quotient(omega).num_states == max(cls, default=-1) + 1
 
 
 @SETTINGS

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.compose import compose
 from ltlkit.automata.language import shortest_difference
 from ltlkit.automata.lts import LTS, events_alphabet_union

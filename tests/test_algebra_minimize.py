@@ -10,11 +10,11 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.determinize import determinize
 from ltlkit.automata.lts import LTS
 from ltlkit.automata.minimize import minimize, nondeterminism
-from ltlkit.automata.trim import coreachable_states, trim
+from ltlkit.automata.trim import trim, useful_states
 from ltlkit.errors import AutomatonError, LimitError
 from tests.event_automata_strategies import (
     all_words,
@@ -71,7 +71,8 @@ def test_lts_rejects_other_automata() -> None:
         LTS.from_automaton(prop)
     omega = Automaton(alphabet=Events(("a",)), num_states=1, initial=(0,), edges=(), num_sets=1)
     with pytest.raises(AutomatonError, match="finite-word"):
-        trim(omega)
+        minimize(omega)
+    assert trim(omega).num_states == 1 and trim(omega).edges == ()  # trim serves both kinds
     with pytest.raises(AutomatonError, match="outside"):
         LTS.from_arrays(("a",), 2, [0], [0, 1], [0], [0], [2])
 
@@ -86,7 +87,7 @@ def test_trim_keeps_marked_language_and_removes_blocking(a: Automaton) -> None:
     lang, marked = languages(t, K)
     assert marked == languages(a, K)[1]
     if marked:  # (K ≥ n: a non-empty L_m has a string of length ≤ K)
-        assert all(coreachable_states(t)) and reachable(t) == set(range(t.num_states))
+        assert all(useful_states(t)) and reachable(t) == set(range(t.num_states))
         # No blocking: every string of L extends into L_m within n more events.
         long_marked = languages(t, K + t.num_states)[1]
         assert all(any(w[: len(v)] == v for w in long_marked) for v in lang)
@@ -135,7 +136,7 @@ def test_minimize_preserves_language_and_is_minimal(a: Automaton) -> None:
     # Trim: every state reachable and co-reachable (unless L_m is empty).
     assert reachable(m) == set(range(m.num_states))
     if languages(a, a.num_states)[1]:
-        assert all(coreachable_states(m))
+        assert all(useful_states(m))
         # Minimal: the states of the minimal trim DFA are the distinct non-empty residuals
         # of L_m; strings of length ≤ n tell any two states of an n-state DFA apart.
         n = a.num_states

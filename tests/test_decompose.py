@@ -64,7 +64,7 @@ def test_merged_quotient_counterexample_decomposes_with_our_projections() -> Non
     assert report.decomposable and report.bisimilar
     # The literal reading "merge the ε-related states" joins q2 and q1 for R1
     # (E_1 = {a, b}, c is ε for R1), and that quotient allows "b a":
-    from ltlkit.automata.bisimulation import bisimilar
+    from ltlkit.automata.bisimulation_game import bisimilar
     from ltlkit.automata.compose import compose
     from ltlkit.automata.minimize import minimize
     from ltlkit.automata.project import project

@@ -31,7 +31,7 @@ from collections import deque
 from collections.abc import Callable
 
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.reduce import reachable_part
+from ltlkit.automata.trim import reachable_part
 from ltlkit.errors import AutomatonError
 from ltlkit.ltl.semantics import Lasso
 

@@ -1,65 +1,126 @@
-"""The trim part of an event automaton: reachable and co-reachable states.
+"""Trimming: the reachable states, and of those the useful ones.
 
-A state is *accessible* when some initial state reaches it and *co-accessible*
-when it reaches a marked state (Cassandras & Lafortune, *Introduction to Discrete
-Event Systems*, 2nd ed., §2.3.1, "Trim operation").  Trimming keeps both
-languages L_m, and restricts L to the prefixes of L_m (it removes blocking).
+One job for both kinds of automata.  A state is *useful* when some word can still
+be accepted from it: for an event automaton, when it reaches a marked state
+(*co-accessible*, Cassandras & Lafortune, *Introduction to Discrete Event
+Systems*, 2nd ed., §2.3.1, "Trim operation"); for an ω-automaton, when it
+reaches a cycle visiting every acceptance set.  Trimming keeps the languages
+(L_m and the ω-language); for event automata it restricts L to the prefixes of
+L_m, which removes blocking.
 """
 
 from __future__ import annotations
 
 from ltlkit.automata.automaton import Automaton, renumber
-from ltlkit.automata.lts import require_event_automaton
-from ltlkit.automata.reduce import reachable_part
 
-__all__ = ["trim", "coreachable_states"]
+__all__ = ["reachable_part", "scc_info", "useful_states", "useful_part", "trim"]
 
 
-def coreachable_states(aut: Automaton) -> list[bool]:
-    """For each state, whether it reaches a marked state (backward search, O(n + m))."""
-    n = aut.num_states
-    preds: list[list[int]] = [[] for _ in range(n)]
+def reachable_part(aut: Automaton) -> Automaton:
+    """The states reachable from the initial states (in BFS order from them)."""
+    order: list[int] = []
+    seen: set[int] = set()
+    for q in aut.initial:
+        if q not in seen:
+            seen.add(q)
+            order.append(q)
+    k = 0
+    while k < len(order):
+        for e in aut.out[order[k]]:
+            if e.dst not in seen:
+                seen.add(e.dst)
+                order.append(e.dst)
+        k += 1
+    if len(order) == aut.num_states and order == list(range(aut.num_states)):
+        return aut
+    return renumber(aut, order)
+
+
+def scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
+    """``(scc_of_state, accepting_scc)``: SCC index of each state and whether that SCC
+    holds a cycle visiting every acceptance set (finite words: a marked state)."""
+    comps = aut.sccs()  # without networkx: the translator's hot path
+    scc_of = [0] * aut.num_states
+    for i, comp in enumerate(comps):
+        for q in comp:
+            scc_of[q] = i
+    want = (1 << aut.num_sets) - 1
+    got = [0] * len(comps)
+    cyclic = [False] * len(comps)
+    for e in aut.edges:
+        c = scc_of[e.src]
+        if scc_of[e.dst] == c:
+            cyclic[c] = True
+            got[c] |= e.marks | aut.state_marks[e.src]
+    if aut.semantics == "finite":
+        accepting = [False] * len(comps)
+        for q, m in enumerate(aut.state_marks):
+            if m & 1:
+                accepting[scc_of[q]] = True
+        return scc_of, accepting
+    return scc_of, [cyclic[c] and got[c] & want == want for c in range(len(comps))]
+
+
+def useful_states(aut: Automaton) -> list[bool]:
+    """For each state, whether some word can still be accepted from it: it reaches a
+    cycle visiting every acceptance set (ω-words) or a marked state (finite words).
+
+    One backward search from the accepting SCCs, O(n + m).
+    """
+    scc_of, accepting = scc_info(aut)
+    useful = [accepting[scc_of[q]] for q in range(aut.num_states)]
+    preds: list[list[int]] = [[] for _ in range(aut.num_states)]
     for e in aut.edges:
         preds[e.dst].append(e.src)
-    seen = [bool(m & 1) for m in aut.state_marks]
-    stack = [q for q in range(n) if seen[q]]
+    stack = [q for q in range(aut.num_states) if useful[q]]
     while stack:
-        q = stack.pop()
-        for p in preds[q]:
-            if not seen[p]:
-                seen[p] = True
+        for p in preds[stack.pop()]:
+            if not useful[p]:
+                useful[p] = True
                 stack.append(p)
-    return seen
+    return useful
+
+
+def useful_part(aut: Automaton) -> Automaton:
+    """The sub-automaton on the :func:`useful_states` (in their order).
+
+    When no state is useful the result keeps the first initial state, unmarked and
+    without edges, so that the automaton of ``false`` (or of the empty marked
+    language) still has a state to print and draw, as in HOA and Spot.  An
+    automaton without initial states gives one without states.
+    """
+    useful = useful_states(aut)
+    keep = [q for q in range(aut.num_states) if useful[q]]
+    if not keep:
+        init = aut.initial[:1]
+        return aut.replace(
+            num_states=len(init),
+            initial=tuple(range(len(init))),
+            edges=(),
+            state_marks=tuple(0 for _ in init),
+            state_names=tuple(aut.state_label(q) for q in init) if aut.state_names else None,
+        )
+    if len(keep) == aut.num_states:
+        return aut
+    return renumber(aut, keep)
 
 
 def trim(aut: Automaton) -> Automaton:
-    """The accessible and co-accessible part of ``aut`` (states in BFS order).
+    """The reachable and useful part of ``aut`` (states in BFS order from the initial ones).
 
-    Parameters
-    ----------
-    aut:
-        An event automaton (:func:`~ltlkit.automata.lts.require_event_automaton`).
+    For an event automaton: the accessible and co-accessible part.  When no marked
+    state (no accepting cycle) is reachable, the result keeps the first initial
+    state, unmarked and without edges: its L is {ε} and its L_m is empty, and it
+    still has an initial state to draw.  Linear time.
 
-    Returns
-    -------
-    Automaton
-        The sub-automaton on the states reachable from an initial state that can
-        reach a marked state.  When no marked state is reachable, the result keeps
-        the first initial state, unmarked and without edges: its L is {ε} and its
-        L_m is empty, and it still has an initial state to draw.  An automaton
-        without initial states gives one without states.
-
-    Notes
-    -----
-    Linear time.  Uses :func:`ltlkit.automata.reduce.reachable_part` for the forward part.
+    Examples
+    --------
+    >>> from ltlkit.automata.alphabet import Events
+    >>> from ltlkit.automata.automaton import Edge
+    >>> a = Automaton(alphabet=Events(("a", "b")), num_states=4, initial=(0,),
+    ...               edges=(Edge(0, 1, 1), Edge(0, 2, 2)), state_marks=(0, 1, 0, 1),
+    ...               semantics="finite")
+    >>> trim(a).num_states  # state 2 is a dead end, state 3 unreachable
+    2
     """
-    require_event_automaton(aut, "trim()")
-    reach = reachable_part(aut)
-    co = coreachable_states(reach)
-    keep = [q for q in range(reach.num_states) if co[q]]
-    if not keep:
-        first = reach.initial[:1]
-        return renumber(reach, list(first)).replace(edges=())
-    if len(keep) == reach.num_states:
-        return reach
-    return renumber(reach, keep)
+    return useful_part(reachable_part(aut))

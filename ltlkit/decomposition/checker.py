@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, TypeVar
 
 from ltlkit.automata.alphabet import Events, bits
 from ltlkit.automata.automaton import Automaton
-from ltlkit.automata.bisimulation import bisimilar
+from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.compose import compose
 from ltlkit.automata.minimize import minimize
 from ltlkit.automata.project import project

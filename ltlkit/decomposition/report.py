@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from ltlkit.automata.automaton import Automaton
-from ltlkit.automata.bisimulation import BisimulationResult
+from ltlkit.automata.bisimulation_game import BisimulationResult
 from ltlkit.decomposition.conditions import Condition
 
 __all__ = ["Projection", "Subtask", "DecompositionReport", "PROJECTIONS"]

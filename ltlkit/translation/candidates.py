@@ -13,7 +13,7 @@ from ltlkit.automata.alphabet import Alphabet, Events
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.emptiness import is_empty, product
 from ltlkit.automata.reduce import merge_parallel_edges, reduce_automaton
-from ltlkit.automata.trim import coreachable_states
+from ltlkit.automata.trim import useful_states
 from ltlkit.ltl.formula import Formula, Not, Op
 from ltlkit.ltl.simplify import nnf, simplify
 from ltlkit.translation.cosafe import complete_dfa, good_prefix_dfa, never_marked, translated
@@ -95,7 +95,7 @@ def _restart(good: Automaton, limit: int) -> Automaton:
     good = complete_dfa(good)
     table = _step_table(good)
     marked = [bool(m & 1) for m in good.state_marks]
-    live = coreachable_states(good)
+    live = useful_states(good)
     g0 = good.initial[0]
 
     def step(state: object, letter: int) -> tuple[bool, frozenset[int]]:

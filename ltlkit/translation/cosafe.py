@@ -13,7 +13,7 @@ from ltlkit.automata.automaton import Automaton, Edge, renumber
 from ltlkit.automata.determinize import determinize
 from ltlkit.automata.emptiness import accepting_lasso, is_empty, product
 from ltlkit.automata.minimize import minimize
-from ltlkit.automata.reduce import reachable_part, useful_part
+from ltlkit.automata.trim import reachable_part, useful_part
 from ltlkit.errors import LtlkitError
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.parser import parse

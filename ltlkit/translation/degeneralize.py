@@ -28,7 +28,7 @@ from collections.abc import Callable, Sequence
 from itertools import permutations
 
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.reduce import reachable_part, scc_info
+from ltlkit.automata.trim import reachable_part, scc_info
 
 __all__ = ["degeneralize", "permute_sets", "smallest_degeneralization"]
 

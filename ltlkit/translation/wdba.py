@@ -30,8 +30,8 @@ from collections import deque
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.emptiness import complement_deterministic, is_empty, product
-from ltlkit.automata.reduce import useful_part
 from ltlkit.automata.scc import strongly_connected_components
+from ltlkit.automata.trim import useful_part
 from ltlkit.ltl.formula import Formula, Op
 from ltlkit.ltl.semantics import Lasso
 
