@@ -69,7 +69,8 @@ def quotient(aut: Automaton | LTS) -> Automaton:
     """
     if isinstance(aut, Automaton) and not _is_event_automaton(aut):
         return _labelled_quotient(aut, signature_classes(aut))
-    from ltlkit.automata.lts import as_lts, quotient_by
+    from ltlkit.automata.lts import as_lts
+    from ltlkit.automata.quotient import quotient_by
 
     lts = as_lts(aut, "bisimulation")
     return quotient_by(lts, bisimulation_classes(lts))

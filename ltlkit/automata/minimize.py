@@ -11,7 +11,8 @@ minimise to equal automata up to state names.
 from __future__ import annotations
 
 from ltlkit.automata.automaton import Automaton
-from ltlkit.automata.lts import LTS, quotient_by, require_event_automaton
+from ltlkit.automata.lts import LTS, require_event_automaton
+from ltlkit.automata.quotient import quotient_by
 from ltlkit.automata.refinement import hopcroft
 from ltlkit.automata.trim import trim
 from ltlkit.errors import AutomatonError

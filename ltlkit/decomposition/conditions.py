@@ -20,8 +20,9 @@ from ltlkit.automata.alphabet import bits
 from ltlkit.automata.automaton import Automaton
 from ltlkit.automata.bisimulation import bisimulation_classes
 from ltlkit.automata.language import shortest_difference
-from ltlkit.automata.lts import LTS, quotient_by
+from ltlkit.automata.lts import LTS
 from ltlkit.automata.project import epsilon_closure_quotient
+from ltlkit.automata.quotient import quotient_by
 from ltlkit.decomposition.witnesses import (
     ChoiceWitness,
     InterleavingWitness,
