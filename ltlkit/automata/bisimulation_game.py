@@ -25,7 +25,8 @@ import numpy as np
 from ltlkit.automata.automaton import Automaton
 from ltlkit.automata.bisimulation import bisimulation_classes
 from ltlkit.automata.lts import LTS, as_lts
-from ltlkit.automata.refinement import canonical_numbering, signature_round
+from ltlkit.automata.partition import canonical_numbering
+from ltlkit.automata.refinement import signature_round
 
 __all__ = ["BisimulationResult", "bisimilar"]
 

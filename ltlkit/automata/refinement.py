@@ -3,9 +3,8 @@
 The engine behind :func:`~ltlkit.automata.minimize.minimize` (deterministic
 automata) and :mod:`~ltlkit.automata.bisimulation` (nondeterministic ones):
 
-* :class:`RefinablePartition` — Valmari & Lehtinen's refinable partition: the
-  elements of a set are contiguous in one array, marking an element is O(1) and
-  splitting a set costs the size of its *smaller* part.
+* :class:`~ltlkit.automata.partition.RefinablePartition` — Valmari & Lehtinen's
+  refinable partition (its own module).
 * :func:`hopcroft` — Hopcroft's O(m log n) DFA minimisation in the
   formulation of Valmari & Lehtinen for partial transition functions: a second
   refinable partition holds the transitions ("cords", grouped by label and by
@@ -36,107 +35,24 @@ Informaticae 105(3), 2010.
 
 from __future__ import annotations
 
-from array import array
-
 import numpy as np
 import numpy.typing as npt
 
 from ltlkit.automata.lts import LTS, IntArray
+from ltlkit.automata.partition import (
+    RefinablePartition,
+    by_target,
+    canonical_numbering,
+    compact_blocks,
+    int_array,
+)
 
 __all__ = [
-    "RefinablePartition",
     "hopcroft",
     "valmari",
     "signature_round",
     "coarsest_partition",
-    "canonical_numbering",
 ]
-
-
-def _ints(values: npt.ArrayLike) -> array[int]:
-    """A flat machine-integer array: random access without chasing pointers to int objects."""
-    return array("q", np.ascontiguousarray(values, dtype=np.int64).tobytes())
-
-
-class RefinablePartition:
-    """A partition of ``0..size-1`` into sets that can only be split.
-
-    ``elems[first[s]:end[s]]`` are the elements of set ``s``; ``loc`` inverts
-    ``elems``; ``sidx[x]`` is the set of ``x``.  Marked elements of ``s`` sit in
-    ``elems[first[s]:mid[s]]``; the hot loops of :func:`hopcroft` and
-    :func:`valmari` inline the O(1) marking, :meth:`split` then cuts the set.
-    ``alone[x]`` says whether ``x`` is alone in its set (it can never be split off).
-    """
-
-    __slots__ = ("elems", "loc", "sidx", "first", "end", "mid", "sets", "alone")
-
-    def __init__(self, block_of: npt.ArrayLike, num_sets: int) -> None:
-        blocks = np.asarray(block_of, dtype=np.int64)
-        size = len(blocks)
-        order = np.argsort(blocks, kind="stable")
-        counts = np.bincount(blocks, minlength=num_sets)
-        ends = np.cumsum(counts)
-        loc = np.empty(size, dtype=np.int64)
-        loc[order] = np.arange(size)
-        self.elems = _ints(order)
-        self.loc = _ints(loc)
-        self.sidx = _ints(blocks)
-        self.end = _ints(ends)
-        self.first = _ints(ends - counts)
-        self.mid = _ints(ends - counts)
-        self.sets = num_sets
-        self.alone = bytearray((counts[blocks] == 1).astype(np.uint8).tobytes())
-
-    def split(self, s: int) -> int:
-        """Cut set ``s`` into its marked and unmarked parts; the smaller becomes a new set.
-
-        Returns the new set, or -1 when all or none of ``s`` was marked.  Unmarks all.
-        """
-        first, mid, end = self.first, self.mid, self.end
-        f, md, e = first[s], mid[s], end[s]
-        mid[s] = f
-        if md == e or md == f:
-            return -1
-        new = self.sets
-        self.sets = new + 1
-        if md - f < e - md:
-            lo, hi = f, md
-            first[s] = md
-            mid[s] = md
-        else:
-            lo, hi = md, e
-            end[s] = md
-        first.append(lo)
-        end.append(hi)
-        mid.append(lo)
-        sidx, elems = self.sidx, self.elems
-        for i in range(lo, hi):
-            sidx[elems[i]] = new
-        if hi - lo == 1:
-            self.alone[elems[lo]] = True
-        if end[s] - first[s] == 1:
-            self.alone[elems[first[s]]] = True
-        return new
-
-
-def _by_target(lts: LTS) -> tuple[IntArray, IntArray, IntArray, array[int]]:
-    """The transitions renumbered by target, as ``(src, event, dst, start)``: those
-    entering ``q`` are ``start[q]:start[q+1]``, so the hot loops read them in order."""
-    order = np.argsort(lts.dst, kind="stable")
-    dst = lts.dst[order]
-    start = np.searchsorted(dst, np.arange(lts.num_states + 1))
-    return lts.src[order], lts.event[order], dst, _ints(start)
-
-
-def canonical_numbering(block_of: npt.ArrayLike) -> list[int]:
-    """Blocks renumbered 0, 1, … in order of their first state."""
-    seen: dict[int, int] = {}
-    return [seen.setdefault(x, len(seen)) for x in np.asarray(block_of).tolist()]
-
-
-def _compact(block_of: npt.ArrayLike) -> tuple[IntArray, int]:
-    uniq, inverse = np.unique(np.asarray(block_of, dtype=np.int64), return_inverse=True)
-    return inverse.astype(np.int64).reshape(-1), len(uniq)
 
 
 def hopcroft(lts: LTS, block_of: npt.ArrayLike) -> list[int]:
@@ -146,12 +62,12 @@ def hopcroft(lts: LTS, block_of: npt.ArrayLike) -> list[int]:
     (and every state is co-reachable, else missing transitions are a hidden dead
     state).  Requires at most one transition per (state, event).  O(m log n).
     """
-    blocks, k = _compact(block_of)
+    blocks, k = compact_blocks(block_of)
     n, m = lts.num_states, lts.num_transitions
     if m == 0 or n == 0:
         return canonical_numbering(blocks)
-    src, event, _, start = _by_target(lts)
-    tail = _ints(src)
+    src, event, _, start = by_target(lts)
+    tail = int_array(src)
     _, cord_of = np.unique(event, return_inverse=True)
     B = RefinablePartition(blocks, k)
     C = RefinablePartition(cord_of.reshape(-1), int(cord_of.max()) + 1)
@@ -259,11 +175,11 @@ def valmari(
     at most half-sized, cord O(log m) times, and each state a new block O(log n)
     times.
     """
-    blocks, k = _compact(block_of)
+    blocks, k = compact_blocks(block_of)
     n, m = lts.num_states, lts.num_transitions
     if m == 0 or n == 0:
         return canonical_numbering(blocks)
-    src, event, dst, start = _by_target(lts)
+    src, event, dst, start = by_target(lts)
     if coarser is None:
         # Cords: transitions by label; counters: per (state, label); nothing processed.
         key = event
@@ -271,7 +187,7 @@ def valmari(
         b = 1
         c = 0
     else:
-        outer, k0 = _compact(coarser)
+        outer, k0 = compact_blocks(coarser)
         # Blocks: the largest piece of each coarser block gets a low number and is
         # never used as a splitter; the other pieces are the pending splitters.
         sizes = np.bincount(blocks, minlength=k)
@@ -303,10 +219,10 @@ def valmari(
     new_run[1:] = (g_cord[1:] != g_cord[:-1]) | (g_tail[1:] != g_tail[:-1])
     link_arr = np.empty(m, dtype=np.int64)
     link_arr[group] = np.cumsum(new_run) - 1
-    count = _ints(np.bincount(link_arr))
-    link = _ints(link_arr)
-    tail = _ints(src)
-    scount = _ints(np.zeros(n, dtype=np.int64))
+    count = int_array(np.bincount(link_arr))
+    link = int_array(link_arr)
+    tail = int_array(src)
+    scount = int_array(np.zeros(n, dtype=np.int64))
     B_elems, B_loc, B_sidx, B_first, B_mid = B.elems, B.loc, B.sidx, B.first, B.mid
     C_elems, C_loc, C_sidx, C_first, C_mid = C.elems, C.loc, C.sidx, C.first, C.mid
     alone = B.alone
@@ -428,7 +344,7 @@ def coarsest_partition(
     partitions.  ``max_rounds=0`` runs Valmari's algorithm alone.  Either way the
     result is the same; the bound is O(max_rounds · m log m + m log n).
     """
-    blocks, k = _compact(block_of)
+    blocks, k = compact_blocks(block_of)
     n = lts.num_states
     if lts.num_transitions == 0 or n == 0 or max_rounds <= 0:
         return valmari(lts, blocks)
