@@ -19,15 +19,8 @@ from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, ap
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.printer import to_spot
 from ltlkit.ltl.semantics import Lasso, satisfies
-from ltlkit.patterns.library import (
-    FAMILIES,
-    coverage,
-    instantiate,
-    load_library,
-    reach_avoid,
-    recurrence,
-    sequence,
-)
+from ltlkit.patterns.library import FAMILIES, instantiate, load_library
+from ltlkit.patterns.paper import coverage, reach_avoid, recurrence, sequence
 from ltlkit.patterns.template import TemplateError, compile_template
 
 EVENTS = ("a", "b", "c", "d")

@@ -18,7 +18,7 @@ from ltlkit.errors import AutomatonError, LtlkitError
 from ltlkit.ltl.formula import F, Formula, G, Not, Or
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import Lasso, satisfies
-from ltlkit.patterns.library import coverage, reach_avoid, recurrence, sequence
+from ltlkit.patterns.paper import coverage, reach_avoid, recurrence, sequence
 from ltlkit.translation.candidates import candidates as _candidates
 from ltlkit.translation.cosafe import translated as _translate
 from ltlkit.translation.task import (

@@ -28,7 +28,7 @@ from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.parser import parse, parse_many
 from ltlkit.ltl.printer import to_spin
 from ltlkit.ltl.semantics import Lasso
-from ltlkit.patterns.library import coverage, reach_avoid, recurrence, sequence
+from ltlkit.patterns.paper import coverage, reach_avoid, recurrence, sequence
 from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import FIVE_ATOMS, nested_formulas
