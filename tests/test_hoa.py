@@ -416,9 +416,6 @@ BAD = [
     ("HOA: v1\nAcceptance: 0 t\nAP: 0\n--BODY--\n--END--",
      "event automaton needs at least one", 3, 1),
     ("HOA: v1\nAcceptance: 0 t\n--BODY--\n--END--", "event automaton needs at least one", 1, 1),
-    ("HOA: v1\nAcceptance: 0 t\nAP: 17" + "".join(f' "a{i}"' for i in range(17))
-     + "\n--BODY--\n--END--",
-     "17 atomic propositions is more than the 16", 3, 1),
 ]
 
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
-from ltlkit.automata.alphabet import Alphabet, bits
+from ltlkit.automata.alphabet import Alphabet, Label, bits
 from ltlkit.errors import AutomatonError
 
 if TYPE_CHECKING:
@@ -37,7 +37,7 @@ class Edge(NamedTuple):
     """An edge ``src --label--> dst`` with the acceptance sets it visits (a bitmask)."""
 
     src: int
-    label: int
+    label: Label
     dst: int
     marks: int = 0
 
@@ -69,11 +69,11 @@ class Automaton:
             if not 0 <= q < n:
                 raise AutomatonError(f"initial state {q} is not a state (0..{n - 1})")
         allowed = (1 << self.num_sets) - 1 if self.semantics == "omega" else 0
-        full = self.alphabet.full
+        sigma = self.alphabet
         for e in self.edges:
             if not (0 <= e.src < n and 0 <= e.dst < n):
                 raise AutomatonError(f"edge {e.src} -> {e.dst} names a state outside 0..{n - 1}")
-            if e.label & ~full or e.label == 0:
+            if not sigma.is_label(e.label) or sigma.is_false(e.label):
                 raise AutomatonError(f"edge {e.src} -> {e.dst} has an empty or foreign label")
             if e.marks & ~allowed:
                 raise AutomatonError(
@@ -111,12 +111,13 @@ class Automaton:
         :func:`~ltlkit.automata.reduce.merge_parallel_edges` joins them first where meant)."""
         if len(self.initial) > 1:
             return False
+        sigma = self.alphabet
         for edges in self.out:
-            seen = 0
+            seen = sigma.false
             for e in edges:
-                if seen & e.label:
+                if sigma.overlaps(seen, e.label):
                     return False
-                seen |= e.label
+                seen = sigma.disj(seen, e.label)
         return True
 
     @cached_property
@@ -124,18 +125,27 @@ class Automaton:
         """Some initial state exists and every state has a successor on every letter."""
         if not self.initial:
             return False
-        full = self.alphabet.full
+        sigma = self.alphabet
         for edges in self.out:
-            seen = 0
-            for e in edges:
-                seen |= e.label
-            if seen != full:
+            if sigma.disj_all(e.label for e in edges) != sigma.true:
                 return False
         return True
 
     def successors(self, state: int, letter: int) -> Iterable[Edge]:
         """Edges leaving ``state`` whose label holds ``letter``."""
-        return (e for e in self.out[state] if e.label >> letter & 1)
+        contains = self.alphabet.contains
+        return (e for e in self.out[state] if contains(e.label, letter))
+
+    def over(self, alphabet: Alphabet) -> Automaton:
+        """The same automaton with its labels moved to an equal ``alphabet`` (the labels of
+        two symbolic alphabets live apart, see :meth:`Alphabet.transfer`)."""
+        if alphabet is self.alphabet:
+            return self
+        if alphabet != self.alphabet:
+            raise AutomatonError("over() needs an equal alphabet")
+        move = alphabet.transfer
+        edges = tuple(e._replace(label=move(e.label, self.alphabet)) for e in self.edges)
+        return self.replace(alphabet=alphabet, edges=edges)
 
     def state_label(self, q: int) -> str:
         """The state's name for people (its index when unnamed)."""

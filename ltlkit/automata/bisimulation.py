@@ -90,11 +90,12 @@ def signature_classes(aut: Automaton) -> list[int]:
     same marks stay together even when their edges are split differently.  For an
     event automaton this is strong bisimulation with marking (a label is the set of
     its events), which the engine computes faster on large automata; for an
-    ω-automaton, language preserving.  Labels are used only through ``|`` and
-    equality, so any label algebra of :mod:`ltlkit.automata.alphabet` serves.
+    ω-automaton, language preserving.  Labels are used only through the alphabet's
+    ``disj`` and equality, so any label algebra of :mod:`ltlkit.automata.alphabet` serves.
     """
     block = list(aut.state_marks)
     count = len(set(block))
+    disj = aut.alphabet.disj
     while True:
         sigs: dict[tuple[object, ...], int] = {}
         new = []
@@ -102,7 +103,7 @@ def signature_classes(aut: Automaton) -> list[int]:
             grouped: dict[tuple[int, int], Any] = {}
             for e in aut.out[q]:
                 key = (block[e.dst], e.marks)
-                grouped[key] = grouped[key] | e.label if key in grouped else e.label
+                grouped[key] = disj(grouped[key], e.label) if key in grouped else e.label
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
         if len(sigs) == count:
@@ -123,7 +124,7 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
         if rep[cls[e.src]] != e.src:
             continue
         key = (cls[e.src], cls[e.dst], e.marks)
-        edges[key] = edges[key] | e.label if key in edges else e.label
+        edges[key] = aut.alphabet.disj(edges[key], e.label) if key in edges else e.label
     return aut.replace(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),

@@ -13,6 +13,7 @@ edges with a backward simulation is not sound on its own.
 
 from __future__ import annotations
 
+from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import (
@@ -50,10 +51,11 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
     cls, reps = mutual_classes(cosimulation(aut))
     if len(reps) == n:
         return aut
-    grouped: dict[tuple[int, int, int], int] = {}
+    sigma = aut.alphabet
+    grouped: dict[tuple[int, int, int], Label] = {}
     for e in aut.edges:
         key = (cls[e.src], cls[e.dst], e.marks)
-        grouped[key] = grouped.get(key, 0) | e.label
+        grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
     return aut.replace(
         num_states=len(reps),
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),

@@ -30,6 +30,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable
 
+from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.trim import reachable_part
 from ltlkit.errors import AutomatonError
@@ -73,6 +74,8 @@ def product(left: Automaton, right: Automaton) -> Automaton:
             f"product() needs one alphabet; got {list(left.alphabet.names)} "
             f"({left.alphabet.kind}) and {list(right.alphabet.names)} ({right.alphabet.kind})"
         )
+    right = right.over(left.alphabet)
+    sigma = left.alphabet
     shift = left.num_sets
     number: dict[tuple[int, int], int] = {}
     order: list[tuple[int, int]] = []
@@ -88,8 +91,8 @@ def product(left: Automaton, right: Automaton) -> Automaton:
         p, q = order[k]
         for e in left.out[p]:
             for f in right.out[q]:
-                label = e.label & f.label
-                if not label:
+                label = sigma.conj(e.label, f.label)
+                if sigma.is_false(label):
                     continue
                 target = (e.dst, f.dst)
                 if target not in number:
@@ -135,17 +138,18 @@ def complement_deterministic(aut: Automaton) -> Automaton:
     n = aut.num_states + 1  # the last one is the rejecting sink
     sink = n - 1
     # The completed automaton, its marks all on edges (k == 0: every run accepts).
-    done: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
+    sigma = aut.alphabet
+    done: list[list[tuple[Label, int, int]]] = [[] for _ in range(n)]
     for q in range(aut.num_states):
-        covered = 0
+        covered = sigma.false
         for e in aut.out[q]:
             marks = _marks(aut, e) if aut.num_sets else everything
             done[q].append((e.label, e.dst, marks))
-            covered |= e.label
-        rest = aut.alphabet.full & ~covered
-        if rest:
+            covered = sigma.disj(covered, e.label)
+        rest = sigma.negate(covered)
+        if not sigma.is_false(rest):
             done[q].append((rest, sink, 0))
-    done[sink].append((aut.alphabet.full, sink, 0))
+    done[sink].append((sigma.true, sink, 0))
     start = aut.initial[0] if aut.initial else sink
 
     def state(q: int, copy: int) -> int:
@@ -176,10 +180,6 @@ def complement_deterministic(aut: Automaton) -> Automaton:
         name=f"!({aut.name})" if aut.name else None,
     )
     return reachable_part(full)
-
-
-def _first_letter(label: int) -> int:
-    return (label & -label).bit_length() - 1
 
 
 def _path(
@@ -291,11 +291,9 @@ def accepting_lasso(aut: Automaton) -> Lasso | None:
         home = _path(aut, here, comp, lambda e: e.dst == entry)
         assert home is not None
         cycle += home
+    pick = aut.alphabet.pick
     return shortest_form(
-        Lasso(
-            tuple(_first_letter(e.label) for e in prefix),
-            tuple(_first_letter(e.label) for e in cycle),
-        )
+        Lasso(tuple(pick(e.label) for e in prefix), tuple(pick(e.label) for e in cycle))
     )
 
 

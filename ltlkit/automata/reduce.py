@@ -15,6 +15,7 @@
 
 from __future__ import annotations
 
+from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.bisimulation import quotient
 from ltlkit.automata.trim import scc_info, trim
@@ -52,10 +53,11 @@ def normalize_transient_marks(aut: Automaton) -> Automaton:
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
     """One edge per (source, target, marks), its label the union of theirs."""
-    joined: dict[tuple[int, int, int], int] = {}
+    disj = aut.alphabet.disj
+    joined: dict[tuple[int, int, int], Label] = {}
     for e in aut.edges:
         key = (e.src, e.dst, e.marks)
-        joined[key] = joined.get(key, 0) | e.label
+        joined[key] = disj(joined[key], e.label) if key in joined else e.label
     if len(joined) == len(aut.edges):
         return aut
     edges = tuple(Edge(s, label, d, m) for (s, d, m), label in joined.items())

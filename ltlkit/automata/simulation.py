@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections import deque
 
+from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.reduce import reduce_automaton
 
@@ -43,28 +44,26 @@ def direct_simulation(aut: Automaton) -> list[int]:
     """
     n = aut.num_states
     sm = aut.state_marks
+    sigma = aut.alphabet
     out = [[(e.label, e.marks | sm[e.src], e.dst) for e in aut.out[p]] for p in range(n)]
     preds: list[set[int]] = [set() for _ in range(n)]
     for e in aut.edges:
         preds[e.dst].add(e.src)
-    enabled = [0] * n
-    for p in range(n):
-        for label, _, _ in out[p]:
-            enabled[p] |= label
+    enabled = [sigma.disj_all(label for label, _, _ in out[p]) for p in range(n)]
     sim = [0] * n
     for p in range(n):
         for q in range(n):
-            if sm[p] & ~sm[q] == 0 and enabled[p] & ~enabled[q] == 0:
+            if sm[p] & ~sm[q] == 0 and sigma.implies(enabled[p], enabled[q]):
                 sim[p] |= 1 << q
 
     def matched(p: int, q: int) -> bool:
         for label, marks, dst in out[p]:
-            cover = 0
             better = sim[dst]
-            for label2, marks2, dst2 in out[q]:
-                if marks & ~marks2 == 0 and better >> dst2 & 1:
-                    cover |= label2
-            if label & ~cover:
+            cover = sigma.disj_all(
+                label2 for label2, marks2, dst2 in out[q]
+                if marks & ~marks2 == 0 and better >> dst2 & 1
+            )
+            if not sigma.implies(label, cover):
                 return False
         return True
 
@@ -114,11 +113,12 @@ def simulation_quotient(aut: Automaton) -> Automaton:
         for q in range(n):
             if sim[p] >> q & 1:
                 above[c] |= 1 << cls[q]
-    grouped: dict[tuple[int, int, int], int] = {}
+    sigma = aut.alphabet
+    grouped: dict[tuple[int, int, int], Label] = {}
     for e in aut.edges:
         key = (cls[e.src], cls[e.dst], e.marks | aut.state_marks[e.src])
-        grouped[key] = grouped.get(key, 0) | e.label
-    by_src: list[list[tuple[int, int, int]]] = [[] for _ in range(k)]
+        grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
+    by_src: list[list[tuple[Label, int, int]]] = [[] for _ in range(k)]
     for (s, d, m), label in grouped.items():
         by_src[s].append((label, d, m))
     edges: list[Edge] = []
@@ -128,8 +128,8 @@ def simulation_quotient(aut: Automaton) -> Automaton:
                 if (d2, m2) == (d, m) or m & ~m2 or not above[d] >> d2 & 1:
                     continue
                 # (d2, m2) dominates (d, m): d2 simulates d, and the pair differs.
-                label &= ~label2
-            if label:
+                label = sigma.diff(label, label2)
+            if not sigma.is_false(label):
                 edges.append(Edge(s, label, d, m & ~aut.state_marks[reps[s]]))
     return aut.replace(
         num_states=k,

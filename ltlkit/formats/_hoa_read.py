@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from ltlkit.automata.alphabet import Alphabet, Events, Propositional
+from ltlkit.automata.alphabet import Alphabet, Events, Label, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import LtlkitError
 from ltlkit.formats._hoa_finite import decode_finite
@@ -29,44 +29,44 @@ __all__ = ["build", "MAX_STATES", "STRUCTURAL_PROPERTIES", "Semantics"]
 class _Labels:
     """Evaluates label expressions to ltlkit labels, given each AP's label."""
 
-    def __init__(self, reader: Reader, raw: Raw, atoms: list[int], full: int) -> None:
-        self.reader, self.raw, self.atoms, self.full = reader, raw, atoms, full
-        self.alias_values: dict[str, int] = {}
+    def __init__(self, reader: Reader, raw: Raw, atoms: list[Label], sigma: Alphabet) -> None:
+        self.reader, self.raw, self.atoms, self.sigma = reader, raw, atoms, sigma
+        self.alias_values: dict[str, Label] = {}
         self.pending: set[str] = set()
 
-    def value(self, node: Tree[Token] | Token) -> int:
+    def value(self, node: Tree[Token] | Token) -> Label:
         if isinstance(node, Token):
             raise AssertionError(node)
         data = node.data
         if data == "label":
             return self.value(node.children[0])  # type: ignore[arg-type]
         if data in ("or_", "and_"):
-            acc = 0 if data == "or_" else self.full
+            sigma = self.sigma
+            join = sigma.disj if data == "or_" else sigma.conj
+            acc = sigma.false if data == "or_" else sigma.true
             while isinstance(node, Tree) and node.data == data:
                 left, _, right = node.children
-                v = self.value(right)  # type: ignore[arg-type]
-                acc = acc | v if data == "or_" else acc & v
+                acc = join(acc, self.value(right))  # type: ignore[arg-type]
                 node = left  # type: ignore[assignment]
-            v = self.value(node)
-            return acc | v if data == "or_" else acc & v
+            return join(acc, self.value(node))
         if data == "not_":
             negations = 0
             while isinstance(node, Tree) and node.data == "not_":
                 negations += 1
                 node = node.children[1]  # type: ignore[assignment]
             v = self.value(node)
-            return self.full & ~v if negations % 2 else v
+            return self.sigma.negate(v) if negations % 2 else v
         (tok,) = node.children
         assert isinstance(tok, Token)
         if data == "const":
-            return self.full if tok == "t" else 0
+            return self.sigma.true if tok == "t" else self.sigma.false
         if data == "ap_ref":
             i = self.reader.integer(tok, "atomic proposition", len(self.atoms))
             return self.atoms[i]
         assert data == "alias_ref"
         return self.alias(tok)
 
-    def alias(self, tok: Token) -> int:
+    def alias(self, tok: Token) -> Label:
         name = str(tok)
         if name in self.alias_values:
             return self.alias_values[name]
@@ -145,7 +145,7 @@ def _alphabet(reader: Reader, raw: Raw, names: list[str], events: bool) -> Alpha
         raise reader.fail(message, raw.ap_line or raw.where) from None
 
 
-def _atom_labels(alphabet: Alphabet) -> list[int]:
+def _atom_labels(alphabet: Alphabet) -> list[Label]:
     return [alphabet.atom(name) for name in alphabet.names]
 
 
@@ -182,16 +182,16 @@ def _build(tree: Tree[Token], source: str | None, semantics: Semantics) -> Autom
     else:
         names = raw.aps
     alphabet = _alphabet(reader, raw, names, events)
-    atoms = _atom_labels(alphabet) if not events else [1 << i for i in range(len(names))]
-    full = alphabet.full
+    atoms = _atom_labels(alphabet)  # for events, the event itself: its singleton valuation
 
     state_marks = [0] * n
     state_names: list[str | None] = [None] * n
     edges: list[Edge] = []
     dead: list[Edge] = []  # finite encoding: the edges on letters where 'alive' is false
-    alive_true = _Labels(reader, raw, atoms + [full], full) if raw.finite else None
-    alive_false = _Labels(reader, raw, atoms + [0], full) if raw.finite else None
-    plain = _Labels(reader, raw, atoms, full)
+    sigma = alphabet
+    alive_true = _Labels(reader, raw, atoms + [sigma.true], sigma) if raw.finite else None
+    alive_false = _Labels(reader, raw, atoms + [sigma.false], sigma) if raw.finite else None
+    plain = _Labels(reader, raw, atoms, sigma)
     for q in sorted(raw.states):
         st = raw.states[q]
         state_marks[q] = _marks(reader, raw, st.marks, set_map)
@@ -200,11 +200,11 @@ def _build(tree: Tree[Token], source: str | None, semantics: Semantics) -> Autom
             marks = _marks(reader, raw, e.marks, set_map)
             if alive_true is not None and alive_false is not None:
                 live, gone = alive_true.value(e.label), alive_false.value(e.label)
-                if gone:
+                if not sigma.is_false(gone):
                     dead.append(Edge(q, gone, e.dst, marks))
             else:
                 live = plain.value(e.label)
-            if live:
+            if not sigma.is_false(live):
                 edges.append(Edge(q, live, e.dst, marks))
 
     names_out = None

@@ -53,7 +53,7 @@ import re
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from ltlkit.automata.alphabet import Alphabet, Cube, bits
+from ltlkit.automata.alphabet import Alphabet, Cube, Label, bits
 from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import FormatError
 
@@ -70,11 +70,11 @@ def hoa_string(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _cubes(alphabet: Alphabet, label: int) -> list[Cube]:
+def _cubes(alphabet: Alphabet, label: Label) -> list[Cube]:
     """Cubes over the HOA atomic propositions (events become full minterms)."""
     if alphabet.kind == "events":
         every = (1 << len(alphabet.names)) - 1
-        return [(1 << e, every & ~(1 << e)) for e in bits(label)]
+        return [(1 << e, every & ~(1 << e)) for e in alphabet.letters_of(label)]
     return sorted(alphabet.cubes(label), key=cube_order)
 
 

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import re
 
-from ltlkit.automata.alphabet import Alphabet, Cube, bits
+from ltlkit.automata.alphabet import Alphabet, Cube, Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError
 from ltlkit.formats.hoa import cube_order
@@ -99,10 +99,10 @@ def _cube_text(cube: Cube, ids: list[str]) -> str:
     return " && ".join(text for _, text in literals) or "1"
 
 
-def _condition(alphabet: Alphabet, label: int, ids: list[str]) -> str:
+def _condition(alphabet: Alphabet, label: Label, ids: list[str]) -> str:
     if alphabet.kind == "events":
         every = (1 << len(alphabet.names)) - 1
-        cubes = [(1 << e, every & ~(1 << e)) for e in bits(label)]
+        cubes = [(1 << e, every & ~(1 << e)) for e in alphabet.letters_of(label)]
     else:
         cubes = sorted(alphabet.cubes(label), key=cube_order)
     texts = [_cube_text(c, ids) for c in cubes]
@@ -144,7 +144,7 @@ def to_never(aut: Automaton, formula_text: str | None = None) -> str:
     def accept_all(q: int) -> bool:
         out = aut.out[q]
         return (alphabet.kind == "propositional" and q in accepting and len(out) == 1
-                and out[0].dst == q and out[0].label == alphabet.full)
+                and out[0].dst == q and out[0].label == alphabet.true)
 
     fresh_init = len(aut.initial) != 1
     init = None if fresh_init else aut.initial[0]

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ltlkit.automata.alphabet import popcount
 from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import LtlkitError
 
@@ -36,14 +35,15 @@ DEFAULT_STATS = "states=%s edges=%e transitions=%t sets=%a deterministic=%d comp
 
 def nondeterministic_states(aut: Automaton) -> int:
     """States with two outgoing edges that share a letter."""
+    sigma = aut.alphabet
     count = 0
     for edges in aut.out:
-        seen = 0
+        seen = sigma.false
         for e in edges:
-            if seen & e.label:
+            if sigma.overlaps(seen, e.label):
                 count += 1
                 break
-            seen |= e.label
+            seen = sigma.disj(seen, e.label)
     return count
 
 
@@ -66,7 +66,7 @@ def format_stats(aut: Automaton, fmt: str = DEFAULT_STATS, *, formula: object | 
     figures: dict[str, Callable[[], str]] = {
         "s": lambda: str(aut.num_states),
         "e": lambda: str(len(aut.edges)),
-        "t": lambda: str(sum(popcount(e.label) for e in aut.edges)),
+        "t": lambda: str(sum(aut.alphabet.count(e.label) for e in aut.edges)),
         "a": lambda: str(aut.num_sets),
         "d": lambda: str(int(aut.is_deterministic)),
         "p": lambda: str(int(aut.is_complete)),

@@ -43,7 +43,7 @@ class Implication:
         if f.is_boolean and g.is_boolean:
             lf = label_of_formula(self.alphabet, f)
             lg = label_of_formula(self.alphabet, g)
-            return lf & ~lg == 0
+            return self.alphabet.implies(lf, lg)
         imp = self.implies
         fo, go = f.op, g.op
         # Connectives first: these rules are complete for their shape.

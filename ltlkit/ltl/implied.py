@@ -12,7 +12,7 @@ equivalences of LTL, each making the formula smaller:
 
 Implications are decided over the propositional alphabet of the formula's atoms,
 which makes them valid for the event alphabet as well (every event letter is a
-valuation).  Formulas with more atoms than a propositional alphabet holds are
+valuation).  Formulas with more atoms than a truth table holds (TABLE_ATOMS) are
 left alone.
 """
 
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ltlkit.automata.alphabet import MAX_ATOMS, Propositional
+from ltlkit.automata.alphabet import TABLE_ATOMS, Propositional
 from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or
 from ltlkit.ltl.implication import Implication
 
@@ -47,7 +47,7 @@ def _negation(f: Formula) -> Formula:
 
 def _atoms(f: Formula) -> tuple[str, ...] | None:
     atoms = tuple(sorted(f.atoms()))
-    return atoms if len(atoms) <= MAX_ATOMS else None
+    return atoms if len(atoms) <= TABLE_ATOMS else None
 
 
 def _connective(f: Formula) -> Formula | None:

@@ -41,9 +41,8 @@ def _step_table(dfa: Automaton) -> list[list[int]]:
     """``table[q][letter]`` of a complete DFA."""
     table = [[-1] * dfa.alphabet.num_letters for _ in range(dfa.num_states)]
     for e in dfa.edges:
-        for letter in dfa.alphabet.letters():
-            if e.label >> letter & 1:
-                table[e.src][letter] = e.dst
+        for letter in dfa.alphabet.letters_of(e.label):
+            table[e.src][letter] = e.dst
     return table
 
 
@@ -118,9 +117,8 @@ def _ba_parts(ba: Automaton) -> tuple[list[list[list[int]]], frozenset[int]]:
         [[] for _ in ba.alphabet.letters()] for _ in range(ba.num_states)
     ]
     for e in ba.edges:
-        for letter in ba.alphabet.letters():
-            if e.label >> letter & 1:
-                succ[e.src][letter].append(e.dst)
+        for letter in ba.alphabet.letters_of(e.label):
+            succ[e.src][letter].append(e.dst)
     return succ, ba.accepting_states
 
 

@@ -66,15 +66,13 @@ def complete_dfa(dfa: Automaton) -> Automaton:
     if dfa.is_complete:
         return dfa
     sink = dfa.num_states
-    full = dfa.alphabet.full
+    sigma = dfa.alphabet
     missing: list[Edge] = []
     for q in range(dfa.num_states):
-        covered = 0
-        for e in dfa.out[q]:
-            covered |= e.label
-        if covered != full:
-            missing.append(Edge(q, full & ~covered, sink))
-    missing.append(Edge(sink, full, sink))
+        rest = sigma.negate(sigma.disj_all(e.label for e in dfa.out[q]))
+        if not sigma.is_false(rest):
+            missing.append(Edge(q, rest, sink))
+    missing.append(Edge(sink, sigma.true, sink))
     names = dfa.state_names + ("sink",) if dfa.state_names is not None else None
     return dfa.replace(
         num_states=sink + 1,

@@ -29,7 +29,14 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
-from ltlkit.automata.alphabet import Alphabet, Events, Propositional, bits, label_of_formula
+from ltlkit.automata.alphabet import (
+    Alphabet,
+    Events,
+    Label,
+    Propositional,
+    bits,
+    label_of_formula,
+)
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.reduce import reduce_automaton
@@ -43,14 +50,18 @@ from ltlkit.ltl.simplify import is_gf, nnf, simplify
 from ltlkit.translation.containment import simplify_by_containment, unsatisfiable_over
 from ltlkit.translation.postprocess import finish
 
-__all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
+__all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES", "MAX_CROSSED_GF"]
 
 #: Default bound on TGBA states before the translation gives up with a LimitError.
 MAX_STATES = 50_000
 
+#: Up to this many ``G F p`` obligations of one state are crossed (``2**n`` edges, which
+#: can be deterministic); beyond, each is offered on its own edge (docs/translator.md).
+MAX_CROSSED_GF = 4
+
 # A transition of the alternating automaton: (label, target states, fulfilled eventualities),
 # the last two as bitsets over the indices of :class:`_Builder`'s states.
-_Trans = tuple[int, int, int]
+_Trans = tuple[Label, int, int]
 
 
 def make_alphabet(
@@ -120,6 +131,10 @@ class _Builder:
                 self.eventualities |= 1 << i
         return 1 << i
 
+    def is_gf_state(self, i: int) -> bool:
+        """Is state ``i`` a ``G F p`` obligation (``p`` Boolean)?"""
+        return is_gf(self.states[i])
+
     def bar(self, f: Formula) -> list[int]:
         """``f`` as a disjunction of conjunctions of states (target sets)."""
         if f is TRUE:
@@ -140,16 +155,17 @@ class _Builder:
         found = self.memo.get(f)
         if found is not None:
             return found
-        full = self.alphabet.full
+        sigma = self.alphabet
+        full = sigma.true
         op = f.op
         out: list[_Trans]
         if f.is_boolean:
-            label = label_of_formula(self.alphabet, f)
-            out = [(label, 0, 0)] if label else []
+            label = label_of_formula(sigma, f)
+            out = [] if sigma.is_false(label) else [(label, 0, 0)]
         elif op is Op.AND:
             out = [(full, 0, 0)]
             for a in f.args:
-                out = _product(out, self.delta(a))
+                out = _product(sigma, out, self.delta(a))
         elif op is Op.OR:
             out = [t for a in f.args for t in self.delta(a)]
         elif op is Op.X:
@@ -158,29 +174,29 @@ class _Builder:
             me = self.bit(f)
             stay = ((full, me, 0),)
             if is_gf(f):
-                p = label_of_formula(self.alphabet, f.args[0].args[0])
-                out = [(full, me, 0)] + ([(p, me, me)] if p else [])
+                p = label_of_formula(sigma, f.args[0].args[0])
+                out = [(full, me, 0)] + ([] if sigma.is_false(p) else [(p, me, me)])
             elif op is Op.F:
                 out = _fulfil(self.delta(f.args[0]), me) + list(stay)
             elif op is Op.G:
-                out = _product(self.delta(f.args[0]), stay)
+                out = _product(sigma, self.delta(f.args[0]), stay)
             elif op is Op.U:
                 a, b = f.args
-                out = _fulfil(self.delta(b), me) + _product(self.delta(a), stay)
+                out = _fulfil(self.delta(b), me) + _product(sigma, self.delta(a), stay)
             elif op is Op.W:
                 a, b = f.args
-                out = list(self.delta(b)) + _product(self.delta(a), stay)
+                out = list(self.delta(b)) + _product(sigma, self.delta(a), stay)
             elif op is Op.R:
                 a, b = f.args
-                both = _product(self.delta(a), self.delta(b))
-                out = both + _product(self.delta(b), stay)
+                both = _product(sigma, self.delta(a), self.delta(b))
+                out = both + _product(sigma, self.delta(b), stay)
             elif op is Op.M:
                 a, b = f.args
-                both = _product(self.delta(a), self.delta(b))
-                out = _fulfil(both, me) + _product(self.delta(b), stay)
+                both = _product(sigma, self.delta(a), self.delta(b))
+                out = _fulfil(both, me) + _product(sigma, self.delta(b), stay)
             else:  # pragma: no cover - nnf leaves no other operator
                 raise AssertionError(op)
-        result = tuple(_prune_alternating(out))
+        result = tuple(_prune_alternating(sigma, out))
         self.memo[f] = result
         return result
 
@@ -198,14 +214,35 @@ def _fulfil(trans: Iterable[_Trans], me: int) -> list[_Trans]:
     return [(c, t, f | me) for c, t, f in trans]
 
 
-def _product(xs: Iterable[_Trans], ys: Iterable[_Trans]) -> list[_Trans]:
+def _product(sigma: Alphabet, xs: Iterable[_Trans], ys: Iterable[_Trans]) -> list[_Trans]:
     ys = tuple(ys)
+    conj, is_false = sigma.conj, sigma.is_false
     out = []
     for c1, t1, f1 in xs:
         for c2, t2, f2 in ys:
-            c = c1 & c2
-            if c:
+            c = conj(c1, c2)
+            if not is_false(c):
                 out.append((c, t1 | t2, f1 | f2))
+    return out
+
+
+def _one_at_a_time(
+    sigma: Alphabet, xs: Iterable[_Trans], gf: list[tuple[int, Label]]
+) -> list[_Trans]:
+    """The product of ``xs`` with the ``G F p`` obligations ``gf`` (state bit, label of
+    ``p``), each edge fulfilling at most one of them: the same language as the full
+    product, whose edge fulfilling a set of them a run can replace by edges
+    fulfilling one at a time, round robin (docs/translator.md, "Many G F")."""
+    stay = 0
+    for bit, _ in gf:
+        stay |= bit
+    out = []
+    for c, t, f in xs:
+        out.append((c, t | stay, f))
+        for bit, p in gf:
+            c2 = sigma.conj(c, p)
+            if not sigma.is_false(c2):
+                out.append((c2, t | stay, f | bit))
     return out
 
 
@@ -219,25 +256,27 @@ def _minimal(sets: Iterable[int]) -> list[int]:
     return out
 
 
-def _prune_alternating(trans: list[_Trans]) -> list[_Trans]:
+def _prune_alternating(sigma: Alphabet, trans: list[_Trans]) -> list[_Trans]:
     """Merge transitions that differ only in label; drop dominated ones.
 
     ``(c, t, f)`` is dominated by ``(c', t', f')`` when ``c ⊆ c'``, ``t' ⊆ t`` and every
     eventuality fulfilled by the first is fulfilled or not pending in the second
     (Gastin & Oddoux, §4 "simplification").
     """
-    merged: dict[tuple[int, int], int] = {}
+    implies = sigma.implies
+    merged: dict[tuple[int, int], Label] = {}
     for c, t, f in trans:
-        merged[(t, f)] = merged.get((t, f), 0) | c
+        key = (t, f)
+        merged[key] = sigma.disj(merged[key], c) if key in merged else c
     items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
     kept: list[_Trans] = []
     for c, t, f in items:
-        if any(c & ~c2 == 0 and t2 & ~t == 0 and f & ~f2 & t2 == 0 for c2, t2, f2 in kept):
+        if any(t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2) for c2, t2, f2 in kept):
             continue
         kept = [
             (c2, t2, f2)
             for c2, t2, f2 in kept
-            if not (c2 & ~c == 0 and t & ~t2 == 0 and f2 & ~f & t == 0)
+            if not (t & ~t2 == 0 and f2 & ~f & t == 0 and implies(c2, c))
         ]
         kept.append((c, t, f))
     return kept
@@ -261,7 +300,7 @@ def _postponed(builder: _Builder, members: list[int]) -> set[int]:
 
 def _edges_of_state(
     builder: _Builder, targets_of_state: Iterable[int]
-) -> list[tuple[int, int, int]]:
+) -> list[tuple[Label, int, int]]:
     """The TGBA edges ``(label, target set, fulfilled eventualities)`` of that state.
 
     The marks are not returned: they depend on every eventuality of the formula,
@@ -271,18 +310,31 @@ def _edges_of_state(
     only decide between edges of the same state through bits of their targets,
     which are all known, so the partial view is exact there.)
     """
+    sigma = builder.alphabet
     members = list(targets_of_state)
     waiting = _postponed(builder, members)
-    trans: list[_Trans] = [(builder.alphabet.full, 0, 0)]
+    gf = [i for i in members if builder.is_gf_state(i)]
+    if len(gf) <= MAX_CROSSED_GF:
+        gf = []
+    trans: list[_Trans] = [(sigma.true, 0, 0)]
     for i in members:
-        own = ((builder.alphabet.full, 1 << i, 0),) if i in waiting else None
-        trans = _prune_alternating(_product(trans, own or builder.delta(builder.states[i])))
+        if i in gf:
+            continue
+        own = ((sigma.true, 1 << i, 0),) if i in waiting else None
+        step = _product(sigma, trans, own or builder.delta(builder.states[i]))
+        trans = _prune_alternating(sigma, step)
+    if gf:
+        fulfil = [(1 << i, label_of_formula(sigma, builder.states[i].args[0].args[0])) for i in gf]
+        trans = _prune_alternating(sigma, _one_at_a_time(sigma, trans, fulfil))
     # Edges with the same target and marks are one; keep the union of what they fulfil.
-    by_key: dict[tuple[int, int], tuple[int, int]] = {}
+    by_key: dict[tuple[int, int], tuple[Label, int]] = {}
     for c, t, f in trans:
         key = (t, builder.marks(t, f))
-        c0, f0 = by_key.get(key, (0, 0))
-        by_key[key] = (c0 | c, f0 | (f & builder.eventualities))
+        if key in by_key:
+            c0, f0 = by_key[key]
+            by_key[key] = (sigma.disj(c0, c), f0 | (f & builder.eventualities))
+        else:
+            by_key[key] = (c, f & builder.eventualities)
     items = [(c, t, m, f) for (t, m), (c, f) in by_key.items()]
     # Restrict each edge to the letters where no better edge is kept: one towards
     # weaker obligations (implied by its own) that visits every set of an
@@ -301,16 +353,18 @@ def _edges_of_state(
             items[i][1:3],
         ),
     )
-    out: list[tuple[int, int, int]] = []
+    out: list[tuple[Label, int, int]] = []
     kept_marks: list[int] = []
     for i in order:
         c, t, m, f = items[i]
+        empty = False
         for (c2, t2, _), m2 in zip(out, kept_marks, strict=True):
-            if c & c2 and f & t2 & ~m2 == 0 and builder.weaker(t, t2):
-                c &= ~c2
-                if not c:
+            if f & t2 & ~m2 == 0 and sigma.overlaps(c, c2) and builder.weaker(t, t2):
+                c = sigma.diff(c, c2)
+                if sigma.is_false(c):
+                    empty = True
                     break
-        if c:
+        if not empty:
             out.append((c, t, f))
             kept_marks.append(m)
     return out
@@ -332,7 +386,7 @@ def translate_tgba(
     init = start[0] if len(start) == 1 else builder.bit(formula)
     number: dict[int, int] = {init: 0}
     order = [init]
-    raw_edges: list[tuple[int, int, int, int]] = []
+    raw_edges: list[tuple[int, Label, int, int]] = []
     k = 0
     while k < len(order):
         s = order[k]
