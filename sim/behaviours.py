@@ -19,10 +19,10 @@ still.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from sim.layout import Layout
-from sim.world import World
+from sim.world import NO_OP, World
 
 __all__ = [
     "Behaviour",
@@ -91,6 +91,7 @@ class Stand:
     """Stand still (waiting, or broken down)."""
 
     effort = 1.0
+    coast = 0
 
     def velocity(self, world: World, i: int) -> Point:
         return (0.0, 0.0)
@@ -109,10 +110,54 @@ class Travel:
     arrived: bool = False
     #: the last point has been set to the place behind the box (see the executor)
     final: bool = False
+    #: decisions the executor skips: known to repeat the last (see :meth:`cruise_steps`)
+    coast: int = 0
+    #: m the robot can go on at its speed cap before this segment's answer changes
+    ahead: float = field(default=0.0, init=False)
     effort = 1.0
+
+    #: m from a waypoint (the last point) under which the answer is not the speed
+    #: cap: braking, the approach gain, or passing the waypoint (arriving)
+    _through: float = field(default=0.0, init=False, repr=False)
+    _onto: float = field(default=0.0, init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        braking = self.speed * self.speed / (2.0 * self.brake)
+        self._through = max(braking, self.speed / ARRIVE_GAIN - PASS, PASS)
+        self._onto = max(braking, self.speed / ARRIVE_GAIN, ARRIVE)
+
+    def cruise_steps(self, world: World, i: int) -> int:
+        """How many of the next decisions are sure to repeat this one, for robot i
+        untouched, whose last request (at the speed cap: ``ahead`` > 0) changed nothing
+        (:meth:`World.drive`).  The robot goes at its command c, on a line that misses
+        the point by ``miss``; at distance d the request, speed × (the unit vector to
+        the point), differs from c by f × (speed × miss / d + |speed - |c||) in L1
+        (f = |ĉx| + |ĉy|), which is written once over :data:`~sim.world.NO_OP`: the
+        robot coasts while that stays under 0.9 × NO_OP, with ``miss`` widened by
+        what the velocity's and the positions' rounding can add on the way."""
+        if self.ahead <= 0.0:
+            return 0
+        cx, cy = world.command[i]
+        vx, vy = world.robot_velocity(i)
+        c = math.hypot(cx, cy)
+        slip = abs(vx - cx) + abs(vy - cy)
+        if c == 0.0 or slip > 1e-12:  # not going at its command
+            return 0
+        x, y = world.robot_position(i)
+        tx, ty = self.points[self.k]
+        dx, dy = tx - x, ty - y
+        d = math.hypot(dx, dy)
+        f = (abs(cx) + abs(cy)) / c
+        room = 0.9 * NO_OP / f - abs(self.speed - c) - 1e-15
+        if room <= 0.0:
+            return 0
+        miss = abs(dx * cy - dy * cx) / c + (slip + 1e-14 / world.dt) * d / c
+        run = min(self.ahead, d - self.speed * miss / room)
+        return max(0, int(run / (1.01 * c * world.dt)) - 1)
 
     def retarget(self, target: Point) -> bool:
         """Move the last point to ``target``; True if the robot must move on again."""
+        self.coast = 0
         old = self.points[-1]
         self.points[-1] = target
         if self.arrived and math.hypot(target[0] - old[0], target[1] - old[1]) >= ARRIVE / 10:
@@ -134,12 +179,15 @@ class Travel:
         if self.k == last and d < ARRIVE:
             self.arrived = True
         if d < 1e-9:
+            self.ahead = 0.0
             return (0.0, 0.0)
         v = min(
             self.speed,
             math.sqrt(2.0 * self.brake * d),
             ARRIVE_GAIN * d + (0.0 if self.k == last else PASS * ARRIVE_GAIN),
         )
+        near = self._onto if self.k == last else self._through
+        self.ahead = d - near if v == self.speed else 0.0
         return (dx / d * v, dy / d * v)
 
 
@@ -153,6 +201,7 @@ class Dock:
     speed: float
     touching: bool = False
     effort = 1.0
+    coast = 0
 
     def velocity(self, world: World, i: int) -> Point:
         if not self.touching and world.touching(i, self.box):
@@ -180,6 +229,7 @@ class Push:
     lean: float = 1.0
     dead: bool = False
     effort: float = 0.0
+    coast = 0
 
     def velocity(self, world: World, i: int) -> Point:
         if self.dead:

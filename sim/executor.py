@@ -101,6 +101,8 @@ class Executor:
             settings,
         )
         self.dt = settings.dt
+        #: the robots driven every step (their indices; see RobotState.moving)
+        self.movers: set[int] = set()
         self.robots = [
             RobotState(
                 index=i,
@@ -109,6 +111,7 @@ class Executor:
                 reliability=r.reliability,
                 home=layout.homes[i],
                 rng=random.Random(f"ltlkit-sim:{seed}:breakdowns:{r.name}"),
+                movers=self.movers,
             )
             for i, r in enumerate(mission.robots)
         ]
@@ -308,10 +311,12 @@ class Executor:
             if attempt.phase is not Phase.TRAVEL or present[attempt.job.box]:
                 advance(self, attempt)
         watch_boxes(self)
-        for robot in self.robots:
-            if not robot.moving:
-                continue
+        robots = self.robots
+        for i in list(self.movers):
+            robot = robots[i]
             behaviour = robot.behaviour
+            if behaviour.coast:  # cruising: neither arrived nor holding
+                continue
             if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
                 robot.going_home = False
                 robot.at_home = True
@@ -354,7 +359,7 @@ class Executor:
         no box is pushed or loose (every attempt is travelling and its robots parked)."""
         if self.dirty or self.watch or self.world.touched:
             return False
-        if any(r.moving for r in self.robots):
+        if self.movers:
             return False
         return all(a.phase is Phase.TRAVEL for a in self.attempts)
 
@@ -376,6 +381,27 @@ class Executor:
         self.step_count = last
         self.t = last * self.dt
 
+    def _drive(self) -> None:
+        """Ask each moving robot's behaviour for a velocity and drive it.  A robot that
+        travels at its speed cap in a steady state, touching nothing, *coasts*: the
+        decisions that are sure to repeat (:meth:`Travel.cruise_steps`) are skipped,
+        as the drive would skip their writes (docs/simulation.md, "Speed")."""
+        world = self.world
+        robots = self.robots
+        for i in self.movers:
+            behaviour = robots[i].behaviour
+            if behaviour.coast:
+                behaviour.coast -= 1
+                continue
+            vx, vy = behaviour.velocity(world, i)
+            if (
+                world.drive(i, vx, vy, behaviour.effort)
+                and isinstance(behaviour, Travel)
+                and behaviour.ahead > 0.0
+                and world.free(i)
+            ):
+                behaviour.coast = behaviour.cruise_steps(world, i)
+
     def run(self) -> SimulationResult:
         world = self.world
         robots = self.robots
@@ -392,12 +418,12 @@ class Executor:
                 break
             if self._at_rest():
                 self._skip()
-            for robot in robots:
-                if robot.moving:
-                    behaviour = robot.behaviour
-                    vx, vy = behaviour.velocity(world, robot.index)
-                    world.drive(robot.index, vx, vy, behaviour.effort)
+            self._drive()
             world.step()
+            if world.bumped:  # a touch: whoever was cruising decides again
+                for i in world.bumped:
+                    robots[i].behaviour.coast = 0
+                world.bumped.clear()
             self.step_count += 1
             self.t = self.step_count * self.dt
             self._update()

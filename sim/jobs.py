@@ -121,8 +121,9 @@ class RobotState:
     queue: list[Job] = field(default_factory=list)
     attempt: Attempt | None = None
     behaviour: Behaviour = field(default_factory=Stand)
-    #: driven every step (False: at rest and holding still, skipped until it moves on)
-    moving: bool = False
+    #: the indices of the run's robots that are driven every step (one set shared by
+    #: the run's robots, so the step loop visits only those)
+    movers: set[int] = field(default_factory=set, repr=False)
     going_home: bool = False
     at_home: bool = True
     #: the lane it stands by at (its due jobs' boxes wait for their lanes), or None
@@ -133,7 +134,19 @@ class RobotState:
     breakdowns: int = 0
     suspended: int = 0
 
+    @property
+    def moving(self) -> bool:
+        """Driven every step (False: at rest and holding still, skipped until it moves on)."""
+        return self.index in self.movers
+
+    @moving.setter
+    def moving(self, value: bool) -> None:
+        if value:
+            self.movers.add(self.index)
+        else:
+            self.movers.discard(self.index)
+
     def follow(self, behaviour: Behaviour) -> None:
         """Do ``behaviour`` from the next step on."""
         self.behaviour = behaviour
-        self.moving = True
+        self.movers.add(self.index)

@@ -42,7 +42,15 @@ import pymunk
 from sim.layout import Layout
 from sim.settings import SimSettings
 
-__all__ = ["World", "ROBOT_CATEGORY", "BOX_CATEGORY", "FRICTION_ARM", "SLEEP_TIME", "IDLE_SPEED"]
+__all__ = [
+    "World",
+    "ROBOT_CATEGORY",
+    "BOX_CATEGORY",
+    "FRICTION_ARM",
+    "SLEEP_TIME",
+    "IDLE_SPEED",
+    "NO_OP",
+]
 
 ROBOT_CATEGORY = 0b01
 BOX_CATEGORY = 0b10
@@ -56,6 +64,9 @@ SLEEP_TIME = 0.25
 #: m/s under which such a body counts as idle (parked robots and resting boxes are
 #: at 0 exactly: their joints take the last of their velocity in one step).
 IDLE_SPEED = 1e-6
+#: m/s (and fraction of the thrust): :meth:`World.drive` does not write a command (a
+#: drive force) this close to the one in effect.
+NO_OP = 1e-9
 
 Point = tuple[float, float]
 
@@ -161,21 +172,38 @@ class World:
             self._box_parts.append((box, square, floor, turn))
         #: Boxes a robot has started touching since the executor last looked.
         self.touched: set[int] = set()
+        #: Robots that have started touching a box or a robot since the executor looked.
+        self.bumped: set[int] = set()
         box_of: dict[pymunk.Shape, int] = {shape: k for k, shape in enumerate(self.box_shapes)}
+        robot_of: dict[pymunk.Shape, int] = {
+            shape: i for i, body in enumerate(self.robots) for shape in body.shapes
+        }
 
         def begin(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
             for shape in arbiter.shapes:
                 k = box_of.get(shape)
                 if k is not None:
                     self.touched.add(k)
+                else:
+                    self.bumped.add(robot_of[shape])
+
+        def meet(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+            for shape in arbiter.shapes:
+                self.bumped.add(robot_of[shape])
 
         space.on_collision(ROBOT_TYPE, BOX_TYPE, begin=begin)
+        space.on_collision(ROBOT_TYPE, ROBOT_TYPE, begin=meet)
         self.force = list(self.thrust)
         #: every body's (angle, x, y, vx, vy), read once per step (see :meth:`refresh`)
         self._state: Sequence[float] = []
         self._ids = b""
         #: (angle, x, y) of the dozing boxes
         self._still: dict[int, tuple[float, float, float]] = {}
+        #: the boxes in the world, and those of them in the solver (not dozing)
+        self._on_floor: set[int] = set()
+        self._awake: set[int] = set()
+        self._robot_ids = [b.id for b in self.robots]
+        self._box_ids = [b.id for b in self.boxes]
         self._robot_at: list[int] = []
         self._box_at: list[int] = [-1] * len(self.boxes)
         self._reindex = True
@@ -205,6 +233,8 @@ class World:
         body.angle = 0.0
         self.space.add(body, shape, pivot, gear)
         self.present[k] = True
+        self._on_floor.add(k)
+        self._awake.add(k)
         self._reindex = True
         self.refresh()
 
@@ -215,6 +245,10 @@ class World:
                 self.space.remove(*self._box_parts[k])
             self.present[k] = False
             self.dozing[k] = False
+            self._on_floor.discard(k)
+            self._awake.discard(k)
+            self._still.pop(k, None)
+            self._box_at[k] = -1
             self._reindex = True
             self.refresh()
 
@@ -223,8 +257,11 @@ class World:
         where it is (its pose is still read) until :meth:`wake`.  No robot's route
         crosses a box it is not working on, so nothing can hit a dozing box."""
         if self.present[k] and not self.dozing[k]:
+            self._still[k] = (self.box_angle(k), *self.box_position(k))
             self.space.remove(*self._box_parts[k])
             self.dozing[k] = True
+            self._awake.discard(k)
+            self._box_at[k] = -2
             self._reindex = True
             self.refresh()
 
@@ -236,6 +273,8 @@ class World:
             body.angular_velocity = 0.0
             self.space.add(*self._box_parts[k])
             self.dozing[k] = False
+            self._awake.add(k)
+            del self._still[k]
             self._reindex = True
             self.refresh()
 
@@ -253,11 +292,10 @@ class World:
             px, py = self.robot_position(i)
             if abs(px - x) < half and abs(py - y) < half:
                 return False
-        for k in range(len(self.boxes)):
-            if self.present[k]:
-                px, py = self.box_position(k)
-                if abs(px - x) < 2 * half and abs(py - y) < 2 * half:
-                    return False
+        for k in self._on_floor:
+            px, py = self.box_position(k)
+            if abs(px - x) < 2 * half and abs(py - y) < 2 * half:
+                return False
         return True
 
     def box_position(self, k: int) -> Point:
@@ -298,6 +336,17 @@ class World:
         self.boxes[k].each_arbiter(lambda arbiter: found.append(1))
         return bool(found)
 
+    def robot_velocity(self, i: int) -> Point:
+        at = self._robot_at[i]
+        state = self._state
+        return (state[at + 3], state[at + 4])
+
+    def free(self, i: int) -> bool:
+        """Robot i touches nothing (the solver holds no contact of it)."""
+        found: list[int] = []
+        self.robots[i].each_arbiter(lambda arbiter: found.append(1))
+        return not found
+
     def gap(self, i: int, k: int) -> float:
         """Distance between robot i's rim and box k (negative when pressed into it)."""
         query = self.box_shapes[k].point_query(self.robot_position(i))
@@ -314,13 +363,16 @@ class World:
         at = self._robot_at[i]
         return math.hypot(self._state[at + 3], self._state[at + 4])
 
-    def drive(self, i: int, vx: float, vy: float, effort: float = 1.0) -> None:
+    def drive(self, i: int, vx: float, vy: float, effort: float = 1.0) -> bool:
         """Command robot i's velocity: capped at its speed and at most one step of its
         acceleration cap away from its actual velocity (so a blocked robot does not
         wind its command up); the drive force follows the motor line, scaled by
-        ``effort`` in [0, 1] (a push leans in gradually)."""
+        ``effort`` in [0, 1] (a push leans in gradually).  Changes under
+        :data:`NO_OP` are not written; True if nothing was written."""
+        unchanged = True
         if self.parked[i]:
             self._unpark(i)
+            unchanged = False
         speed = self.speed[i]
         norm = math.hypot(vx, vy)
         if norm > speed:
@@ -335,13 +387,16 @@ class World:
             dx, dy = dx * limit / step, dy * limit / step
         command = self.command[i]
         cx, cy = rx + dx, ry + dy
-        if abs(cx - command[0]) + abs(cy - command[1]) > 1e-9:  # skip no-op writes
+        if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:  # skip no-op writes
             command[0], command[1] = cx, cy
             self.controls[i].velocity = (cx, cy)
+            unchanged = False
         force = effort * self.thrust[i] * max(0.0, 1.0 - math.hypot(rx, ry) / self.no_load[i])
-        if abs(force - self.force[i]) > 1e-9 * self.thrust[i]:
+        if abs(force - self.force[i]) > NO_OP * self.thrust[i]:
             self.force[i] = force
             self.drives[i].max_force = force
+            unchanged = False
+        return unchanged
 
     def park(self, i: int) -> None:
         """Command robot i to stand still and hold it there until it is driven again:
@@ -393,20 +448,14 @@ class World:
             self._ids = ids
             order = memoryview(ids).cast("q").tolist()
             where = {body_id: 5 * n for n, body_id in enumerate(order)}
-            self._robot_at = [where[b.id] for b in self.robots]
-            at = []
-            for k, b in enumerate(self.boxes):
-                if not self.present[k]:
-                    at.append(-1)
-                elif self.dozing[k]:  # out of the space: its fixed pose
-                    at.append(-2)
-                    self._still[k] = (b.angle, b.position.x, b.position.y)
-                else:
-                    at.append(where[b.id])
-            self._box_at = at
+            self._robot_at = [where[b] for b in self._robot_ids]
+            at, box_ids = self._box_at, self._box_ids
+            for k in self._awake:  # the others are absent (-1) or dozing (-2)
+                at[k] = where[box_ids[k]]
             self._reindex = False
 
     def _read_bodies(self) -> None:  # pragma: no cover - pymunk < 6.6 has no batch API
+        """:meth:`refresh` without the batch API: body by body, robots then boxes."""
         n = len(self.robots)
         self._state = [
             x
@@ -414,10 +463,8 @@ class World:
             for x in (b.angle, b.position.x, b.position.y, b.velocity.x, b.velocity.y)
         ]
         self._robot_at = [5 * i for i in range(n)]
-        at = []
-        for k, b in enumerate(self.boxes):
-            at.append(5 * (n + k) if self.present[k] else -1)
-        self._box_at = at
+        for k in self._awake:
+            self._box_at[k] = 5 * (n + k)
 
     def snapshot(self) -> tuple[tuple[Point, ...], tuple[tuple[float, float, float] | None, ...]]:
         """Robot positions and (x, y, angle) of the boxes in the world (None: absent)."""
