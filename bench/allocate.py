@@ -8,11 +8,16 @@ state so that γ, t_ij, Ψ and the beta evidence are not at their initial values
 each method's ``allocate`` is timed (best of ``--repeat``).
 
 Learning (``reputation.learning``): 7 robots, reliabilities evenly spread over
-[0.3, 0.95], equal priors, random single-robot outcomes; the median Spearman ρ between
-the hidden reliabilities and the mean Γ over raters (both dynamics) or the beta E,
-after 50, 100 and 300 outcomes, over ``--seeds`` seeds, and the share of seeds with
-ρ ≥ 0.8.  It prints tables; it never asserts.
-Run: ``python bench/allocate.py [--robots N] [--tasks M] [--repeat R] [--seeds S]``.
+[0.3, 0.95], equal priors, random single-robot outcomes; Spearman's ρ between the
+hidden reliabilities and the mean Γ over raters (both dynamics), the beta E, and the
+ideal estimator of the same outcomes (each robot's posterior mean (s + 1)/(n + 2)),
+after 50, 100 and 300 outcomes, over ``--seeds`` seeds from ``--first-seed``: the
+median with a distribution-free 95 % interval and the share of seeds with ρ ≥ 0.8
+with its 95 % Wilson interval.  The row "1 rater" is the diagnostic of
+``docs/reputation.md``: the same outcomes with a solo commander's outcome rated by one
+other robot instead of its whole group.  It prints tables; it never asserts.
+Run: ``python bench/allocate.py [--robots N] [--tasks M] [--repeat R] [--seeds S]
+[--first-seed F]``.
 """
 
 from __future__ import annotations
@@ -21,6 +26,7 @@ import argparse
 import time
 
 import numpy as np
+from scipy.stats import binom, binomtest
 
 from reputation.allocators import Problem, Robot, Task, make_allocator
 from reputation.learning import learning_run
@@ -94,23 +100,50 @@ def timing(args: argparse.Namespace) -> None:
 
 
 def learning(args: argparse.Namespace) -> None:
-    runs = {d: [learning_run(s, d, CHECKPOINTS) for s in range(args.seeds)] for d in DYN}
+    n = args.seeds
+    seeds = range(args.first_seed, args.first_seed + n)
+    cal = [learning_run(s, "calibrated", CHECKPOINTS) for s in seeds]
+    paper = [learning_run(s, "paper", CHECKPOINTS) for s in seeds]
+    one_rater = [learning_run(s, "calibrated", CHECKPOINTS, solo=False) for s in seeds]
     series = {
-        "Γ, calibrated": [[r[k][0] for r in runs["calibrated"]] for k in CHECKPOINTS],
-        "Γ, paper": [[r[k][0] for r in runs["paper"]] for k in CHECKPOINTS],
-        "beta E": [[r[k][1] for r in runs["calibrated"]] for k in CHECKPOINTS],
+        "Γ, calibrated": [[r[k].gamma for r in cal] for k in CHECKPOINTS],
+        "Γ, paper": [[r[k].gamma for r in paper] for k in CHECKPOINTS],
+        "beta E": [[r[k].beta for r in cal] for k in CHECKPOINTS],
+        "ideal (s+1)/(n+2)": [[r[k].ideal for r in cal] for k in CHECKPOINTS],
+        "Γ, cal., 1 rater": [[r[k].gamma for r in one_rater] for k in CHECKPOINTS],
     }
-    print(f"\nlearning: median Spearman ρ over {args.seeds} seeds (share of seeds with ρ ≥ 0.8)")
-    print(f"{'learner':<16}" + "".join(f"{f'after {k}':>18}" for k in CHECKPOINTS))
+    print(f"\nlearning: seeds {seeds.start}-{seeds.stop - 1}")
+    medians, shares = [], []
     for name, columns in series.items():
-        cells = []
+        mid, share = [], []
         for values in columns:
             v = np.nan_to_num(np.array(values), nan=0.0)  # a constant ranking knows nothing
-            cells.append(f"{np.median(v):.3f} ({np.mean(v >= 0.8):4.0%})")
-        print(f"{name:<16}" + "".join(f"{c:>18}" for c in cells))
+            lo, hi = median_interval(v)
+            hits = int(np.sum(v >= 0.8))
+            ci = binomtest(hits, len(v)).proportion_ci(0.95, method="wilson")
+            mid.append(f"{np.median(v):.3f} [{lo:.3f}, {hi:.3f}]")
+            share.append(f"{hits / len(v):.1%} [{ci.low:.1%}, {ci.high:.1%}]")
+        medians.append(f"{name:<20}" + "".join(f"{c:>24}" for c in mid))
+        shares.append(f"{name:<20}" + "".join(f"{c:>24}" for c in share))
+    head = f"{'learner':<20}" + "".join(f"{f'after {k}':>24}" for k in CHECKPOINTS)
+    print("median Spearman ρ [distribution-free 95 % interval]")
+    print("\n".join([head, *medians]))
+    print("share of seeds with ρ ≥ 0.8 [95 % Wilson interval]")
+    print("\n".join([head, *shares]))
+    print(
+        "ideal: each robot's posterior mean of its own outcomes, each counted once;"
+        " '1 rater': a solo commander's outcome rated by one other robot instead of the group"
+    )
 
 
-DYN = ("calibrated", "paper")
+def median_interval(values: np.ndarray, confidence: float = 0.95) -> tuple[float, float]:
+    """A distribution-free interval for the median: order statistics at the binomial
+    quantiles of Bin(n, 1/2)."""
+    v = np.sort(values)
+    n = len(v)
+    low = int(binom.ppf((1 - confidence) / 2, n, 0.5))
+    high = n - low - 1
+    return float(v[max(low - 1, 0)]), float(v[min(high + 1, n - 1)])
 
 
 def main() -> None:
@@ -119,7 +152,8 @@ def main() -> None:
     parser.add_argument("--tasks", type=int, default=10_000)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--seeds", type=int, default=100, help="seeds of the learning figure")
+    parser.add_argument("--seeds", type=int, default=500, help="seeds of the learning figure")
+    parser.add_argument("--first-seed", type=int, default=0, help="first learning seed")
     args = parser.parse_args()
     timing(args)
     learning(args)
