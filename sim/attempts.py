@@ -52,6 +52,7 @@ def join(ex: Executor, robot: RobotState, job: Job) -> None:
         job.announced.add(robot.index)
         ex.emit(ev.received(robot.index))
     attempt.joined.append(robot.index)
+    attempt.idle_until = 0
     robot.standby = None
     if job.deadline is None and ex.window is not None:
         # §3.2: the allocation is valid from t_b (taken up) to t_e: the way to the box
@@ -273,6 +274,8 @@ def advance(ex: Executor, attempt: Attempt) -> None:
                     robot.moving = True
             arrived = arrived and behaviour.arrived
         attempt.placed_at = here
+        if not arrived:
+            _idle(ex, attempt)
         if arrived:
             ex.emit(ev.reached(ex.team_label(job), ex.box_names[k]))
             attempt.phase = Phase.DOCK
@@ -305,6 +308,32 @@ def advance(ex: Executor, attempt: Attempt) -> None:
             end(ex, attempt, "broke down" if broken else "stalled")
             if broken:
                 ex.rate(attempt, {i: i not in attempt.broken for i in job.team})
+
+
+def _idle(ex: Executor, attempt: Attempt) -> None:
+    """Set ``attempt.idle_until``: while its box sleeps (it cannot move) and each
+    member coasts (it cannot arrive: :meth:`Travel.cruise_steps`) or holds its place,
+    parked, and no deadline can pass, the travelling attempt's look changes nothing.
+    A touch of a member ends this early (the executor's step loop)."""
+    steps = None
+    for i in attempt.job.team:
+        robot = ex.robots[i]
+        behaviour = robot.behaviour
+        if not isinstance(behaviour, Travel):
+            return
+        if behaviour.coast:
+            if behaviour.k == len(behaviour.points) - 1 and not behaviour.final:
+                return
+            steps = behaviour.coast if steps is None else min(steps, behaviour.coast)
+        elif not (behaviour.arrived and not robot.moving):
+            return
+    if steps is None:
+        return
+    until = ex.step_count + steps
+    for t_e in (attempt.deadline, attempt.pickup_by):
+        if t_e is not None:
+            until = min(until, int(t_e / ex.dt) - 1)
+    attempt.idle_until = until
 
 
 def _touching(robot: RobotState) -> bool:

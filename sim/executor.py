@@ -136,6 +136,8 @@ class Executor:
         self.lanes: dict[int, list[int]] = {}
         for k in range(m):
             self.lanes.setdefault(layout.lane_of[k], []).append(k)
+        #: the box in the world of each lane that has one (sim.lanes: at most one)
+        self.floor: dict[int, int] = {}
         self.successes = 0
         self.failures = 0
         self.reallocations = 0
@@ -235,6 +237,11 @@ class Executor:
         closed = (BoxState.DELIVERED, BoxState.UNDONE)
         self.open_boxes += (self.box_state[k] in closed) - (state in closed)
         self.box_state[k] = state
+        lane = self.layout.lane_of[k]
+        if state is BoxState.PRESENT:
+            self.floor[lane] = k
+        elif self.floor.get(lane) == k:
+            del self.floor[lane]
 
     def give_up(self, k: int) -> None:
         """Task k stays undone; its box is taken out of the world (freeing its lane)."""
@@ -307,9 +314,13 @@ class Executor:
         housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
         world = self.world
         present = world.present
+        step = self.step_count
         for attempt in list(self.attempts):
-            if attempt.phase is not Phase.TRAVEL or present[attempt.job.box]:
-                advance(self, attempt)
+            if attempt.phase is Phase.TRAVEL:
+                k = attempt.job.box
+                if not present[k] or (attempt.idle_until > step and world.asleep(k)):
+                    continue
+            advance(self, attempt)
         watch_boxes(self)
         robots = self.robots
         for i in list(self.movers):
@@ -342,17 +353,19 @@ class Executor:
         "Speed"); :func:`sim.attempts.join` wakes a box when a team takes it up."""
         world = self.world
         busy = {a.job.box for a in self.attempts}
-        for boxes in self.lanes.values():
-            for k in boxes:
-                if (
-                    world.present[k]
-                    and not world.dozing[k]
-                    and k not in busy
-                    and k not in self.watch
-                    and world.box_speed(k) < 1e-6
-                    and not world.in_contact(k)
-                ):
-                    world.doze(k)
+        floor = self.floor
+        for lane in self.lanes:
+            k = floor.get(lane)
+            if (
+                k is not None
+                and world.present[k]
+                and not world.dozing[k]
+                and k not in busy
+                and k not in self.watch
+                and world.box_speed(k) < 1e-6
+                and not world.in_contact(k)
+            ):
+                world.doze(k)
 
     def _at_rest(self) -> bool:
         """Nothing moves and nothing is due before ``next_check``: no robot is driven,
@@ -423,6 +436,9 @@ class Executor:
             if world.bumped:  # a touch: whoever was cruising decides again
                 for i in world.bumped:
                     robots[i].behaviour.coast = 0
+                    touched = robots[i].attempt
+                    if touched is not None:
+                        touched.idle_until = 0
                 world.bumped.clear()
             self.step_count += 1
             self.t = self.step_count * self.dt

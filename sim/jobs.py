@@ -105,6 +105,9 @@ class Attempt:
     box_seen: bool = False
     #: where the box was when the members' places were last computed
     placed_at: tuple[float, float] | None = None
+    #: step before which a look at this travelling attempt finds nothing new while
+    #: its box sleeps (:func:`sim.attempts.advance`)
+    idle_until: int = 0
 
 
 @dataclass(eq=False)

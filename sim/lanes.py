@@ -33,9 +33,11 @@ def next_box(ex: Executor, waiting: list[int]) -> int:
 
 def place_boxes(ex: Executor) -> None:
     """Put a box down in every clear lane."""
-    for boxes in ex.lanes.values():
-        boxes[:] = [k for k in boxes if ex.box_state[k] in (BoxState.WAITING, BoxState.PRESENT)]
-        if not boxes or any(ex.box_state[k] is BoxState.PRESENT for k in boxes):
+    for lane, boxes in ex.lanes.items():
+        if not boxes or lane in ex.floor:  # done, or a box of it is in the world
+            continue
+        boxes[:] = [k for k in boxes if ex.box_state[k] is BoxState.WAITING]
+        if not boxes:
             continue
         k = next_box(ex, boxes) if ex.settings.placement == "plan" else boxes[0]
         spot = ex.layout.spots[k]

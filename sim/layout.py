@@ -22,8 +22,10 @@ moved x3 - x).
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 from ltlkit.errors import SpecError
 from ltlkit.spec import BoxSpec, RobotSpec
@@ -79,9 +81,27 @@ class Layout:
     def in_lanes(self, x: float) -> bool:
         return x > self.entry_x + 1e-6
 
+    @cached_property
+    def _ascending(self) -> bool:
+        lanes = self.lanes
+        return all(a < b for a, b in zip(lanes, lanes[1:], strict=False))
+
+    def nearest_lane(self, y: float) -> int:
+        """The lane nearest ``y`` (the first of two as near): by bisection when the
+        lanes are in ascending order (the layout's own), else by a scan."""
+        lanes = self.lanes
+        if not self._ascending:
+            return min(range(len(lanes)), key=lambda j: abs(lanes[j] - y))
+        j = bisect_left(lanes, y)
+        if j == 0:
+            return 0
+        if j == len(lanes):
+            return j - 1
+        return j - 1 if abs(lanes[j - 1] - y) <= abs(lanes[j] - y) else j
+
     def corridor(self, y: float, towards: float) -> float:
         """The y of the corridor next to the lane nearest ``y``, on the side of ``towards``."""
-        k = min(range(len(self.lanes)), key=lambda j: abs(self.lanes[j] - y))
+        k = self.nearest_lane(y)
         side = 1.0 if towards >= self.lanes[k] else -1.0
         return self.lanes[k] + side * self.lane_spacing / 2
 

@@ -298,6 +298,11 @@ class World:
                 return False
         return True
 
+    def asleep(self, k: int) -> bool:
+        """Box k (present) is out of the solver: dozing, or asleep in pymunk (it cannot
+        move until something touches it)."""
+        return self.dozing[k] or self._box_parts[k][0].is_sleeping
+
     def box_position(self, k: int) -> Point:
         """Box k's centre (box k must be present)."""
         at = self._box_at[k]
