@@ -18,8 +18,9 @@ from hypothesis import strategies as st
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.compose import product
 from ltlkit.automata.cosimulation import cosimulation, cosimulation_quotient, iterated_simulations
-from ltlkit.automata.emptiness import is_empty, product
+from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.simplify import nnf

@@ -12,11 +12,11 @@ from hypothesis import strategies as st
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Alphabet, Events, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import (
     accepting_lasso,
     complement_deterministic,
     is_empty,
-    product,
     shortest_form,
 )
 from ltlkit.errors import AutomatonError

@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.emptiness import is_empty, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import direct_simulation, simulation_reduce
 from ltlkit.ltl.formula import Formula, Not

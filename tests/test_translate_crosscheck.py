@@ -21,7 +21,8 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
-from ltlkit.automata.emptiness import is_empty, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import is_empty
 from ltlkit.errors import LimitError
 from ltlkit.formats.never import to_never
 from ltlkit.ltl.formula import Formula, Not

@@ -99,6 +99,10 @@ class Automaton:
         """No edge carries an acceptance mark."""
         return all(e.marks == 0 for e in self.edges)
 
+    def visited_sets(self, e: Edge) -> int:
+        """The acceptance sets an edge visits: its own marks and its source state's."""
+        return e.marks | self.state_marks[e.src]
+
     @property
     def accepting_states(self) -> frozenset[int]:
         """States whose marks include set 0 (the accepting / marked states of a BA or DFA)."""

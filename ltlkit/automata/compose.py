@@ -1,22 +1,105 @@
-"""Parallel composition (synchronous product) of event automata.
+"""Products of automata: the synchronous product over one alphabet, and parallel composition.
 
-``A_1 ‖ … ‖ A_n`` (the seed's eq. 1; Cassandras & Lafortune, *Introduction to
-Discrete Event Systems*, 2nd ed., §2.3.2): an event fires only when every
-automaton whose alphabet holds it can take it, and all of those move; the other
-automata stay.  A private event moves its owner alone.  A tuple is marked iff
-every component is, so that L(‖A_i) = ∩ p_i⁻¹(L(A_i)) and likewise for L_m.
+* :func:`product` — two automata over one alphabet (propositional or events) read
+  the same letter together: ``L = L(left) ∩ L(right)``; the ω-acceptance is the
+  conjunction of both (generalized Büchi on edges).  The translator and its
+  checks use it for inclusion and emptiness tests.
+* :func:`compose` — ``A_1 ‖ … ‖ A_n`` of event automata over different alphabets
+  (the seed's eq. 1; Cassandras & Lafortune, *Introduction to Discrete Event
+  Systems*, 2nd ed., §2.3.2): an event fires only when every automaton whose
+  alphabet holds it can take it, and all of those move; the other automata stay.
+  A private event moves its owner alone.  A tuple is marked iff every component
+  is, so that L(‖A_i) = ∩ p_i⁻¹(L(A_i)) and likewise for L_m.  Over one common
+  alphabet it is the product of the finite-word automata.
+
+Both explore only the reachable tuples, numbered in BFS order by one
+:class:`_Reached`, which also enforces ``max_states``.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from itertools import product
+from itertools import product as cartesian
 
-from ltlkit.automata.automaton import Automaton
-from ltlkit.automata.lts import LTS, events_alphabet_union, make_edges, require_event_automaton
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import AutomatonError, LimitError
 
-__all__ = ["compose"]
+__all__ = ["product", "compose"]
+
+
+class _Reached:
+    """The reachable tuples of a product, numbered in order of discovery."""
+
+    def __init__(self, max_states: int | None, what: str) -> None:
+        self.index: dict[tuple[int, ...], int] = {}
+        self.order: list[tuple[int, ...]] = []
+        self.limit = max_states if max_states is not None else -1
+        self.what = what
+
+    def add(self, key: tuple[int, ...]) -> int:
+        """The number of ``key``, new ones appended (LimitError past ``max_states``)."""
+        j = self.index.get(key)
+        if j is None:
+            j = self.index[key] = len(self.order)
+            if j == self.limit:
+                raise LimitError(f"{self.what} has more than {self.limit} reachable states")
+            self.order.append(key)
+        return j
+
+
+def product(left: Automaton, right: Automaton, *, max_states: int | None = None) -> Automaton:
+    """The synchronous product: ``L = L(left) ∩ L(right)`` (reachable part only).
+
+    Acceptance is generalized Büchi on edges: the sets of ``left`` (state marks
+    moved onto the leaving edges) followed by those of ``right``.  A product of
+    deterministic automata is deterministic.
+
+    Raises
+    ------
+    AutomatonError
+        The automata are not both ω-automata over the same alphabet.
+    LimitError
+        More than ``max_states`` pairs are reachable.
+    """
+    for a in (left, right):
+        if a.semantics != "omega":
+            raise AutomatonError("product() needs ω-automata, not a finite-word automaton")
+    if left.alphabet != right.alphabet:
+        raise AutomatonError(
+            f"product() needs one alphabet; got {list(left.alphabet.names)} "
+            f"({left.alphabet.kind}) and {list(right.alphabet.names)} ({right.alphabet.kind})"
+        )
+    right = right.over(left.alphabet)
+    sigma = left.alphabet
+    shift = left.num_sets
+    reached = _Reached(max_states, "the product")
+    order = reached.order
+    initial = tuple(dict.fromkeys(reached.add((p, q)) for p in left.initial for q in right.initial))
+    edges: list[Edge] = []
+    k = 0
+    while k < len(order):
+        p, q = order[k]
+        for e in left.out[p]:
+            for f in right.out[q]:
+                label = sigma.conj(e.label, f.label)
+                if sigma.is_false(label):
+                    continue
+                marks = left.visited_sets(e) | right.visited_sets(f) << shift
+                edges.append(Edge(k, label, reached.add((e.dst, f.dst)), marks))
+        k += 1
+    names = tuple(f"{left.state_label(p)} × {right.state_label(q)}" for p, q in order)
+    return Automaton(
+        alphabet=left.alphabet,
+        num_states=len(order),
+        initial=initial,
+        edges=tuple(edges),
+        num_sets=left.num_sets + right.num_sets,
+        state_names=names,
+        name=f"({left.name or 'A'}) × ({right.name or 'B'})",
+    )
+
+
+
 
 
 def compose(automata: Sequence[Automaton], *, max_states: int | None = None) -> Automaton:
@@ -56,6 +139,8 @@ def compose(automata: Sequence[Automaton], *, max_states: int | None = None) -> 
     >>> c.num_states, c.alphabet.names, c.state_names
     (2, ('a', 's'), ('(0, 0)', '(1, 0)'))
     """
+    from ltlkit.automata.lts import LTS, events_alphabet_union, make_edges, require_event_automaton
+
     if not automata:
         raise AutomatonError("compose() needs at least one automaton")
     for a in automata:
@@ -74,23 +159,10 @@ def compose(automata: Sequence[Automaton], *, max_states: int | None = None) -> 
             owners[union.index[name]].append(i)
     owned = [(e, tuple(own)) for e, own in enumerate(owners)]
 
-    index: dict[tuple[int, ...], int] = {}
-    order: list[tuple[int, ...]] = []
+    reached = _Reached(max_states, "the parallel composition")
+    add, order = reached.add, reached.order
     initial: list[int] = []
-    limit = max_states if max_states is not None else -1
-
-    def add(t: tuple[int, ...]) -> int:
-        j = index.get(t)
-        if j is None:
-            j = index[t] = len(order)
-            if j == limit:
-                raise LimitError(
-                    f"the parallel composition has more than {max_states} reachable states"
-                )
-            order.append(t)
-        return j
-
-    for t in product(*(a.initial for a in automata)):
+    for t in cartesian(*(a.initial for a in automata)):
         initial.append(add(t))
 
     src: list[int] = []
@@ -119,7 +191,7 @@ def compose(automata: Sequence[Automaton], *, max_states: int | None = None) -> 
                     break
                 choices.append(ds)
             else:
-                for pick in product(*choices):
+                for pick in cartesian(*choices):
                     lst = list(t)
                     for i, d in zip(own, pick, strict=True):
                         lst[i] = d

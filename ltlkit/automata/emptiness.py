@@ -6,12 +6,13 @@ internal edges, visits every acceptance set (Couvreur, *On-the-fly verification 
 linear temporal logic*, FM 1999, whose criterion we apply to an offline SCC
 decomposition: Tarjan, *Depth-first search and linear graph algorithms*, SIAM J.
 Comput. 1972, ltlkit.automata.scc).  A state mark counts as a mark on every edge leaving
-the state, as in :func:`ltlkit.ltl.semantics.accepts`.
+the state, as in :func:`ltlkit.automata.acceptance.accepts`.
 
 :func:`accepting_lasso` returns a word ``u·v^ω`` of the language (a
-:class:`~ltlkit.ltl.semantics.Lasso`, checkable with :func:`ltlkit.ltl.semantics.accepts`);
-:func:`product` intersects two languages and :func:`complement_deterministic`
-complements a deterministic one, so that inclusions reduce to emptiness:
+:class:`~ltlkit.ltl.semantics.Lasso`, checkable with
+:func:`ltlkit.automata.acceptance.accepts`); :func:`~ltlkit.automata.compose.product`
+intersects two languages and :func:`complement_deterministic` complements a
+deterministic one, so that inclusions reduce to emptiness:
 ``L(A) ⊆ L(D)`` iff ``product(A, complement_deterministic(D))`` is empty.
 
 Examples
@@ -21,6 +22,7 @@ Examples
 >>> w = accepting_lasso(a)
 >>> w.text(a.alphabet)
 '(a)^ω'
+>>> from ltlkit.automata.compose import product
 >>> is_empty(product(a, translate("FG!a", alphabet="events", events=["a", "b"])))
 True
 """
@@ -37,7 +39,6 @@ from ltlkit.errors import AutomatonError
 from ltlkit.ltl.semantics import Lasso
 
 __all__ = [
-    "product",
     "complement_deterministic",
     "accepting_lasso",
     "is_empty",
@@ -48,69 +49,6 @@ __all__ = [
 def _omega(aut: Automaton, what: str) -> None:
     if aut.semantics != "omega":
         raise AutomatonError(f"{what} needs ω-automata, not a finite-word automaton")
-
-
-def _marks(aut: Automaton, e: Edge) -> int:
-    """The sets an edge visits: its own marks and its source state's."""
-    return e.marks | aut.state_marks[e.src]
-
-
-def product(left: Automaton, right: Automaton) -> Automaton:
-    """The synchronous product: ``L = L(left) ∩ L(right)`` (reachable part only).
-
-    Acceptance is generalized Büchi on edges: the sets of ``left`` (state marks
-    moved onto the leaving edges) followed by those of ``right``.  A product of
-    deterministic automata is deterministic.
-
-    Raises
-    ------
-    AutomatonError
-        The automata are not both ω-automata over the same alphabet.
-    """
-    _omega(left, "product()")
-    _omega(right, "product()")
-    if left.alphabet != right.alphabet:
-        raise AutomatonError(
-            f"product() needs one alphabet; got {list(left.alphabet.names)} "
-            f"({left.alphabet.kind}) and {list(right.alphabet.names)} ({right.alphabet.kind})"
-        )
-    right = right.over(left.alphabet)
-    sigma = left.alphabet
-    shift = left.num_sets
-    number: dict[tuple[int, int], int] = {}
-    order: list[tuple[int, int]] = []
-    for p in left.initial:
-        for q in right.initial:
-            if (p, q) not in number:
-                number[(p, q)] = len(order)
-                order.append((p, q))
-    initial = tuple(range(len(order)))
-    edges: list[Edge] = []
-    k = 0
-    while k < len(order):
-        p, q = order[k]
-        for e in left.out[p]:
-            for f in right.out[q]:
-                label = sigma.conj(e.label, f.label)
-                if sigma.is_false(label):
-                    continue
-                target = (e.dst, f.dst)
-                if target not in number:
-                    number[target] = len(order)
-                    order.append(target)
-                marks = _marks(left, e) | _marks(right, f) << shift
-                edges.append(Edge(k, label, number[target], marks))
-        k += 1
-    names = tuple(f"{left.state_label(p)} × {right.state_label(q)}" for p, q in order)
-    return Automaton(
-        alphabet=left.alphabet,
-        num_states=len(order),
-        initial=initial,
-        edges=tuple(edges),
-        num_sets=left.num_sets + right.num_sets,
-        state_names=names,
-        name=f"({left.name or 'A'}) × ({right.name or 'B'})",
-    )
 
 
 def complement_deterministic(aut: Automaton) -> Automaton:
@@ -143,7 +81,7 @@ def complement_deterministic(aut: Automaton) -> Automaton:
     for q in range(aut.num_states):
         covered = sigma.false
         for e in aut.out[q]:
-            marks = _marks(aut, e) if aut.num_sets else everything
+            marks = aut.visited_sets(e) if aut.num_sets else everything
             done[q].append((e.label, e.dst, marks))
             covered = sigma.disj(covered, e.label)
         rest = sigma.negate(covered)
@@ -210,7 +148,7 @@ def _path(
 
 def _visits(aut: Automaton, sets: int) -> Callable[[Edge], bool]:
     """Does an edge visit one of ``sets`` (any edge when ``sets`` is 0)?"""
-    return lambda e: not sets or bool(_marks(aut, e) & sets)
+    return lambda e: not sets or bool(aut.visited_sets(e) & sets)
 
 
 def _reach(aut: Automaton) -> dict[int, Edge | None]:
@@ -247,7 +185,7 @@ def _accepting_sccs(aut: Automaton, parent: dict[int, Edge | None]) -> list[set[
             for e in aut.out[q]:
                 if e.dst in comp:
                     cyclic = True
-                    got |= _marks(aut, e)
+                    got |= aut.visited_sets(e)
         if cyclic and got & want == want:
             found.append(comp)
     return found
@@ -284,7 +222,7 @@ def accepting_lasso(aut: Automaton) -> Lasso | None:
         leg = _path(aut, here, comp, _visits(aut, missing))
         assert leg is not None, "an accepting SCC reaches each of its sets"
         for e in leg:
-            covered |= _marks(aut, e)
+            covered |= aut.visited_sets(e)
         cycle += leg
         here = leg[-1].dst
     if here != entry:

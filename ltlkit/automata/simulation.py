@@ -116,7 +116,7 @@ def simulation_quotient(aut: Automaton) -> Automaton:
     sigma = aut.alphabet
     grouped: dict[tuple[int, int, int], Label] = {}
     for e in aut.edges:
-        key = (cls[e.src], cls[e.dst], e.marks | aut.state_marks[e.src])
+        key = (cls[e.src], cls[e.dst], aut.visited_sets(e))
         grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
     by_src: list[list[tuple[Label, int, int]]] = [[] for _ in range(k)]
     for (s, d, m), label in grouped.items():

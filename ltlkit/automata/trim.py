@@ -51,7 +51,7 @@ def scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
         c = scc_of[e.src]
         if scc_of[e.dst] == c:
             cyclic[c] = True
-            got[c] |= e.marks | aut.state_marks[e.src]
+            got[c] |= aut.visited_sets(e)
     if aut.semantics == "finite":
         accepting = [False] * len(comps)
         for q, m in enumerate(aut.state_marks):

@@ -11,7 +11,8 @@ from collections.abc import Callable, Iterator
 
 from ltlkit.automata.alphabet import Alphabet, Events
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.emptiness import is_empty, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import merge_parallel_edges, reduce_automaton
 from ltlkit.automata.trim import useful_states
 from ltlkit.ltl.formula import Formula, Not, Op

@@ -10,8 +10,9 @@ from typing import Literal
 
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge, renumber
+from ltlkit.automata.compose import product
 from ltlkit.automata.determinize import determinize
-from ltlkit.automata.emptiness import accepting_lasso, is_empty, product
+from ltlkit.automata.emptiness import accepting_lasso, is_empty
 from ltlkit.automata.minimize import minimize
 from ltlkit.automata.trim import reachable_part, useful_part
 from ltlkit.errors import LtlkitError

@@ -62,7 +62,7 @@ def degeneralize(aut: Automaton) -> Automaton:
             return 0
         if scc_of[e.src] != scc_of[e.dst]:
             return k
-        return step(level, e.marks | aut.state_marks[e.src])
+        return step(level, aut.visited_sets(e))
 
     start = [(q, k if accepting[scc_of[q]] else 0) for q in aut.initial]
     number: dict[tuple[int, int], int] = {}

@@ -37,7 +37,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ltlkit.automata.automaton import Automaton
-from ltlkit.automata.emptiness import accepting_lasso, complement_deterministic, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import accepting_lasso, complement_deterministic
 from ltlkit.automata.trim import trim
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.printer import to_spot

@@ -30,7 +30,8 @@ from collections import deque
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Alphabet, Label
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.emptiness import complement_deterministic, is_empty, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import complement_deterministic, is_empty
 from ltlkit.automata.scc import strongly_connected_components
 from ltlkit.automata.trim import useful_part
 from ltlkit.ltl.formula import Formula, Op
