@@ -18,7 +18,8 @@ from collections.abc import Sequence
 
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
-from ltlkit.automata.emptiness import accepting_lasso, is_empty, product
+from ltlkit.automata.compose import product
+from ltlkit.automata.emptiness import accepting_lasso, is_empty
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.semantics import Lasso, satisfies
 from ltlkit.translation.tableau import translate
