@@ -14,6 +14,7 @@ from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import merge_parallel_edges, reduce_automaton
+from ltlkit.automata.simulation import direct_simulation
 from ltlkit.automata.trim import useful_states
 from ltlkit.ltl.formula import Formula, Not, Op
 from ltlkit.ltl.simplify import nnf, simplify
@@ -123,36 +124,20 @@ def _ba_parts(ba: Automaton) -> tuple[list[list[list[int]]], frozenset[int]]:
     return succ, ba.accepting_states
 
 
-def _direct_simulation(ba: Automaton) -> list[frozenset[int]]:
-    """``sim[q]``: the states ``p`` that directly simulate ``q`` (so ``L(q) ⊆ L(p)``).
-
-    The greatest relation with: ``q`` accepting implies ``p`` accepting, and every
-    ``q -x-> q'`` is matched by some ``p -x-> p'`` with ``p'`` simulating ``q'``
-    (Dill, Hu & Wong-Toi 1991; used to prune subsets as in Spot's determinisation).
-    """
-    succ, final = _ba_parts(ba)
-    n = ba.num_states
-    sim = [{p for p in range(n) if q not in final or p in final} for q in range(n)]
-    changed = True
-    while changed:
-        changed = False
-        for q in range(n):
-            for p in list(sim[q]):
-                if any(not any(p2 in sim[q2] for p2 in succ[p][x])
-                       for x in ba.alphabet.letters() for q2 in succ[q][x]):
-                    sim[q].discard(p)
-                    changed = True
-    return [frozenset(s) for s in sim]
-
-
 def _pruner(ba: Automaton) -> Callable[[frozenset[int]], frozenset[int]]:
-    """Drop from a subset the states simulated by another member (keep one of equals)."""
-    sim = _direct_simulation(ba)
+    """Drop from a subset the states simulated by another member (keep one of equals).
+
+    Direct simulation (:func:`~ltlkit.automata.simulation.direct_simulation`): a
+    state simulated by another member accepts no word the other does not, so the
+    subsets' languages stay the same (as in Spot's determinisation).
+    """
+    sim = direct_simulation(ba)  # bit p of sim[q]: p simulates q
 
     def prune(states: frozenset[int]) -> frozenset[int]:
         return frozenset(
             q for q in states
-            if not any(p != q and p in sim[q] and (q not in sim[p] or p < q) for p in states)
+            if not any(p != q and sim[q] >> p & 1 and (not sim[p] >> q & 1 or p < q)
+                       for p in states)
         )
 
     return prune
