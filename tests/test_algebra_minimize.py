@@ -14,6 +14,7 @@ from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.determinize import determinize
 from ltlkit.automata.lts import LTS
 from ltlkit.automata.minimize import minimize, nondeterminism
+from ltlkit.automata.simulation import direct_simulation
 from ltlkit.automata.trim import trim, useful_states
 from ltlkit.errors import AutomatonError, LimitError
 from tests.event_automata_strategies import (
@@ -113,6 +114,24 @@ def test_determinize_preserves_language(a: Automaton) -> None:
     assert d.is_deterministic
     assert languages(d, K) == languages(a, K)
     assert bisimilar(d, determinize(d)).holds
+
+
+@SETTINGS
+@given(event_automata(max_states=5, max_edges=12, max_initial=3))
+def test_determinize_pruned_by_simulation_keeps_the_language(a: Automaton) -> None:
+    """Dropping members another member directly simulates keeps L and L_m."""
+    sim = direct_simulation(a)  # bit p of sim[q]: p simulates q (marked ones included)
+
+    def prune(states: frozenset[int]) -> frozenset[int]:
+        return frozenset(
+            q for q in states
+            if not any(p != q and sim[q] >> p & 1 and (not sim[p] >> q & 1 or p < q)
+                       for p in states)
+        )
+
+    d = determinize(a, prune=prune)
+    assert d.is_deterministic
+    assert languages(d, K) == languages(a, K)
 
 
 def test_determinize_names_subsets() -> None:

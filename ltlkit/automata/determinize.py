@@ -9,7 +9,7 @@ systems theory, used by :func:`ltlkit.automata.project.project`.
 from __future__ import annotations
 
 import heapq
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from itertools import chain
 
 import numpy as np
@@ -85,12 +85,15 @@ def subset_construction(
     events: Sequence[str],
     *,
     max_states: int | None = None,
+    prune: Callable[[frozenset[int]], frozenset[int]] | None = None,
 ) -> Automaton:
     """The deterministic automaton of the reachable ε-closed subsets of ``lts``.
 
     ``new_event[e]`` is the index in ``events`` that event ``e`` of ``lts`` becomes,
     or ``-1`` when it becomes ε.  A subset is marked iff it holds a marked state;
-    the empty subset is never a state.  States are named ``{q0, q2}`` (long subsets
+    the empty subset is never a state.  ``prune`` (only without ε) maps each subset
+    of states to a non-empty subset with the same language, for example by dropping
+    the members another member simulates.  States are named ``{q0, q2}`` (long subsets
     abbreviated), in BFS order; one event per edge.
 
     An ε-closed subset is a union of strongly connected components of the ε-graph,
@@ -102,6 +105,19 @@ def subset_construction(
     members: list[list[int]] = [[] for _ in range(k)]
     for q, c in enumerate(comp.tolist()):
         members[c].append(q)
+    if prune is not None:
+        if any(len(m) > 1 for m in members) or any(eps):
+            raise ValueError("subset_construction(): prune needs an automaton without ε-events")
+        comp_of = comp.tolist()
+        state_of = [m[0] for m in members]
+        pruner = prune
+
+        def pruned(subset: frozenset[int]) -> frozenset[int]:
+            kept = pruner(frozenset(state_of[c] for c in subset))
+            return frozenset(comp_of[q] for q in kept)
+    else:
+        def pruned(subset: frozenset[int]) -> frozenset[int]:
+            return subset
     marked_c = [False] * k
     for q in np.flatnonzero(lts.marked).tolist():
         marked_c[comp[q]] = True
@@ -115,7 +131,7 @@ def subset_construction(
                     stack.append(y)
         return frozenset(seed)
 
-    start = close({int(comp[q]) for q in lts.initial})
+    start = pruned(close({int(comp[q]) for q in lts.initial})) if len(lts.initial) else frozenset()
     index: dict[frozenset[int], int] = {}
     order: list[frozenset[int]] = []
     if start:
@@ -135,7 +151,7 @@ def subset_construction(
                 else:
                     got.add(d)
         for e in sorted(moves):
-            target = close(moves[e])
+            target = pruned(close(moves[e]))
             j = index.get(target)
             if j is None:
                 j = index[target] = len(order)
@@ -166,7 +182,12 @@ def subset_construction(
     )
 
 
-def determinize(aut: Automaton | LTS, *, max_states: int | None = None) -> Automaton:
+def determinize(
+    aut: Automaton | LTS,
+    *,
+    max_states: int | None = None,
+    prune: Callable[[frozenset[int]], frozenset[int]] | None = None,
+) -> Automaton:
     """A deterministic automaton with the same L and L_m as the event automaton ``aut``.
 
     Parameters
@@ -176,6 +197,9 @@ def determinize(aut: Automaton | LTS, *, max_states: int | None = None) -> Autom
         successors per event.
     max_states:
         Raise :class:`~ltlkit.errors.LimitError` beyond this many subsets.
+    prune:
+        Applied to every subset (of state indices) before it becomes a state; it
+        must keep the subset's language (see :func:`subset_construction`).
 
     Returns
     -------
@@ -195,4 +219,6 @@ def determinize(aut: Automaton | LTS, *, max_states: int | None = None) -> Autom
     ('{0}', '{0, 1}')
     """
     lts = as_lts(aut, "determinize()")
-    return subset_construction(lts, range(len(lts.events)), lts.events, max_states=max_states)
+    return subset_construction(
+        lts, range(len(lts.events)), lts.events, max_states=max_states, prune=prune
+    )

@@ -12,10 +12,12 @@ from collections.abc import Callable, Iterator
 from ltlkit.automata.alphabet import Alphabet, Events
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.compose import product
+from ltlkit.automata.determinize import determinize
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import merge_parallel_edges, reduce_automaton
 from ltlkit.automata.simulation import direct_simulation
 from ltlkit.automata.trim import useful_states
+from ltlkit.errors import LimitError
 from ltlkit.ltl.formula import Formula, Not, Op
 from ltlkit.ltl.simplify import nnf, simplify
 from ltlkit.translation.cosafe import complete_dfa, good_prefix_dfa, never_marked, translated
@@ -146,21 +148,21 @@ def _pruner(ba: Automaton) -> Callable[[frozenset[int]], frozenset[int]]:
 def _subset(ba: Automaton, limit: int) -> Automaton:
     """Subset construction of a state-based BA, accepting when the subset meets F.
 
-    Accepts every word of ``L(ba)`` and maybe more; the proof decides.
+    :func:`~ltlkit.automata.determinize.determinize` of the BA read as a finite-word
+    automaton (marked = accepting), subsets pruned by direct simulation, read back
+    as a one-set Büchi automaton.  Accepts every word of ``L(ba)`` and maybe more;
+    the proof decides.
     """
-    succ, final = _ba_parts(ba)
-    prune = _pruner(ba)
-
-    def step(state: object, letter: int) -> frozenset[int] | None:
-        assert isinstance(state, frozenset)
-        nxt = prune(frozenset(t for q in state for t in succ[q][letter]))
-        return nxt or None
-
-    def accepting(state: object) -> bool:
-        assert isinstance(state, frozenset)
-        return bool(state & final)
-
-    return _subset_like(ba.alphabet, prune(frozenset(ba.initial)), step, accepting, limit)
+    as_finite = ba.replace(semantics="finite", num_sets=0,
+                           edges=tuple(e._replace(marks=0) for e in ba.edges))
+    try:
+        dfa = determinize(as_finite, max_states=limit, prune=_pruner(ba))
+    except LimitError as exc:
+        raise TooLarge from exc
+    marks = tuple(m & 1 for m in dfa.state_marks)
+    return merge_parallel_edges(
+        dfa.replace(semantics="omega", num_sets=1, state_marks=marks, state_names=None)
+    )
 
 
 def _breakpoint(ba: Automaton, limit: int) -> Automaton:
