@@ -230,14 +230,29 @@ class Push:
     dead: bool = False
     effort: float = 0.0
     coast = 0
+    #: the box's goal (fixed for the run: :meth:`Layout.goal`)
+    _goal: Point = field(default=(0.0, 0.0), init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self._goal = self.layout.goal(self.box)
 
     def velocity(self, world: World, i: int) -> Point:
+        # frame() and _lateral() written out (the same arithmetic): every pushing
+        # robot asks this every step
         if self.dead:
             return (0.0, 0.0)
         self.effort = min(1.0, self.effort + self.lean)
-        bx, by, ux, uy = frame(world, self.layout, self.box)
-        lx, ly = _lateral(world, i, bx, by, ux, uy, self.offset, self.speed)
-        return (ux * self.speed + lx, uy * self.speed + ly)
+        box = self.box
+        bx, by = world.box_position(box) if world.present[box] else self.layout.spots[box]
+        gx, gy = self._goal
+        dx, dy = gx - bx, gy - by
+        d = math.hypot(dx, dy) or 1.0
+        ux, uy = dx / d, dy / d
+        px, py = world.robot_position(i)
+        side = (px - bx) * -uy + (py - by) * ux
+        speed = self.speed
+        v = max(-speed / 2, min(speed / 2, LATERAL_GAIN * (self.offset - side)))
+        return (ux * speed + -uy * v, uy * speed + ux * v)
 
 
 #: What a robot can be doing (the executor holds one per robot).

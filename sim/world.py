@@ -34,7 +34,7 @@ advances by the fixed dt.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import pymunk
@@ -69,6 +69,13 @@ IDLE_SPEED = 1e-6
 NO_OP = 1e-9
 
 Point = tuple[float, float]
+
+# The setters of the two properties written every step, taken from pymunk's classes
+# (a plain call, without pymunk's attribute hook: the drive's hot path).
+_SET_VELOCITY: Callable[[pymunk.Body, Point], None] = vars(pymunk.Body)["velocity"].fset
+_SET_MAX_FORCE: Callable[[pymunk.Constraint, float], None] = vars(pymunk.Constraint)[
+    "max_force"
+].fset
 
 
 class World:
@@ -203,6 +210,8 @@ class World:
         self._on_floor: set[int] = set()
         self._awake: set[int] = set()
         self._robot_ids = [b.id for b in self.robots]
+        #: pymunk's is_sleeping of boxes, as asked since the bodies' order last changed
+        self._sleeping: dict[int, bool] = {}
         self._box_ids = [b.id for b in self.boxes]
         self._robot_at: list[int] = []
         self._box_at: list[int] = [-1] * len(self.boxes)
@@ -300,8 +309,14 @@ class World:
 
     def asleep(self, k: int) -> bool:
         """Box k (present) is out of the solver: dozing, or asleep in pymunk (it cannot
-        move until something touches it)."""
-        return self.dozing[k] or self._box_parts[k][0].is_sleeping
+        move until something touches it).  Asked of pymunk once per order of the
+        bodies: a body that falls asleep or wakes changes it (:meth:`refresh`)."""
+        if self.dozing[k]:
+            return True
+        known = self._sleeping.get(k)
+        if known is None:
+            known = self._sleeping[k] = self._box_parts[k][0].is_sleeping
+        return known
 
     def box_position(self, k: int) -> Point:
         """Box k's centre (box k must be present)."""
@@ -394,12 +409,12 @@ class World:
         cx, cy = rx + dx, ry + dy
         if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:  # skip no-op writes
             command[0], command[1] = cx, cy
-            self.controls[i].velocity = (cx, cy)
+            _SET_VELOCITY(self.controls[i], (cx, cy))
             unchanged = False
         force = effort * self.thrust[i] * max(0.0, 1.0 - math.hypot(rx, ry) / self.no_load[i])
         if abs(force - self.force[i]) > NO_OP * self.thrust[i]:
             self.force[i] = force
-            self.drives[i].max_force = force
+            _SET_MAX_FORCE(self.drives[i], force)
             unchanged = False
         return unchanged
 
@@ -451,6 +466,7 @@ class World:
         ids = bytes(buffer.int_buf())
         if self._reindex or ids != self._ids:  # bodies added, removed, asleep or woken
             self._ids = ids
+            self._sleeping.clear()
             order = memoryview(ids).cast("q").tolist()
             where = {body_id: 5 * n for n, body_id in enumerate(order)}
             self._robot_at = [where[b] for b in self._robot_ids]
@@ -461,6 +477,7 @@ class World:
 
     def _read_bodies(self) -> None:  # pragma: no cover - pymunk < 6.6 has no batch API
         """:meth:`refresh` without the batch API: body by body, robots then boxes."""
+        self._sleeping.clear()
         n = len(self.robots)
         self._state = [
             x

@@ -1,0 +1,106 @@
+"""The simulator's shortcuts change nothing that is simulated (docs/simulation.md, "Speed").
+
+Parked robots sleep, cruising robots coast over decisions that would repeat, and a
+travelling attempt whose box sleeps is not looked at until something can happen.
+Each shortcut is checked against the plain way: the same runs, event for event.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import sim.attempts
+from ltlkit.spec import BoxSpec, RobotSpec, load_mission
+from sim import simulate
+from sim.behaviours import Travel
+from sim.layout import make_layout
+from sim.settings import SimSettings
+from sim.world import World
+
+SPECS = Path(__file__).resolve().parent.parent / "specs"
+
+
+def two_robots(settings: SimSettings) -> World:
+    robots = [
+        RobotSpec(name="A", thrust=4.0, speed=0.3),
+        RobotSpec(name="B", thrust=2.0, speed=0.3),
+    ]
+    layout = make_layout(robots, [BoxSpec(name="D", need=1.0)], [5.0], settings)
+    world = World(layout, [4.0, 2.0], [0.3, 0.3], [1.0], settings)
+    world.teleport(0, (0.0, 0.0))
+    world.teleport(1, (1.0, 0.0))
+    return world
+
+
+def test_a_parked_robot_sleeps_and_is_pushed_like_one_held_at_rest() -> None:
+    """B parked (its drive's joints on the floor, asleep) and B commanded to stand
+    still every step give way alike to the stronger A driving into it."""
+    settings = SimSettings()
+    held, parked = two_robots(settings), two_robots(settings)
+    parked.park(1)
+    paths: list[list[tuple[float, float]]] = [[], []]
+    slept = False
+    for _ in range(150):
+        held.drive(0, 0.3, 0.0)
+        held.drive(1, 0.0, 0.0)
+        parked.drive(0, 0.3, 0.0)
+        held.step()
+        parked.step()
+        slept = slept or parked.robots[1].is_sleeping
+        paths[0].append(held.robot_position(1))
+        paths[1].append(parked.robot_position(1))
+    assert slept and not parked.robots[1].is_sleeping  # asleep, then woken by A
+    assert paths[1][-1][0] > 1.05  # A (4 N) pushes B (2 N) away
+    for (x0, y0), (x1, y1) in zip(paths[0], paths[1], strict=True):
+        assert x1 == pytest.approx(x0, abs=1e-9) and y1 == pytest.approx(y0, abs=1e-9)
+
+
+def test_the_world_knows_which_boxes_sleep() -> None:
+    """World.asleep (asked of pymunk once per order of the bodies) agrees with pymunk
+    at every step while a box rests, falls asleep, is pushed and rests again."""
+    settings = SimSettings()
+    robots = [RobotSpec(name="A", thrust=4.0, speed=0.3)]
+    layout = make_layout(robots, [BoxSpec(name="D", need=1.0)], [5.0], settings)
+    world = World(layout, [4.0], [0.3], [1.0], settings)
+    world.place_box(0, layout.spots[0])
+    x, y = layout.spots[0]
+    world.teleport(0, (x - 1.0, y))
+    states = set()
+    for step in range(300):
+        world.drive(0, 0.3 if 40 <= step < 160 else 0.0, 0.0)
+        world.step()
+        asleep = world.asleep(0)
+        assert asleep == world.boxes[0].is_sleeping
+        states.add(asleep)
+    assert states == {True, False}
+
+
+def fingerprint(spec: str, method: str, seed: int) -> tuple[object, ...]:
+    r = simulate(load_mission(SPECS / spec), method=method, seed=seed)
+    return (r.trace, r.completion_time, [(a.task, a.team, a.result) for a in r.attempts])
+
+
+@pytest.mark.parametrize(
+    ("spec", "method", "seed"),
+    [("seven_robots.toml", "reputation", 0), ("box_pushing.toml", "sequence", 0)],
+)
+def test_coasting_and_idle_attempts_change_no_run(
+    spec: str, method: str, seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A run with the shortcuts and one that decides every robot and looks at every
+    attempt at every step have the same trace, times and attempts."""
+    coasted: list[int] = []
+    cruise_steps = Travel.cruise_steps
+
+    def counted(self: Travel, world: World, i: int) -> int:
+        coasted.append(cruise_steps(self, world, i))
+        return coasted[-1]
+
+    monkeypatch.setattr(Travel, "cruise_steps", counted)
+    fast = fingerprint(spec, method, seed)
+    assert sum(coasted) > 1000  # the shortcut was taken
+    monkeypatch.setattr(Travel, "cruise_steps", lambda self, world, i: 0)
+    monkeypatch.setattr(sim.attempts, "_idle", lambda ex, attempt: None)
+    assert fingerprint(spec, method, seed) == fast
