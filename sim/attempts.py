@@ -270,6 +270,7 @@ def advance(ex: Executor, attempt: Attempt) -> None:
                 return
             if behaviour.k == len(behaviour.points) - 1 and (moved or not behaviour.final):
                 behaviour.final = True
+                ex.coasting.discard(i)
                 if behaviour.retarget(place(world, ex.layout, k, attempt.offsets[i])):
                     robot.moving = True
             arrived = arrived and behaviour.arrived
@@ -315,21 +316,20 @@ def _idle(ex: Executor, attempt: Attempt) -> None:
     member coasts (it cannot arrive: :meth:`Travel.cruise_steps`) or holds its place,
     parked, and no deadline can pass, the travelling attempt's look changes nothing.
     A touch of a member ends this early (the executor's step loop)."""
-    steps = None
+    until = None  # the first step at which a member is asked for a velocity again
     for i in attempt.job.team:
         robot = ex.robots[i]
         behaviour = robot.behaviour
         if not isinstance(behaviour, Travel):
             return
-        if behaviour.coast:
+        if i in ex.coasting:
             if behaviour.k == len(behaviour.points) - 1 and not behaviour.final:
                 return
-            steps = behaviour.coast if steps is None else min(steps, behaviour.coast)
+            until = behaviour.until if until is None else min(until, behaviour.until)
         elif not (behaviour.arrived and not robot.moving):
             return
-    if steps is None:
+    if until is None:
         return
-    until = ex.step_count + steps
     for t_e in (attempt.deadline, attempt.pickup_by):
         if t_e is not None:
             until = min(until, int(t_e / ex.dt) - 1)

@@ -91,7 +91,6 @@ class Stand:
     """Stand still (waiting, or broken down)."""
 
     effort = 1.0
-    coast = 0
 
     def velocity(self, world: World, i: int) -> Point:
         return (0.0, 0.0)
@@ -110,8 +109,9 @@ class Travel:
     arrived: bool = False
     #: the last point has been set to the place behind the box (see the executor)
     final: bool = False
-    #: decisions the executor skips: known to repeat the last (see :meth:`cruise_steps`)
-    coast: int = 0
+    #: while it coasts, the step at which the executor asks it again (the decisions
+    #: before are known to repeat the last: :meth:`cruise_steps`)
+    until: int = 0
     #: m the robot can go on at its speed cap before this segment's answer changes
     ahead: float = field(default=0.0, init=False)
     effort = 1.0
@@ -157,7 +157,7 @@ class Travel:
 
     def retarget(self, target: Point) -> bool:
         """Move the last point to ``target``; True if the robot must move on again."""
-        self.coast = 0
+        self.until = 0
         old = self.points[-1]
         self.points[-1] = target
         if self.arrived and math.hypot(target[0] - old[0], target[1] - old[1]) >= ARRIVE / 10:
@@ -201,7 +201,6 @@ class Dock:
     speed: float
     touching: bool = False
     effort = 1.0
-    coast = 0
 
     def velocity(self, world: World, i: int) -> Point:
         if not self.touching and world.touching(i, self.box):
@@ -229,7 +228,6 @@ class Push:
     lean: float = 1.0
     dead: bool = False
     effort: float = 0.0
-    coast = 0
     #: the box's goal (fixed for the run: :meth:`Layout.goal`)
     _goal: Point = field(default=(0.0, 0.0), init=False, repr=False)
 

@@ -21,6 +21,7 @@ The executor keeps its state in one object per run; randomness comes only from
 
 from __future__ import annotations
 
+import heapq
 import math
 import random
 from dataclasses import replace
@@ -103,6 +104,9 @@ class Executor:
         self.dt = settings.dt
         #: the robots driven every step (their indices; see RobotState.moving)
         self.movers: set[int] = set()
+        #: the movers that coast, and when each is asked again: (step, robot), a heap
+        self.coasting: set[int] = set()
+        self._wakes: list[tuple[int, int]] = []
         self.robots = [
             RobotState(
                 index=i,
@@ -112,6 +116,7 @@ class Executor:
                 home=layout.homes[i],
                 rng=random.Random(f"ltlkit-sim:{seed}:breakdowns:{r.name}"),
                 movers=self.movers,
+                coasting=self.coasting,
             )
             for i, r in enumerate(mission.robots)
         ]
@@ -323,11 +328,10 @@ class Executor:
             advance(self, attempt)
         watch_boxes(self)
         robots = self.robots
-        for i in list(self.movers):
+        coasting = self.coasting  # cruising: neither arrived nor holding
+        for i in [i for i in self.movers if i not in coasting]:
             robot = robots[i]
             behaviour = robot.behaviour
-            if behaviour.coast:  # cruising: neither arrived nor holding
-                continue
             if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
                 robot.going_home = False
                 robot.at_home = True
@@ -401,11 +405,16 @@ class Executor:
         as the drive would skip their writes (docs/simulation.md, "Speed")."""
         world = self.world
         robots = self.robots
-        for i in self.movers:
+        step = self.step_count
+        coasting = self.coasting
+        wakes = self._wakes
+        while wakes and wakes[0][0] <= step:
+            until, i = heapq.heappop(wakes)
             behaviour = robots[i].behaviour
-            if behaviour.coast:
-                behaviour.coast -= 1
-                continue
+            if isinstance(behaviour, Travel) and behaviour.until == until:
+                coasting.discard(i)
+        for i in [i for i in self.movers if i not in coasting] if coasting else self.movers:
+            behaviour = robots[i].behaviour
             vx, vy = behaviour.velocity(world, i)
             if (
                 world.drive(i, vx, vy, behaviour.effort)
@@ -413,7 +422,11 @@ class Executor:
                 and behaviour.ahead > 0.0
                 and world.free(i)
             ):
-                behaviour.coast = behaviour.cruise_steps(world, i)
+                n = behaviour.cruise_steps(world, i)
+                if n:
+                    behaviour.until = step + n + 1
+                    coasting.add(i)
+                    heapq.heappush(wakes, (behaviour.until, i))
 
     def run(self) -> SimulationResult:
         world = self.world
@@ -435,7 +448,7 @@ class Executor:
             world.step()
             if world.bumped:  # a touch: whoever was cruising decides again
                 for i in world.bumped:
-                    robots[i].behaviour.coast = 0
+                    self.coasting.discard(i)
                     touched = robots[i].attempt
                     if touched is not None:
                         touched.idle_until = 0

@@ -127,6 +127,8 @@ class RobotState:
     #: the indices of the run's robots that are driven every step (one set shared by
     #: the run's robots, so the step loop visits only those)
     movers: set[int] = field(default_factory=set, repr=False)
+    #: the movers that coast (not asked for a velocity until their ``until``; shared)
+    coasting: set[int] = field(default_factory=set, repr=False)
     going_home: bool = False
     at_home: bool = True
     #: the lane it stands by at (its due jobs' boxes wait for their lanes), or None
@@ -148,8 +150,10 @@ class RobotState:
             self.movers.add(self.index)
         else:
             self.movers.discard(self.index)
+            self.coasting.discard(self.index)
 
     def follow(self, behaviour: Behaviour) -> None:
         """Do ``behaviour`` from the next step on."""
         self.behaviour = behaviour
         self.movers.add(self.index)
+        self.coasting.discard(self.index)
