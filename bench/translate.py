@@ -20,6 +20,9 @@ one function of :data:`SECTIONS`:
   family ltlkit's BA and TGBA state totals beside Spot's, how many formulas have a
   BA above / equal to / below Spot's, how many BAs are deterministic (ltlkit's and
   Spot's), and the formulas with the largest excess over Spot;
+* ``labels``: truth-table labels against BDD labels (issue 12): microseconds per
+  operation by number of atoms, the classic families translated in each backend,
+  and the times of the issue's many-atom formulas;
 * ``tables``: for each formula of each family, TGBA states, edges and acceptance
   sets, state-based BA states and edges, and the best-of-``--repeat`` time of each
   translation in milliseconds; then the totals and medians per family, and the
@@ -50,13 +53,8 @@ from ltlkit.errors import LtlkitError  # noqa: E402
 from ltlkit.ltl.formula import Formula  # noqa: E402
 from ltlkit.ltl.parser import parse_many  # noqa: E402
 from ltlkit.ltl.printer import to_spot  # noqa: E402
-from ltlkit.patterns.library import (  # noqa: E402
-    coverage,
-    load_library,
-    reach_avoid,
-    recurrence,
-    sequence,
-)
+from ltlkit.patterns.library import load_library  # noqa: E402
+from ltlkit.patterns.paper import coverage, reach_avoid, recurrence, sequence  # noqa: E402
 
 FAMILY_DIR = Path(__file__).resolve().parent / "families"
 CLASSIC = ("dwyer", "eh", "sb")
@@ -367,11 +365,101 @@ def section_startup(args: argparse.Namespace) -> None:
     startup.report(runs=5 if args.quick else 21, count=200 if args.quick else 1000)
 
 
+def _per_op_us(run: Callable[[], object], number: int) -> float:
+    """Best of 3 of the mean time of ``run`` in microseconds."""
+    import timeit
+
+    return min(timeit.repeat(run, number=number, repeat=3)) / number * 1e6
+
+
+def _label_ops(k: int, symbolic: bool, number: int) -> tuple[float, float, float]:
+    """µs per conjunction, per implication test and per cover (ISOP) of labels of a few
+    literals over ``k`` atoms, in one backend."""
+    from ltlkit.automata.alphabet import Propositional
+
+    sigma = Propositional(tuple(f"p{i}" for i in range(k)), symbolic_labels=symbolic)
+    a, b, c = sigma.atom("p0"), sigma.atom(f"p{k - 1}"), sigma.atom(f"p{k // 2}")
+    x = sigma.disj(sigma.diff(a, b), c)
+    y = sigma.disj(b, sigma.conj(c, a))
+    return (
+        _per_op_us(lambda: sigma.conj(x, y), number),
+        _per_op_us(lambda: sigma.implies(x, y), number),
+        _per_op_us(lambda: sigma.cubes(sigma.xor(x, y)), max(1, number // 100)),
+    )
+
+
+def section_labels(args: argparse.Namespace) -> None:
+    """Truth tables against BDDs (issue 12, point 4): the cost of label operations per
+    number of atoms, the translation of the classic families in each backend, and the
+    issue's three formulas (target: 1 s each, as a TGBA and as a BA)."""
+    from ltlkit.automata.alphabet import MAX_TABLE_ATOMS, TABLE_ATOMS
+    from ltlkit.translation.tableau import translate
+
+    number = 2000 if args.quick else 20000
+    print("\n== labels: truth tables (int, 2**k bits) against BDDs (dd, pure Python)")
+    head = (f"{'atoms':>5} {'and':>8} {'implies':>8} {'cover':>8}   "
+            f"{'and':>8} {'implies':>8} {'cover':>8}")
+    print(f"{'':>5} {'truth tables, µs':^26}   {'BDDs, µs':^26}")
+    print(head)
+    print("-" * len(head))
+    for k in (4, 8, 12, 14, 16, 20, 30, 500):
+        cells = []
+        for symbolic in (False, True):
+            if not symbolic and k > MAX_TABLE_ATOMS:
+                cells.append(f"{'-':>8} {'-':>8} {'-':>8}")
+                continue
+            op_and, op_imp, op_cover = _label_ops(k, symbolic, number)
+            cells.append(f"{op_and:8.3f} {op_imp:8.3f} {op_cover:8.1f}")
+        print(f"{k:>5} {cells[0]}   {cells[1]}")
+    print(f"(default: truth tables up to {TABLE_ATOMS} atoms, BDDs above; tables can be "
+          f"forced up to {MAX_TABLE_ATOMS})")
+
+    print("\ntranslating the classic families (TGBA and BA of each formula), one backend each")
+    for symbolic in (False, True):
+        start = time.perf_counter()
+        states = 0
+        for family in CLASSIC:
+            for case in family_cases(family, 10 if args.quick else None):
+                for kind in ("tgba", "ba"):
+                    aut = translate(case.formula, kind=kind, symbolic_labels=symbolic)
+                    states += aut.num_states
+        name = "BDDs" if symbolic else "truth tables"
+        print(f"  {name:<13} {time.perf_counter() - start:7.2f} s  ({states} states in all)")
+
+    print("\nmany atoms: best of 3, in process (the CLI adds its start-up, ~0.2 s)")
+    head = f"{'formula':<34} {'atoms':>5} {'TGBA':>10} {'s':>7} {'BA':>10} {'s':>7}"
+    print(head)
+    print("-" * len(head))
+    cases = [
+        ("GFp0 & … & GFp11", " & ".join(f"GFp{i}" for i in range(12))),
+        ("GFp0 & … & GFp29", " & ".join(f"GFp{i}" for i in range(30))),
+        ("p0 | … | p29", " | ".join(f"p{i}" for i in range(30))),
+        ("p0 & … & p499", " & ".join(f"p{i}" for i in range(500))),
+    ]
+    for label, text in cases:
+        cells = []
+        atoms = 0
+        for kind in ("tgba", "ba"):
+            def run(kind: str = kind, text: str = text) -> object:
+                return translate(text, kind=kind)  # type: ignore[arg-type]
+
+            try:
+                aut, ms = best_time(run, 1 if args.quick else 3)
+            except LtlkitError as exc:
+                cells.append(f"{'error':>10} {str(exc)[:7]:>7}")
+                continue
+            atoms = len(aut.alphabet.names)  # type: ignore[attr-defined]
+            size = f"{aut.num_states}st/{len(aut.edges)}e"  # type: ignore[attr-defined]
+            cells.append(f"{size:>10} {ms / 1000:7.3f}")
+        print(f"{label:<34} {atoms:>5} {cells[0]} {cells[1]}")
+
+
 #: The sections of the report, in the order they are printed.
 SECTIONS: dict[str, Callable[[argparse.Namespace], None]] = {
     "spot": section_spot,
     "startup": section_startup,
     "tables": section_tables,
+    "labels": section_labels,
 }
 
 

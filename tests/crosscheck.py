@@ -44,15 +44,27 @@ def crosscheck(
     seed: int = 0,
     kinds: Sequence[str] = ("tgba", "ba"),
     with_never: bool = False,
+    symbolic_labels: bool | None = None,
 ) -> list[str]:
-    """Disagreements between the automata of ``f`` and ``!f`` and the evaluator."""
-    sigma = Propositional(tuple(names)) if alphabet == "propositional" else Events(tuple(names))
+    """Disagreements between the automata of ``f`` and ``!f`` and the evaluator
+    (``symbolic_labels``: force BDD labels, or truth tables, on a propositional alphabet)."""
+    sigma = (
+        Propositional(tuple(names), symbolic_labels=symbolic_labels)
+        if alphabet == "propositional"
+        else Events(tuple(names))
+    )
     problems: list[str] = []
     rng = random.Random(seed)
     sample = [random_lasso(rng, sigma.num_letters) for _ in range(words)]
     for kind in kinds:
-        pos = translate(f, alphabet=alphabet, kind=kind, events=names)  # type: ignore[arg-type]
-        neg = translate(Not(f), alphabet=alphabet, kind=kind, events=names)  # type: ignore[arg-type]
+        pos = translate(
+            f, alphabet=alphabet, kind=kind, events=names,  # type: ignore[arg-type]
+            symbolic_labels=symbolic_labels,
+        )
+        neg = translate(
+            Not(f), alphabet=alphabet, kind=kind, events=names,  # type: ignore[arg-type]
+            symbolic_labels=symbolic_labels,
+        )
         both = product(pos, neg)
         if not is_empty(both):
             w = accepting_lasso(both)

@@ -48,7 +48,7 @@ def read_never(text: str, alphabet: Alphabet) -> Automaton:
             edges_out.append(Edge(src, alphabet.full, src))
         for cond, dst in edges:
             label = label_of_formula(alphabet, parse(cond))
-            if label:
+            if not alphabet.is_false(label):
                 edges_out.append(Edge(src, label, number[dst]))
     marks = tuple(1 if name.startswith("accept") else 0 for name, _, _ in blocks)
     return Automaton(

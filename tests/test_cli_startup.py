@@ -12,7 +12,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-HEAVY = ("networkx", "numpy", "scipy", "matplotlib", "pymunk", "graphviz", "sim", "reputation")
+HEAVY = (
+    "networkx", "numpy", "scipy", "matplotlib", "pymunk", "graphviz", "sim", "reputation", "dd",
+)
 
 _PROBE = """
 import json, sys

@@ -57,7 +57,7 @@ MAX_STATES = 50_000
 
 #: Up to this many ``G F p`` obligations of one state are crossed (``2**n`` edges, which
 #: can be deterministic); beyond, each is offered on its own edge (docs/translator.md).
-MAX_CROSSED_GF = 4
+MAX_CROSSED_GF = 6
 
 # A transition of the alternating automaton: (label, target states, fulfilled eventualities),
 # the last two as bitsets over the indices of :class:`_Builder`'s states.
@@ -68,15 +68,17 @@ def make_alphabet(
     formula: Formula,
     kind: Literal["propositional", "events"] = "propositional",
     events: Sequence[str] | None = None,
+    symbolic_labels: bool | None = None,
 ) -> Alphabet:
-    """The alphabet of ``formula``: its atoms, or ``events`` (which must contain them)."""
+    """The alphabet of ``formula``: its atoms, or ``events`` (which must contain them);
+    ``symbolic_labels`` forces BDD labels (or truth tables) on a propositional one."""
     atoms = formula.atoms()
     if kind == "propositional":
         names = tuple(events) if events is not None else atoms
         missing = [a for a in atoms if a not in names]
         if missing:
             raise LimitError(f"atoms {missing} of the formula are not in the given propositions")
-        return Propositional(names)
+        return Propositional(names, symbolic_labels=symbolic_labels)
     names = tuple(events) if events is not None else atoms
     missing = [a for a in atoms if a not in names]
     if missing:
@@ -429,6 +431,7 @@ def translate(
     events: Sequence[str] | None = None,
     simplify_formula: bool = True,
     max_states: int = MAX_STATES,
+    symbolic_labels: bool | None = None,
 ) -> Automaton:
     """Translate an LTL formula into a reduced TGBA or state-based BA.
 
@@ -447,6 +450,9 @@ def translate(
         Rewrite the formula with :func:`ltlkit.ltl.simplify.simplify` first.
     max_states:
         Give up with :class:`~ltlkit.errors.LimitError` beyond this many TGBA states.
+    symbolic_labels:
+        Propositional labels as BDDs (``True``) or truth tables (``False``); by default
+        BDDs above :data:`~ltlkit.automata.alphabet.TABLE_ATOMS` atoms.
 
     Examples
     --------
@@ -457,7 +463,7 @@ def translate(
     3
     """
     f = parse(formula) if isinstance(formula, str) else formula
-    sigma = make_alphabet(f, alphabet, events)
+    sigma = make_alphabet(f, alphabet, events, symbolic_labels)
     try:
         g = nnf(f)
         if simplify_formula:

@@ -66,7 +66,9 @@ def powerset(aut: Automaton, max_states: int) -> tuple[list[frozenset[int]], _De
     k = 0
     while k < len(order):
         here = order[k]
-        targets = _successor_sets(sigma, [e for q in here for e in aut.out[q]])
+        targets = _successor_sets(sigma, [e for q in here for e in aut.out[q]], max_states)
+        if targets is None:
+            return None
         row = []
         for t, label in targets.items():
             if t not in number:
@@ -80,10 +82,13 @@ def powerset(aut: Automaton, max_states: int) -> tuple[list[frozenset[int]], _De
     return order, det
 
 
-def _successor_sets(sigma: Alphabet, edges: list[Edge]) -> dict[frozenset[int], Label]:
+def _successor_sets(
+    sigma: Alphabet, edges: list[Edge], limit: int
+) -> dict[frozenset[int], Label] | None:
     """For each set of states reached on some letter by ``edges``, the letters that reach
-    it: split by one edge at a time, so the parts are as many as the successor sets,
-    never the atoms of the Boolean algebra of all labels (2**30 for 30 ``G F p``)."""
+    it (``None`` beyond ``limit`` sets): split by one edge at a time, so the parts are as
+    many as the successor sets, never the atoms of the Boolean algebra of all labels
+    (2**30 for 30 ``G F p``)."""
     targets: dict[frozenset[int], Label] = {frozenset(): sigma.true}
     for e in edges:
         split: dict[frozenset[int], Label] = {}
@@ -92,6 +97,8 @@ def _successor_sets(sigma: Alphabet, edges: list[Edge]) -> dict[frozenset[int], 
                            (t, sigma.diff(part, e.label))):
                 if not sigma.is_false(x):
                     split[key] = sigma.disj(split[key], x) if key in split else x
+        if len(split) > limit:
+            return None
         targets = split
     return targets
 
