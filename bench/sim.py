@@ -8,15 +8,18 @@ needing more than one robot's thrust left to coalitions).  Each method runs on a
 seeds; the figure is the simulated time the run covered (``end_time``: its completion,
 or the time limit for a run that did not complete) divided by the wall time of the
 call, and by the CPU time this process spent in it (the one-core figure when other
-work shares the machine; the targets are checked on it).  Then the runs of (b) go
-through ``sim.parallel.run_many`` with 1 and with K local workers, to show what
-the pool gains.  It prints tables; it never asserts.
+work shares the machine; the targets are checked on it, and said for wall time too).
+The machine's CPU count and load average are printed before and after, so that a
+wall figure below the CPU figure can be read.  Then the runs of (b) go through
+``sim.parallel.run_many`` with 1 and with K local workers, to show what the pool
+gains.  It prints tables; it never asserts.
 Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -103,11 +106,21 @@ def row(
     ratio = simulated / wall if wall > 0 else float("inf")
     per_cpu = simulated / cpu if cpu > 0 else float("inf")
     mark = f"yes (>= {target:.0f}x)" if per_cpu >= target else f"no (< {target:.0f}x)"
+    mark += ", on wall too" if ratio >= target else ", not on wall"
     note = f"  ({incomplete} incomplete: time limit)" if incomplete else ""
     return (
         f"{name:<28} {method:<13} {runs:>4} {simulated / runs:>10.1f} {wall / runs:>9.3f} "
         f"{ratio:>9.0f}x {per_cpu:>9.0f}x  {mark}{note}"
     )
+
+
+def machine(when: str) -> str:
+    """The CPU count and the 1-, 5- and 15-minute load averages, labelled ``when``."""
+    try:
+        load = "/".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:  # pragma: no cover - not on every platform
+        load = "unknown"
+    return f"machine {when}: {os.cpu_count()} CPUs, load average {load}"
 
 
 def main() -> None:
@@ -133,6 +146,7 @@ def main() -> None:
         )
         return
 
+    print(machine("before"))
     print(f"{'mission':<28} {'method':<13} {'runs':>4} {'sim s/run':>10} {'wall s/run':>9} "
           f"{'sim/wall':>10} {'sim/cpu':>10}  target met (on CPU)")  # fmt: skip
     seven = load_mission(SPECS / "seven_robots.toml")
@@ -147,6 +161,7 @@ def main() -> None:
     for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
         timed = time_runs(large, method, large_seeds)
         print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
+    print(machine("after"))
 
     text = (SPECS / "seven_robots.toml").read_text(encoding="utf-8")
     params = [
