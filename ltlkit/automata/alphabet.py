@@ -25,7 +25,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, reduce
+from operator import and_, or_
 from typing import TYPE_CHECKING, Any, Literal, TypeAlias
 
 from ltlkit.errors import LimitError
@@ -171,6 +172,8 @@ class Alphabet:
 
     def conj_all(self, labels: Iterable[Label]) -> Label:
         """The conjunction of ``labels`` (``true`` for none)."""
+        if not self.symbolic:
+            return reduce(and_, labels, self.true)  # bitsets: one C loop
         out = self.true
         for x in labels:
             out = self.conj(out, x)
@@ -178,6 +181,8 @@ class Alphabet:
 
     def disj_all(self, labels: Iterable[Label]) -> Label:
         """The disjunction of ``labels`` (``false`` for none)."""
+        if not self.symbolic:
+            return reduce(or_, labels, 0)
         out = self.false
         for x in labels:
             out = self.disj(out, x)
