@@ -414,17 +414,24 @@ def section_labels(args: argparse.Namespace) -> None:
     print(f"(default: truth tables up to {TABLE_ATOMS} atoms, BDDs above; tables can be "
           f"forced up to {MAX_TABLE_ATOMS})")
 
-    print("\ntranslating the classic families (TGBA and BA of each formula), one backend each")
-    for symbolic in (False, True):
-        start = time.perf_counter()
+    print("\ntranslating the classic families (TGBA and BA of each formula), one backend each,")
+    print("after one warm-up run of each (the simplifier's caches filled)")
+    formulas = [c.formula for f in CLASSIC for c in family_cases(f, 10 if args.quick else None)]
+
+    def families(symbolic: bool) -> int:
         states = 0
-        for family in CLASSIC:
-            for case in family_cases(family, 10 if args.quick else None):
-                for kind in ("tgba", "ba"):
-                    aut = translate(case.formula, kind=kind, symbolic_labels=symbolic)
-                    states += aut.num_states
+        for f in formulas:
+            for kind in ("tgba", "ba"):
+                aut = translate(f, kind=kind, symbolic_labels=symbolic)
+                states += aut.num_states
+        return states
+
+    for symbolic in (False, True):
+        families(symbolic)
+    for symbolic in (False, True):
+        states, ms = best_time(lambda symbolic=symbolic: families(symbolic), 1 if args.quick else 3)
         name = "BDDs" if symbolic else "truth tables"
-        print(f"  {name:<13} {time.perf_counter() - start:7.2f} s  ({states} states in all)")
+        print(f"  {name:<13} {ms / 1000:7.2f} s  ({states} states in all)")
 
     print("\nmany atoms: best of 3, in process (the CLI adds its start-up, ~0.2 s)")
     head = f"{'formula':<34} {'atoms':>5} {'TGBA':>10} {'s':>7} {'BA':>10} {'s':>7}"

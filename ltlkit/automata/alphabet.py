@@ -26,7 +26,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property, reduce
-from operator import and_, or_
+from operator import and_, not_, or_, xor
 from typing import TYPE_CHECKING, Any, Literal, TypeAlias
 
 from ltlkit.errors import LimitError
@@ -116,21 +116,17 @@ class Alphabet:
 
     # The label algebra ------------------------------------------------------------
 
-    def conj(self, a: Any, b: Any) -> Label:
-        """``a ∧ b``."""
-        return a & b  # type: ignore[no-any-return]
-
-    def disj(self, a: Any, b: Any) -> Label:
-        """``a ∨ b``."""
-        return a | b  # type: ignore[no-any-return]
+    # On bitsets the hottest operations are the integer operators themselves (no
+    # Python frame per call): ``conj`` is ``a ∧ b``, ``disj`` ``a ∨ b``, ``xor`` ``a ⊕ b``
+    # and ``is_false`` tells the empty label.
+    conj = staticmethod(and_)
+    disj = staticmethod(or_)
+    xor = staticmethod(xor)
+    is_false = staticmethod(not_)
 
     def diff(self, a: Any, b: Any) -> Label:
         """``a ∧ ¬b``."""
         return a & ~b  # type: ignore[no-any-return]
-
-    def xor(self, a: Any, b: Any) -> Label:
-        """``a ⊕ b``."""
-        return a ^ b  # type: ignore[no-any-return]
 
     def negate(self, label: Any) -> Label:
         """The complement of a label."""
@@ -144,13 +140,13 @@ class Alphabet:
         """``a`` and ``b`` share a letter."""
         return a & b != 0  # type: ignore[no-any-return]
 
-    def is_false(self, label: Any) -> bool:
-        """The label holds no letter."""
-        return label == 0  # type: ignore[no-any-return]
-
     def is_label(self, value: object) -> bool:
         """Is ``value`` a label of this alphabet (possibly empty)?"""
         return isinstance(value, int) and 0 <= value <= self.true  # type: ignore[operator]
+
+    def is_edge_label(self, value: object) -> bool:
+        """Is ``value`` a non-empty label of this alphabet?"""
+        return type(value) is int and 0 < value <= self.true  # type: ignore[operator]
 
     def contains(self, label: Any, letter: int) -> bool:
         """Does ``label`` hold ``letter``?"""
@@ -172,21 +168,11 @@ class Alphabet:
 
     def conj_all(self, labels: Iterable[Label]) -> Label:
         """The conjunction of ``labels`` (``true`` for none)."""
-        if not self.symbolic:
-            return reduce(and_, labels, self.true)  # bitsets: one C loop
-        out = self.true
-        for x in labels:
-            out = self.conj(out, x)
-        return out
+        return reduce(and_, labels, self.true)  # bitsets: one C loop
 
     def disj_all(self, labels: Iterable[Label]) -> Label:
         """The disjunction of ``labels`` (``false`` for none)."""
-        if not self.symbolic:
-            return reduce(or_, labels, 0)
-        out = self.false
-        for x in labels:
-            out = self.disj(out, x)
-        return out
+        return reduce(or_, labels, 0)
 
     def transfer(self, label: Label, source: Alphabet) -> Label:
         """``label`` of an equal alphabet ``source``, as a label of this one (the two may
@@ -261,7 +247,8 @@ class Alphabet:
 #: The methods of the label algebra that :class:`_Bdds` provides for a symbolic alphabet.
 _SYMBOLIC = (
     "true", "false", "conj", "disj", "diff", "xor", "negate", "implies", "overlaps", "is_false",
-    "is_label", "contains", "pick", "letters_of", "count", "cubes",
+    "is_label", "is_edge_label", "conj_all", "disj_all", "contains", "pick", "letters_of",
+    "count", "cubes",
 )
 
 
@@ -476,6 +463,21 @@ class _Bdds:
 
     def is_label(self, value: object) -> bool:
         return isinstance(value, BddLabel) and value.owner is self
+
+    def is_edge_label(self, value: object) -> bool:
+        return self.is_label(value) and value.ref != -1  # type: ignore[attr-defined]
+
+    def conj_all(self, labels: Iterable[BddLabel]) -> BddLabel:
+        out = self.true
+        for x in labels:
+            out = self.conj(out, x)
+        return out
+
+    def disj_all(self, labels: Iterable[BddLabel]) -> BddLabel:
+        out = self.false
+        for x in labels:
+            out = self.disj(out, x)
+        return out
 
     def _children(self, u: int) -> tuple[int, int, int]:
         level, low, high = self._succ[abs(u)]

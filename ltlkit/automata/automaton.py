@@ -73,7 +73,7 @@ class Automaton:
         for e in self.edges:
             if not (0 <= e.src < n and 0 <= e.dst < n):
                 raise AutomatonError(f"edge {e.src} -> {e.dst} names a state outside 0..{n - 1}")
-            if not sigma.is_label(e.label) or sigma.is_false(e.label):
+            if not sigma.is_edge_label(e.label):
                 raise AutomatonError(f"edge {e.src} -> {e.dst} has an empty or foreign label")
             if e.marks & ~allowed:
                 raise AutomatonError(

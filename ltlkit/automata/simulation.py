@@ -45,6 +45,7 @@ def direct_simulation(aut: Automaton) -> list[int]:
     n = aut.num_states
     sm = aut.state_marks
     sigma = aut.alphabet
+    disj = sigma.disj
     out = [[(e.label, e.marks | sm[e.src], e.dst) for e in aut.out[p]] for p in range(n)]
     preds: list[set[int]] = [set() for _ in range(n)]
     for e in aut.edges:
@@ -56,14 +57,16 @@ def direct_simulation(aut: Automaton) -> list[int]:
             if sm[p] & ~sm[q] == 0 and sigma.implies(enabled[p], enabled[q]):
                 sim[p] |= 1 << q
 
+    false = sigma.false
+
     def matched(p: int, q: int) -> bool:
         for label, marks, dst in out[p]:
             better = sim[dst]
-            cover = sigma.disj_all(
-                label2 for label2, marks2, dst2 in out[q]
-                if marks & ~marks2 == 0 and better >> dst2 & 1
-            )
-            if not sigma.implies(label, cover):
+            cover = false
+            for label2, marks2, dst2 in out[q]:
+                if marks & ~marks2 == 0 and better >> dst2 & 1:
+                    cover = disj(cover, label2)
+            if disj(label, cover) != cover:  # some letter of label is not covered
                 return False
         return True
 

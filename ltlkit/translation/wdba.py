@@ -28,7 +28,7 @@ from __future__ import annotations
 from collections import deque
 
 from ltlkit.automata.acceptance import accepts
-from ltlkit.automata.alphabet import Alphabet, Label
+from ltlkit.automata.alphabet import Alphabet, Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import complement_deterministic, is_empty
@@ -89,18 +89,28 @@ def _successor_sets(
     it (``None`` beyond ``limit`` sets): split by one edge at a time, so the parts are as
     many as the successor sets, never the atoms of the Boolean algebra of all labels
     (2**30 for 30 ``G F p``)."""
-    targets: dict[frozenset[int], Label] = {frozenset(): sigma.true}
+    conj, disj, diff, is_false = sigma.conj, sigma.disj, sigma.diff, sigma.is_false
+    into: dict[int, Label] = {}  # each target, the letters of the edges towards it
     for e in edges:
-        split: dict[frozenset[int], Label] = {}
+        into[e.dst] = disj(into[e.dst], e.label) if e.dst in into else e.label
+    targets: dict[int, Label] = {0: sigma.true}  # successor sets as bitsets of states
+    for dst, label in into.items():
+        bit = 1 << dst
+        split: dict[int, Label] = {}
         for t, part in targets.items():
-            for key, x in ((t | {e.dst}, sigma.conj(part, e.label)),
-                           (t, sigma.diff(part, e.label))):
-                if not sigma.is_false(x):
-                    split[key] = sigma.disj(split[key], x) if key in split else x
+            inside = conj(part, label)
+            if is_false(inside):
+                pieces = ((t, part),)
+            elif inside == part:
+                pieces = ((t | bit, part),)
+            else:
+                pieces = ((t | bit, inside), (t, diff(part, label)))
+            for key, x in pieces:
+                split[key] = disj(split[key], x) if key in split else x
         if len(split) > limit:
             return None
         targets = split
-    return targets
+    return {frozenset(bits(t)): label for t, label in targets.items()}
 
 
 def _scc_index(det: _Det) -> tuple[list[int], int]:
