@@ -99,6 +99,7 @@ def _successor_sets(
         split: dict[int, Label] = {}
         for t, part in targets.items():
             inside = conj(part, label)
+            pieces: tuple[tuple[int, Label], ...]
             if is_false(inside):
                 pieces = ((t, part),)
             elif inside == part:
