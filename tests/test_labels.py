@@ -208,3 +208,23 @@ def test_gf30_and_its_negation_share_no_word() -> None:
     neg = translate(Not(parse(GF30)))
     assert is_empty(product(pos, neg))
     assert not is_empty(neg)
+
+
+@pytest.mark.parametrize("text", [GF30, OR30, AND500])
+@pytest.mark.parametrize(
+    ("kind", "fmt"),
+    [("tgba", "hoa"), ("tgba", "dot"), ("tgba", "text"), ("ba", "hoa"), ("ba", "never"),
+     ("ba", "dot"), ("ba", "stats")],
+)
+def test_the_issue_formulas_through_the_command_line(
+    text: str, kind: str, fmt: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from ltlkit.cli import main
+
+    assert main(["translate", text, "--type", kind, "--format", fmt]) == 0
+    out, err = capsys.readouterr()
+    assert out and not err
+    if fmt == "hoa":
+        back = from_hoa(out)
+        assert len(back.alphabet.names) == len(parse(text).atoms())
+        assert back.num_states == translate(text, kind=kind).num_states  # type: ignore[arg-type]
