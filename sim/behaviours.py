@@ -21,8 +21,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from sim.drive import NO_OP
 from sim.layout import Layout
-from sim.world import NO_OP, World
+from sim.world import World
 
 __all__ = [
     "Behaviour",
@@ -132,7 +133,7 @@ class Travel:
         (:meth:`World.drive`).  The robot goes at its command c, on a line that misses
         the point by ``miss``; at distance d the request, speed × (the unit vector to
         the point), differs from c by f × (speed × miss / d + |speed - |c||) in L1
-        (f = |ĉx| + |ĉy|), which is written once over :data:`~sim.world.NO_OP`: the
+        (f = |ĉx| + |ĉy|), which is written once over :data:`~sim.drive.NO_OP`: the
         robot coasts while that stays under 0.9 × NO_OP, with ``miss`` widened by
         what the velocity's and the positions' rounding can add on the way."""
         if self.ahead <= 0.0:
