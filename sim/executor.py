@@ -10,8 +10,12 @@ step at which their condition holds, with its time.
 
 Split by job: :mod:`sim.attempts` (the attempt state machine), :mod:`sim.forwarding`
 (reallocating failed and withdrawn tasks, breaking deadlocks), :mod:`sim.rating`
-(who rates whom), :mod:`sim.assembly` (the result).  This module keeps the run:
-the jobs and the queues, the boxes in their lanes, dispatching, the step loop.
+(who rates whom), :mod:`sim.assembly` (the result), :mod:`sim.housekeeping` (what is
+done when something changed or is due: boxes put down, dispatching),
+:mod:`sim.stepping` (driving and coasting before a step, parking after it),
+:mod:`sim.skipping` (jumping over the steps at which nothing happens; the frames).
+This module keeps the run: the jobs and the queues, the boxes' states in their
+lanes, the events and ratings, and the step loop.
 
 Boxes wait for their lanes as :mod:`sim.lanes` says.
 
@@ -21,10 +25,7 @@ The executor keeps its state in one object per run; randomness comes only from
 
 from __future__ import annotations
 
-import heapq
-import math
 import random
-from dataclasses import replace
 
 from ltlkit.spec import Mission
 from reputation.allocators import Allocator, Assignment, Plan, Problem
@@ -32,23 +33,19 @@ from reputation.ledger import Ledger
 from reputation.state import ReputationState
 from sim import events as ev
 from sim.assembly import assemble
-from sim.attempts import advance, go_home, join, stand_by, watch_boxes
-from sim.behaviours import Stand, Travel
 from sim.forwarding import Forwarding
-from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
-from sim.lanes import place_boxes
+from sim.housekeeping import housekeep
+from sim.jobs import Attempt, BoxState, Job, RobotState, Source
 from sim.layout import Layout
 from sim.monitor import TaskMonitor
 from sim.rating import rate
 from sim.result import AttemptRecord, Frame, SimulationResult
 from sim.settings import SimSettings
+from sim.skipping import at_rest, frame, skip
+from sim.stepping import after_step, drive_movers, notice_touches
 from sim.world import World
 
-__all__ = ["Executor", "PARK_SPEED"]
-
-#: m/s under which a robot holding still (standing, or arrived at its place) is parked:
-#: its drive is set to zero and it is not driven again until its behaviour changes.
-PARK_SPEED = 1e-4
+__all__ = ["Executor"]
 
 
 class Executor:
@@ -105,8 +102,9 @@ class Executor:
         #: the robots driven every step (their indices; see RobotState.moving)
         self.movers: set[int] = set()
         #: the movers that coast, and when each is asked again: (step, robot), a heap
+        #: (sim.stepping)
         self.coasting: set[int] = set()
-        self._wakes: list[tuple[int, int]] = []
+        self.wakes: list[tuple[int, int]] = []
         self.robots = [
             RobotState(
                 index=i,
@@ -254,35 +252,6 @@ class Executor:
         self.world.remove_box(k)
         self.dirty = True
 
-    # ------------------------------------------------------------------ dispatching
-
-    def _dispatch(self) -> None:
-        """Every robot without an attempt takes the first job of its queue that is due
-        and whose box is in the world; a robot whose due jobs all wait for their lanes
-        stands by near the first one's lane, one with nothing due goes home.  So a
-        robot never waits on a box that a lane holds back (docs/simulation.md)."""
-        present = self.world.present
-        for robot in self.robots:
-            if robot.attempt is not None:
-                continue
-            chosen = None
-            waiting = None
-            for job in robot.queue:
-                if self.t + 1e-9 < job.start:
-                    self.next_check = min(self.next_check, job.start)
-                    continue
-                if present[job.box]:
-                    chosen = job
-                    break
-                if waiting is None:
-                    waiting = job
-            if chosen is not None:
-                join(self, robot, chosen)
-            elif waiting is not None:
-                stand_by(self, robot, self.layout.lane_of[waiting.box])
-            else:
-                go_home(self, robot)
-
     # ------------------------------------------------------------------ the run
 
     def _settled(self) -> bool:
@@ -293,169 +262,30 @@ class Executor:
             and all(not r.queue and r.at_home for r in self.robots)
         )
 
-    def _housekeeping(self) -> None:
-        self.dirty = False
-        self.next_check = math.inf
-        forwarding = self.forwarding
-        forwarding.withdraw_overdue()
-        place_boxes(self)
-        self._doze()
-        forwarding.resolve_deadlocks()
-        forwarding.forward()
-        self._dispatch()
-        for job in self.jobs:
-            if job.deadline is not None and job.attempt is None:
-                self.next_check = min(self.next_check, job.deadline + self.dt)
-        present = self.world.present
-        for attempt in list(self.attempts):
-            if attempt.phase is Phase.TRAVEL and not present[attempt.job.box]:
-                advance(self, attempt)  # waiting for its box: only its deadlines can pass
-                for t_e in (attempt.pickup_by, attempt.deadline, attempt.job.deadline):
-                    if t_e is not None:
-                        self.next_check = min(self.next_check, t_e + self.dt)
-
-    def _update(self) -> None:
-        """After a step: advance the attempts (those waiting for their box only at
-        housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
-        world = self.world
-        present = world.present
-        step = self.step_count
-        for attempt in list(self.attempts):
-            if attempt.phase is Phase.TRAVEL:
-                k = attempt.job.box
-                if not present[k] or (attempt.idle_until > step and world.asleep(k)):
-                    continue
-            advance(self, attempt)
-        watch_boxes(self)
-        robots = self.robots
-        coasting = self.coasting  # cruising: neither arrived nor holding
-        for i in [i for i in self.movers if i not in coasting]:
-            robot = robots[i]
-            behaviour = robot.behaviour
-            if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
-                robot.going_home = False
-                robot.at_home = True
-                behaviour = Stand()
-                robot.follow(behaviour)
-                self.dirty = True
-            holding = isinstance(behaviour, Stand) or (
-                isinstance(behaviour, Travel) and behaviour.arrived
-            )
-            if holding and world.robot_speed(robot.index) < PARK_SPEED:
-                world.park(robot.index)
-                robot.moving = False
-
-    def _frame(self) -> Frame:
-        """The world now, with who works on which box and who has broken down."""
-        r, b = self.world.snapshot()
-        links = tuple((i, a.job.box, a.phase.value) for a in self.attempts for i in a.joined)
-        broken = tuple(i for a in self.attempts for i in a.broken)
-        return Frame(self.t, r, b, links, broken)
-
-    def _doze(self) -> None:
-        """Boxes at rest that no attempt works on leave the solver (docs/simulation.md,
-        "Speed"); :func:`sim.attempts.join` wakes a box when a team takes it up."""
-        world = self.world
-        busy = {a.job.box for a in self.attempts}
-        floor = self.floor
-        for lane in self.lanes:
-            k = floor.get(lane)
-            if (
-                k is not None
-                and world.present[k]
-                and not world.dozing[k]
-                and k not in busy
-                and k not in self.watch
-                and world.box_speed(k) < 1e-6
-                and not world.in_contact(k)
-            ):
-                world.doze(k)
-
-    def _at_rest(self) -> bool:
-        """Nothing moves and nothing is due before ``next_check``: no robot is driven,
-        no box is pushed or loose (every attempt is travelling and its robots parked)."""
-        if self.dirty or self.watch or self.world.touched:
-            return False
-        if self.movers:
-            return False
-        return all(a.phase is Phase.TRAVEL for a in self.attempts)
-
-    def _skip(self) -> None:
-        """Jump over the steps at which nothing can happen, to the step before
-        ``next_check`` (the world is at rest: stepping it would change nothing that
-        the executor looks at), recording the frames that fall in between."""
-        until = min(self.next_check, self.max_time)
-        if not math.isfinite(until):
-            return
-        last = math.ceil(until / self.dt - 1e-9) - 1
-        if last <= self.step_count:
-            return
-        if self.frame_every:
-            frame = self._frame()
-            first = self.step_count + 1
-            for n in range(first + (-first) % self.frame_every, last + 1, self.frame_every):
-                self.frames.append(replace(frame, time=n * self.dt))
-        self.step_count = last
-        self.t = last * self.dt
-
-    def _drive(self) -> None:
-        """Ask each moving robot's behaviour for a velocity and drive it.  A robot that
-        travels at its speed cap in a steady state, touching nothing, *coasts*: the
-        decisions that are sure to repeat (:meth:`Travel.cruise_steps`) are skipped,
-        as the drive would skip their writes (docs/simulation.md, "Speed")."""
-        world = self.world
-        robots = self.robots
-        step = self.step_count
-        coasting = self.coasting
-        wakes = self._wakes
-        while wakes and wakes[0][0] <= step:
-            until, i = heapq.heappop(wakes)
-            behaviour = robots[i].behaviour
-            if isinstance(behaviour, Travel) and behaviour.until == until:
-                coasting.discard(i)
-        for i in [i for i in self.movers if i not in coasting] if coasting else self.movers:
-            behaviour = robots[i].behaviour
-            vx, vy = behaviour.velocity(world, i)
-            if (
-                world.drive(i, vx, vy, behaviour.effort)
-                and isinstance(behaviour, Travel)
-                and behaviour.ahead > 0.0
-                and world.free(i)
-            ):
-                n = behaviour.cruise_steps(world, i)
-                if n:
-                    behaviour.until = step + n + 1
-                    coasting.add(i)
-                    heapq.heappush(wakes, (behaviour.until, i))
-
     def run(self) -> SimulationResult:
+        """Step the world until every box is delivered or given up and every robot is
+        home (event ``returned``), or until ``max_time``; then the result."""
         world = self.world
-        robots = self.robots
-        self._housekeeping()
+        housekeep(self)
         finished = False
         while True:
             if self.frame_every and self.step_count % self.frame_every == 0:
-                self.frames.append(self._frame())
+                self.frames.append(frame(self))
             if self._settled():
                 finished = True
                 self.emit(ev.RETURNED)
                 break
             if self.t >= self.max_time:
                 break
-            if self._at_rest():
-                self._skip()
-            self._drive()
+            if at_rest(self):
+                skip(self)
+            drive_movers(self)
             world.step()
             if world.bumped:  # a touch: whoever was cruising decides again
-                for i in world.bumped:
-                    self.coasting.discard(i)
-                    touched = robots[i].attempt
-                    if touched is not None:
-                        touched.idle_until = 0
-                world.bumped.clear()
+                notice_touches(self)
             self.step_count += 1
             self.t = self.step_count * self.dt
-            self._update()
+            after_step(self)
             if self.dirty or self.t >= self.next_check:
-                self._housekeeping()
+                housekeep(self)
         return assemble(self, finished)

@@ -1,0 +1,59 @@
+"""Skipping the steps at which nothing can happen, and the frames of a run.
+
+When nothing moves (no robot driven, no box pushed or loose: every attempt travels
+and its robots are parked) and nothing is due before ``next_check``, stepping the
+world would change nothing the executor looks at: :func:`skip` jumps to the step
+before it, recording the frames (:func:`frame`) that fall in between
+(docs/simulation.md, "Speed").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from sim.jobs import Phase
+from sim.result import Frame
+
+if TYPE_CHECKING:
+    from sim.executor import Executor
+
+__all__ = ["frame", "at_rest", "skip"]
+
+
+def frame(ex: Executor) -> Frame:
+    """The world now, with who works on which box and who has broken down."""
+    r, b = ex.world.snapshot()
+    links = tuple((i, a.job.box, a.phase.value) for a in ex.attempts for i in a.joined)
+    broken = tuple(i for a in ex.attempts for i in a.broken)
+    return Frame(ex.t, r, b, links, broken)
+
+
+def at_rest(ex: Executor) -> bool:
+    """Nothing moves and nothing is due before ``next_check``: no robot is driven,
+    no box is pushed or loose (every attempt is travelling and its robots parked)."""
+    if ex.dirty or ex.watch or ex.world.touched:
+        return False
+    if ex.movers:
+        return False
+    return all(a.phase is Phase.TRAVEL for a in ex.attempts)
+
+
+def skip(ex: Executor) -> None:
+    """Jump over the steps at which nothing can happen, to the step before
+    ``next_check`` (the world is at rest: stepping it would change nothing that
+    the executor looks at), recording the frames that fall in between."""
+    until = min(ex.next_check, ex.max_time)
+    if not math.isfinite(until):
+        return
+    last = math.ceil(until / ex.dt - 1e-9) - 1
+    if last <= ex.step_count:
+        return
+    if ex.frame_every:
+        now = frame(ex)
+        first = ex.step_count + 1
+        for n in range(first + (-first) % ex.frame_every, last + 1, ex.frame_every):
+            ex.frames.append(replace(now, time=n * ex.dt))
+    ex.step_count = last
+    ex.t = last * ex.dt

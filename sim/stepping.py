@@ -1,0 +1,105 @@
+"""The executor's work around each physics step: driving the robots before it,
+noticing touches and updating the attempts and robots after it.
+
+Before the step, :func:`drive_movers` asks each moving robot's behaviour for a
+velocity and drives it.  A robot that travels at its speed cap in a steady state,
+touching nothing, *coasts*: it is not asked again until the step its behaviour
+names (:meth:`sim.behaviours.Travel.cruise_steps`), kept in ``ex.coasting`` and the
+heap ``ex.wakes``; :func:`notice_touches` ends coasting (and an attempt's idling) at
+any touch.  After the step, :func:`after_step` advances the attempts, watches loose
+boxes, brings robots home and parks those at rest (docs/simulation.md, "Speed").
+"""
+
+from __future__ import annotations
+
+import heapq
+from typing import TYPE_CHECKING
+
+from sim.attempts import advance, watch_boxes
+from sim.behaviours import Stand, Travel
+from sim.jobs import Phase
+
+if TYPE_CHECKING:
+    from sim.executor import Executor
+
+__all__ = ["PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
+
+#: m/s under which a robot holding still (standing, or arrived at its place) is parked:
+#: its drive is set to zero and it is not driven again until its behaviour changes.
+PARK_SPEED = 1e-4
+
+
+def drive_movers(ex: Executor) -> None:
+    """Ask each moving robot's behaviour for a velocity and drive it.  A robot that
+    travels at its speed cap in a steady state, touching nothing, *coasts*: the
+    decisions that are sure to repeat (:meth:`Travel.cruise_steps`) are skipped,
+    as the drive would skip their writes (docs/simulation.md, "Speed")."""
+    world = ex.world
+    robots = ex.robots
+    step = ex.step_count
+    coasting = ex.coasting
+    wakes = ex.wakes
+    while wakes and wakes[0][0] <= step:
+        until, i = heapq.heappop(wakes)
+        behaviour = robots[i].behaviour
+        if isinstance(behaviour, Travel) and behaviour.until == until:
+            coasting.discard(i)
+    for i in [i for i in ex.movers if i not in coasting] if coasting else ex.movers:
+        behaviour = robots[i].behaviour
+        vx, vy = behaviour.velocity(world, i)
+        if (
+            world.drive(i, vx, vy, behaviour.effort)
+            and isinstance(behaviour, Travel)
+            and behaviour.ahead > 0.0
+            and world.free(i)
+        ):
+            n = behaviour.cruise_steps(world, i)
+            if n:
+                behaviour.until = step + n + 1
+                coasting.add(i)
+                heapq.heappush(wakes, (behaviour.until, i))
+
+
+def notice_touches(ex: Executor) -> None:
+    """After a step in which robots started touching something (``world.bumped``):
+    each of them that was cruising decides again, and its attempt is looked at again."""
+    world = ex.world
+    robots = ex.robots
+    for i in world.bumped:
+        ex.coasting.discard(i)
+        touched = robots[i].attempt
+        if touched is not None:
+            touched.idle_until = 0
+    world.bumped.clear()
+
+
+def after_step(ex: Executor) -> None:
+    """After a step: advance the attempts (those waiting for their box only at
+    housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
+    world = ex.world
+    present = world.present
+    step = ex.step_count
+    for attempt in list(ex.attempts):
+        if attempt.phase is Phase.TRAVEL:
+            k = attempt.job.box
+            if not present[k] or (attempt.idle_until > step and world.asleep(k)):
+                continue
+        advance(ex, attempt)
+    watch_boxes(ex)
+    robots = ex.robots
+    coasting = ex.coasting  # cruising: neither arrived nor holding
+    for i in [i for i in ex.movers if i not in coasting]:
+        robot = robots[i]
+        behaviour = robot.behaviour
+        if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
+            robot.going_home = False
+            robot.at_home = True
+            behaviour = Stand()
+            robot.follow(behaviour)
+            ex.dirty = True
+        holding = isinstance(behaviour, Stand) or (
+            isinstance(behaviour, Travel) and behaviour.arrived
+        )
+        if holding and world.robot_speed(robot.index) < PARK_SPEED:
+            world.park(robot.index)
+            robot.moving = False
