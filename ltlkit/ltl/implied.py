@@ -12,15 +12,14 @@ equivalences of LTL, each making the formula smaller:
 
 Implications are decided over the propositional alphabet of the formula's atoms,
 which makes them valid for the event alphabet as well (every event letter is a
-valuation).  Formulas with more atoms than a truth table holds (TABLE_ATOMS) are
-left alone.
+valuation).  Formulas with more than :data:`MAX_ATOMS` atoms are left alone.
 """
 
 from __future__ import annotations
 
 from functools import lru_cache
 
-from ltlkit.automata.alphabet import TABLE_ATOMS, Propositional
+from ltlkit.automata.alphabet import Propositional
 from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or
 from ltlkit.ltl.implication import Implication
 
@@ -28,6 +27,10 @@ __all__ = ["IMPLIED_RULES"]
 
 #: Operands of ``&`` / ``|`` beyond which the quadratic rules are not tried.
 MAX_OPERANDS = 16
+
+#: Atoms beyond which a formula is left alone (its implications would be decided on BDDs
+#: at every rewriting step; the translator's own checks still apply).
+MAX_ATOMS = 16
 
 
 @lru_cache(maxsize=64)
@@ -47,7 +50,7 @@ def _negation(f: Formula) -> Formula:
 
 def _atoms(f: Formula) -> tuple[str, ...] | None:
     atoms = tuple(sorted(f.atoms()))
-    return atoms if len(atoms) <= TABLE_ATOMS else None
+    return atoms if len(atoms) <= MAX_ATOMS else None
 
 
 def _connective(f: Formula) -> Formula | None:
