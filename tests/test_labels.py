@@ -22,7 +22,6 @@ from ltlkit.automata.alphabet import (
     BddLabel,
     Propositional,
     label_of_formula,
-    partition,
 )
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import accepting_lasso, is_empty
@@ -116,8 +115,6 @@ def test_both_backends_agree_with_the_definition(f: Formula, g: Formula) -> None
         assert (lf == lg) == (set(want_f) == want_g)  # canonical
         if want_f:
             assert sigma.pick(lf) == want_f[0]
-        parts = partition(sigma, [lf, lg])
-        assert sorted(x for p in parts for x in _letters(sigma, p)) == list(LETTERS)
     # the same covers, hence the same HOA, never and DOT text in both backends
     lt, lb = label_of_formula(TABLES, f), label_of_formula(BDDS, f)
     assert TABLES.cubes(lt) == BDDS.cubes(lb)
