@@ -1,0 +1,242 @@
+"""The very weak alternating automaton of an NNF formula, its transitions computed symbolically.
+
+Each temporal subformula is a state; a transition is ``(label, targets, fulfilled)``,
+targets and fulfilled eventualities as bitsets over the states (Gastin & Oddoux,
+*Fast LTL to Büchi automata translation*, CAV 2001).  :mod:`ltlkit.translation.tableau`
+builds the TGBA from products of these transitions; ``docs/translator.md`` explains
+the refinements (``G F p`` obligations, pruning of dominated transitions, suspension).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from ltlkit.automata.alphabet import Alphabet, Label, bits, label_of_formula
+from ltlkit.ltl.eventual import is_suspendable
+from ltlkit.ltl.formula import TRUE, And, Formula, Op
+from ltlkit.ltl.implication import Implication
+from ltlkit.ltl.printer import to_spot
+from ltlkit.ltl.simplify import is_gf
+
+__all__ = ["Alternating", "Trans", "MAX_CROSSED_GF", "product_of", "one_at_a_time", "minimal",
+           "prune_alternating", "postponed", "fulfil"]
+
+#: Up to this many ``G F p`` obligations of one state are crossed (``2**n`` edges, which
+#: can be deterministic); beyond, each is offered on its own edge (docs/translator.md).
+MAX_CROSSED_GF = 6
+
+# A transition of the alternating automaton: (label, target states, fulfilled eventualities),
+# the last two as bitsets over the indices of :class:`Alternating`'s states.
+Trans = tuple[Label, int, int]
+
+
+@dataclass
+class Alternating:
+    """Symbolic transitions of the alternating automaton of one NNF formula."""
+
+    alphabet: Alphabet
+    states: list[Formula] = field(default_factory=list)
+    index: dict[Formula, int] = field(default_factory=dict)
+    eventualities: int = 0  # bitset of states that are U / F / M / GF obligations
+    memo: dict[Formula, tuple[Trans, ...]] = field(default_factory=dict)
+    implication: Implication | None = None
+    # For each state bit g: (number of states checked, bitset of the states f with f -> g).
+    implied_by: dict[int, tuple[int, int]] = field(default_factory=dict)
+
+    def weaker(self, strong: int, weak: int) -> bool:
+        """Does the conjunction of the states ``strong`` imply that of ``weak``?"""
+        missing = weak & ~strong
+        if not missing:
+            return True
+        if self.implication is None:
+            return False
+        for g in bits(missing):
+            checked, mask = self.implied_by.get(g, (0, 0))
+            if checked < len(self.states):
+                goal = self.states[g]
+                for f in range(checked, len(self.states)):
+                    if self.implication.implies(self.states[f], goal):
+                        mask |= 1 << f
+                self.implied_by[g] = (len(self.states), mask)
+            if not mask & strong:
+                return False
+        return True
+
+    def bit(self, f: Formula) -> int:
+        i = self.index.get(f)
+        if i is None:
+            i = len(self.states)
+            self.index[f] = i
+            self.states.append(f)
+            if f.op in (Op.U, Op.F, Op.M) or is_gf(f):
+                self.eventualities |= 1 << i
+        return 1 << i
+
+    def is_gf_state(self, i: int) -> bool:
+        """Is state ``i`` a ``G F p`` obligation (``p`` Boolean)?"""
+        return is_gf(self.states[i])
+
+    def bar(self, f: Formula) -> list[int]:
+        """``f`` as a disjunction of conjunctions of states (target sets)."""
+        if f is TRUE:
+            return [0]
+        if f.op is Op.FALSE:
+            return []
+        if f.op is Op.AND:
+            out = [0]
+            for a in f.args:
+                out = minimal({x | y for x in out for y in self.bar(a)})
+            return out
+        if f.op is Op.OR:
+            return minimal({t for a in f.args for t in self.bar(a)})
+        return [self.bit(f)]
+
+    def delta(self, f: Formula) -> tuple[Trans, ...]:
+        """The transitions of ``f`` (Gastin & Oddoux's δ, extended to W, M and GF)."""
+        found = self.memo.get(f)
+        if found is not None:
+            return found
+        sigma = self.alphabet
+        full = sigma.true
+        op = f.op
+        out: list[Trans]
+        if f.is_boolean:
+            label = label_of_formula(sigma, f)
+            out = [] if sigma.is_false(label) else [(label, 0, 0)]
+        elif op is Op.AND:
+            out = [(full, 0, 0)]
+            for a in f.args:
+                out = product_of(sigma, out, self.delta(a))
+        elif op is Op.OR:
+            out = [t for a in f.args for t in self.delta(a)]
+        elif op is Op.X:
+            out = [(full, t, 0) for t in self.bar(f.args[0])]
+        else:
+            me = self.bit(f)
+            stay = ((full, me, 0),)
+            if is_gf(f):
+                p = label_of_formula(sigma, f.args[0].args[0])
+                out = [(full, me, 0)] + ([] if sigma.is_false(p) else [(p, me, me)])
+            elif op is Op.F:
+                out = fulfil(self.delta(f.args[0]), me) + list(stay)
+            elif op is Op.G:
+                out = product_of(sigma, self.delta(f.args[0]), stay)
+            elif op is Op.U:
+                a, b = f.args
+                out = fulfil(self.delta(b), me) + product_of(sigma, self.delta(a), stay)
+            elif op is Op.W:
+                a, b = f.args
+                out = list(self.delta(b)) + product_of(sigma, self.delta(a), stay)
+            elif op is Op.R:
+                a, b = f.args
+                both = product_of(sigma, self.delta(a), self.delta(b))
+                out = both + product_of(sigma, self.delta(b), stay)
+            elif op is Op.M:
+                a, b = f.args
+                both = product_of(sigma, self.delta(a), self.delta(b))
+                out = fulfil(both, me) + product_of(sigma, self.delta(b), stay)
+            else:  # pragma: no cover - nnf leaves no other operator
+                raise AssertionError(op)
+        result = tuple(prune_alternating(sigma, out))
+        self.memo[f] = result
+        return result
+
+    def marks(self, targets: int, fulfilled: int) -> int:
+        """Eventualities whose set an edge visits: not pending after it, or fulfilled by it."""
+        return self.eventualities & (~targets | fulfilled)
+
+    def name(self, targets: int) -> str:
+        if not targets:
+            return "true"
+        return to_spot(And(*(self.states[i] for i in bits(targets))))
+
+
+def fulfil(trans: Iterable[Trans], me: int) -> list[Trans]:
+    return [(c, t, f | me) for c, t, f in trans]
+
+
+def product_of(sigma: Alphabet, xs: Iterable[Trans], ys: Iterable[Trans]) -> list[Trans]:
+    ys = tuple(ys)
+    conj, is_false = sigma.conj, sigma.is_false
+    out = []
+    for c1, t1, f1 in xs:
+        for c2, t2, f2 in ys:
+            c = conj(c1, c2)
+            if not is_false(c):
+                out.append((c, t1 | t2, f1 | f2))
+    return out
+
+
+def one_at_a_time(
+    sigma: Alphabet, xs: Iterable[Trans], gf: list[tuple[int, Label]]
+) -> list[Trans]:
+    """The product of ``xs`` with the ``G F p`` obligations ``gf`` (state bit, label of
+    ``p``), each edge fulfilling at most one of them: the same language as the full
+    product, whose edge fulfilling a set of them a run can replace by edges
+    fulfilling one at a time, round robin (docs/translator.md, "Many G F")."""
+    stay = 0
+    for bit, _ in gf:
+        stay |= bit
+    out = []
+    for c, t, f in xs:
+        out.append((c, t | stay, f))
+        for bit, p in gf:
+            c2 = sigma.conj(c, p)
+            if not sigma.is_false(c2):
+                out.append((c2, t | stay, f | bit))
+    return out
+
+
+def minimal(sets: Iterable[int]) -> list[int]:
+    """The subset-minimal elements (a conjunction implies its sub-conjunctions)."""
+    ordered = sorted(set(sets), key=lambda s: (s.bit_count(), s))
+    out: list[int] = []
+    for s in ordered:
+        if not any(m & ~s == 0 for m in out):
+            out.append(s)
+    return out
+
+
+def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
+    """Merge transitions that differ only in label; drop dominated ones.
+
+    ``(c, t, f)`` is dominated by ``(c', t', f')`` when ``c ⊆ c'``, ``t' ⊆ t`` and every
+    eventuality fulfilled by the first is fulfilled or not pending in the second
+    (Gastin & Oddoux, §4 "simplification").
+    """
+    implies = sigma.implies
+    merged: dict[tuple[int, int], Label] = {}
+    for c, t, f in trans:
+        key = (t, f)
+        merged[key] = sigma.disj(merged[key], c) if key in merged else c
+    items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
+    kept: list[Trans] = []
+    for c, t, f in items:
+        if any(t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2) for c2, t2, f2 in kept):
+            continue
+        kept = [
+            (c2, t2, f2)
+            for c2, t2, f2 in kept
+            if not (t & ~t2 == 0 and f2 & ~f & t == 0 and implies(c2, c))
+        ]
+        kept.append((c, t, f))
+    return kept
+
+
+def postponed(builder: Alternating, members: list[int]) -> set[int]:
+    """Suspendable ``F`` obligations that wait while the rest of the state is ``F p``
+    obligations with Boolean ``p``: a suspendable formula holds at a position iff
+    it holds at any later one, and those ``F p`` leave the state for good once
+    fulfilled (an accepting run fulfils them), so committing later loses no word
+    (Babiak et al., TACAS 2012, suspension)."""
+    states = builder.states
+    waiting = {i for i in members if states[i].op is Op.F and is_suspendable(states[i])}
+    rest = [i for i in members if i not in waiting]
+    if not waiting or not rest:
+        return set()
+    if all(states[i].op is Op.F and states[i].args[0].is_boolean for i in rest):
+        return waiting
+    return set()
+
+
