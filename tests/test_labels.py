@@ -17,12 +17,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
-from ltlkit.automata.alphabet import (
-    Alphabet,
-    BddLabel,
-    Propositional,
-    label_of_formula,
-)
+from ltlkit.automata.alphabet import Alphabet, Propositional, label_of_formula
+from ltlkit.automata.bdd_labels import BddLabel
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import accepting_lasso, is_empty
 from ltlkit.errors import LimitError

@@ -10,8 +10,10 @@ alphabets:
   ``int`` whose bit ``i`` says whether atom ``i`` is true.  Up to
   :data:`TABLE_ATOMS` atoms a label is the truth table of a Boolean condition
   (``2**k`` bits of an ``int``, operations are integer operations); above, it is a
-  node of a reduced ordered BDD (the pure-Python ``dd`` package, imported only
-  then), so that hundreds of atoms cost what their conditions need.
+  node of a reduced ordered BDD (:mod:`ltlkit.automata.bdd_labels`, on the
+  pure-Python ``dd`` package, both imported only then), so that hundreds of atoms
+  cost what their conditions need.  Their ``cubes`` come from
+  :mod:`ltlkit.automata.label_cover`.
 * :class:`Events` — a letter is one event (exactly one happens per step); a
   label is the set of events it allows, ``k`` bits for ``k`` events.
 
@@ -23,17 +25,15 @@ construction of :mod:`ltlkit.translation.wdba`).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property, reduce
 from operator import and_, not_, or_, xor
-from typing import TYPE_CHECKING, Any, Literal, TypeAlias
+from typing import Any, Literal, TypeAlias
 
+from ltlkit.automata.label_cover import table_cover
 from ltlkit.errors import LimitError
 from ltlkit.ltl.formula import FALSE, TRUE, And, Formula, Not, Op, Or, ap
-
-if TYPE_CHECKING:
-    from dd.bdd import BDD
 
 __all__ = [
     "Alphabet",
@@ -41,7 +41,6 @@ __all__ = [
     "Events",
     "Cube",
     "Label",
-    "BddLabel",
     "TABLE_ATOMS",
     "MAX_TABLE_ATOMS",
     "popcount",
@@ -57,7 +56,7 @@ TABLE_ATOMS = 14
 MAX_TABLE_ATOMS = 20
 
 #: An edge label: opaque, hashable, canonical, combined only by the alphabet's methods
-#: (an ``int`` bitset, or a :class:`BddLabel`).
+#: (an ``int`` bitset, or a :class:`~ltlkit.automata.bdd_labels.BddLabel`).
 Label: TypeAlias = Any
 
 #: A conjunction of literals: (bits of the positive atoms, bits of the negated atoms).
@@ -243,14 +242,6 @@ class Alphabet:
         raise NotImplementedError
 
 
-#: The methods of the label algebra that :class:`_Bdds` provides for a symbolic alphabet.
-_SYMBOLIC = (
-    "true", "false", "conj", "disj", "diff", "xor", "negate", "implies", "overlaps", "is_false",
-    "is_label", "is_edge_label", "conj_all", "disj_all", "contains", "pick", "letters_of",
-    "count", "cubes",
-)
-
-
 @dataclass(frozen=True)
 class Propositional(Alphabet):
     """Letters are valuations of ``names``; labels are truth tables (``2**k`` bits) up to
@@ -272,8 +263,10 @@ class Propositional(Alphabet):
                 "whose labels can be truth tables; let them be BDDs"
             )
         if symbolic:
-            ops = _Bdds(len(self.names))
-            for name in _SYMBOLIC:
+            from ltlkit.automata.bdd_labels import SYMBOLIC_METHODS, BddAlgebra
+
+            ops = BddAlgebra(len(self.names))
+            for name in SYMBOLIC_METHODS:
                 object.__setattr__(self, name, getattr(ops, name))
             object.__setattr__(self, "_bdds", ops)
 
@@ -328,8 +321,7 @@ class Propositional(Alphabet):
 
     def cubes(self, label: Any) -> list[Cube]:
         full: int = self.true  # type: ignore[assignment]
-        cover, _ = _isop(label, label, len(self.names) - 1, self._atom_tables, full)
-        return cover
+        return table_cover(label, self._atom_tables, full)
 
 
 @dataclass(frozen=True)
@@ -374,232 +366,6 @@ class Events(Alphabet):
         if popcount(label) * 2 <= self.num_letters + 1:
             return [(1 << e, 0) for e in bits(label)]
         return [(0, self.negate(label))]  # type: ignore[list-item]
-
-
-class BddLabel:
-    """A label of a symbolic alphabet: a signed node reference of its BDD manager.
-
-    Labels compare and hash by node (canonical: equal sets, equal nodes) and have
-    no truth value and no integer operations, so that code treating them as
-    bitsets fails loudly instead of computing nonsense.
-    """
-
-    __slots__ = ("ref", "owner")
-
-    def __init__(self, ref: int, owner: _Bdds) -> None:
-        self.ref = ref
-        self.owner = owner
-
-    def __eq__(self, other: object) -> bool:
-        if isinstance(other, BddLabel):
-            return self.ref == other.ref and self.owner is other.owner
-        return NotImplemented
-
-    def __hash__(self) -> int:
-        return hash(self.ref)
-
-    def __bool__(self) -> bool:
-        raise TypeError("a BDD label has no truth value: use the alphabet's is_false()")
-
-    def __repr__(self) -> str:
-        return f"<BDD label {self.ref}>"
-
-
-class _Bdds:
-    """The label algebra with labels as nodes of one ``dd.bdd.BDD`` manager.
-
-    A label wraps the manager's signed node reference (``-u`` is the complement of
-    ``u``; ``1`` is true, ``-1`` false), canonical for a fixed variable order.
-    Atom ``i`` is the variable at level ``k - 1 - i``, so that the walk from the
-    root meets the highest atoms first: :meth:`pick` then returns the least letter
-    and :meth:`cubes` the cover of the truth-table Minato–Morreale, as the tables do.
-    Nodes are never freed before the manager (no reordering, no reference counts).
-    """
-
-    def __init__(self, k: int) -> None:
-        from dd.bdd import BDD
-
-        self.k = k
-        self.bdd: BDD = BDD()  # type: ignore[abstract]
-        self.bdd.declare(*(f"v{i}" for i in reversed(range(k))))
-        self._apply = self.bdd.apply
-        self._succ = self.bdd._succ  # node -> (level, low, high), read only
-        self.true = BddLabel(1, self)
-        self.false = BddLabel(-1, self)
-        self.atoms = tuple(self._wrap(self.bdd.var(f"v{i}")) for i in range(k))
-
-    def _wrap(self, ref: int) -> BddLabel:
-        return BddLabel(ref, self)
-
-    def _ref(self, label: BddLabel) -> int:
-        if label.owner is not self:
-            raise ValueError("a label of another alphabet (use Alphabet.transfer)")
-        return label.ref
-
-    def conj(self, a: BddLabel, b: BddLabel) -> BddLabel:
-        return BddLabel(self._apply("and", self._ref(a), self._ref(b)), self)
-
-    def disj(self, a: BddLabel, b: BddLabel) -> BddLabel:
-        return BddLabel(self._apply("or", self._ref(a), self._ref(b)), self)
-
-    def diff(self, a: BddLabel, b: BddLabel) -> BddLabel:
-        return BddLabel(self._apply("and", self._ref(a), -self._ref(b)), self)
-
-    def xor(self, a: BddLabel, b: BddLabel) -> BddLabel:
-        return BddLabel(self._apply("xor", self._ref(a), self._ref(b)), self)
-
-    def negate(self, a: BddLabel) -> BddLabel:
-        return BddLabel(-self._ref(a), self)
-
-    def implies(self, a: BddLabel, b: BddLabel) -> bool:
-        return self._apply("and", self._ref(a), -self._ref(b)) == -1  # type: ignore[no-any-return]
-
-    def overlaps(self, a: BddLabel, b: BddLabel) -> bool:
-        return self._apply("and", self._ref(a), self._ref(b)) != -1  # type: ignore[no-any-return]
-
-    def is_false(self, a: BddLabel) -> bool:
-        return self._ref(a) == -1
-
-    def is_label(self, value: object) -> bool:
-        return isinstance(value, BddLabel) and value.owner is self
-
-    def is_edge_label(self, value: object) -> bool:
-        return self.is_label(value) and value.ref != -1  # type: ignore[attr-defined]
-
-    def conj_all(self, labels: Iterable[BddLabel]) -> BddLabel:
-        out = self.true
-        for x in labels:
-            out = self.conj(out, x)
-        return out
-
-    def disj_all(self, labels: Iterable[BddLabel]) -> BddLabel:
-        out = self.false
-        for x in labels:
-            out = self.disj(out, x)
-        return out
-
-    def _children(self, u: int) -> tuple[int, int, int]:
-        level, low, high = self._succ[abs(u)]
-        return (level, -low, -high) if u < 0 else (level, low, high)  # type: ignore[operator, return-value]
-
-    def _top(self, u: int) -> tuple[int, int, int]:
-        """(level, low, high) of ``u``; a constant has level ``k`` and itself as children."""
-        return (self.k, u, u) if abs(u) == 1 else self._children(u)
-
-    def contains(self, label: BddLabel, letter: int) -> bool:
-        u, k = self._ref(label), self.k
-        while abs(u) != 1:
-            level, low, high = self._children(u)
-            u = high if letter >> (k - 1 - level) & 1 else low
-        return u == 1
-
-    def pick(self, label: BddLabel) -> int:
-        u, k, letter = self._ref(label), self.k, 0
-        if u == -1:
-            raise ValueError("an empty label has no letter")
-        while u != 1:
-            level, low, high = self._children(u)
-            if low != -1:
-                u = low
-            else:
-                u = high
-                letter |= 1 << (k - 1 - level)
-        return letter
-
-    def letters_of(self, label: BddLabel) -> Iterator[int]:
-        k = self.k
-
-        def walk(u: int, level: int, prefix: int) -> Iterator[int]:
-            if u == -1:
-                return
-            if level == k:
-                yield prefix
-                return
-            top, low, high = self._top(u)
-            if top > level:
-                low = high = u
-            bit = 1 << (k - 1 - level)
-            yield from walk(low, level + 1, prefix)
-            yield from walk(high, level + 1, prefix | bit)
-
-        return iter(sorted(walk(self._ref(label), 0, 0)))
-
-    def count(self, label: BddLabel) -> int:
-        return int(self.bdd.count(self._ref(label), nvars=self.k))
-
-    def cubes(self, label: BddLabel) -> list[Cube]:
-        u = self._ref(label)
-        memo: dict[tuple[int, int], tuple[list[Cube], int]] = {}
-        return self._isop(u, u, memo)[0]
-
-    def _isop(
-        self, lower: int, upper: int, memo: dict[tuple[int, int], tuple[list[Cube], int]]
-    ) -> tuple[list[Cube], int]:
-        """Minato–Morreale on BDD nodes (as :func:`_isop` on tables): a cover of some f
-        with lower <= f <= upper, and f."""
-        if lower == -1:
-            return [], -1
-        if upper == 1:
-            return [(0, 0)], 1
-        found = memo.get((lower, upper))
-        if found is not None:
-            return found
-        apply = self._apply
-        top_l, l0, l1 = self._top(lower)
-        top_u, u0, u1 = self._top(upper)
-        level = min(top_l, top_u)
-        if top_l != level:
-            l0 = l1 = lower
-        if top_u != level:
-            u0 = u1 = upper
-        c0, f0 = self._isop(apply("and", l0, -u1), u0, memo)
-        c1, f1 = self._isop(apply("and", l1, -u0), u1, memo)
-        rest = apply("or", apply("and", l0, -f0), apply("and", l1, -f1))
-        cd, fd = self._isop(rest, apply("and", u0, u1), memo)
-        bit = 1 << (self.k - 1 - level)
-        x = self.atoms[self.k - 1 - level].ref
-        cover = [(p, n | bit) for p, n in c0] + [(p | bit, n) for p, n in c1] + cd
-        result = apply("or", apply("or", apply("and", f0, -x), apply("and", f1, x)), fd)
-        memo[(lower, upper)] = (cover, result)
-        return cover, result
-
-
-def _cofactors(f: int, table: int, shift: int) -> tuple[int, int]:
-    """Negative and positive cofactors of ``f`` on a variable (full-width tables)."""
-    hi = f & table
-    lo = f & ~table
-    return lo | (lo << shift), hi | (hi >> shift)
-
-
-def _isop(
-    lower: int, upper: int, var: int, tables: Sequence[int], full: int
-) -> tuple[list[Cube], int]:
-    """Minato-Morreale irredundant sum of products of some f with lower <= f <= upper.
-
-    Returns the cover and its truth table.  Minato, "Fast generation of prime-
-    irredundant covers from binary decision diagrams", IEICE 1993.
-    """
-    if lower == 0:
-        return [], 0
-    if upper == full:
-        return [(0, 0)], full
-    while var >= 0:
-        shift = 1 << var
-        l0, l1 = _cofactors(lower, tables[var], shift)
-        u0, u1 = _cofactors(upper, tables[var], shift)
-        if l0 != l1 or u0 != u1:
-            break
-        var -= 1
-    assert var >= 0, "lower <= upper and both constant would have returned above"
-    table = tables[var]
-    c0, f0 = _isop(l0 & ~u1 & full, u0, var - 1, tables, full)
-    c1, f1 = _isop(l1 & ~u0 & full, u1, var - 1, tables, full)
-    rest_lower = (l0 & ~f0 | l1 & ~f1) & full
-    cd, fd = _isop(rest_lower, u0 & u1, var - 1, tables, full)
-    bit = 1 << var
-    cover = [(p, n | bit) for p, n in c0] + [(p | bit, n) for p, n in c1] + cd
-    result = (f0 & ~table & full) | (f1 & table) | fd
-    return cover, result
 
 
 def label_of_formula(alphabet: Alphabet, f: Formula) -> Label:
