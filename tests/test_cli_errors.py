@@ -360,3 +360,15 @@ def test_every_verb_takes_o_and_seed_defaults_to_0() -> None:
             assert "--method" in options, name
         leaves += 1
     assert leaves >= 11
+
+
+def test_a_formula_with_too_many_edges_is_a_limit_not_a_hang(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """Fp0 & … & Fp13 has 2^14 states and 3^14 edges: refused by the edge bound (which
+    --max-states scales), with the formula, the bounds and the option named."""
+    formula = " & ".join(f"Fp{i}" for i in range(14))
+    code, out, err = run(capsys, "translate", formula)
+    assert code == 2 and out == ""
+    assert "more edges than" in err and "from one state" in err and "--max-states" in err
+    assert "Fp13" in err

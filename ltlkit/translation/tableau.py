@@ -57,10 +57,21 @@ from ltlkit.translation.alternating import (
 from ltlkit.translation.containment import simplify_by_containment, unsatisfiable_over
 from ltlkit.translation.postprocess import finish
 
-__all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES"]
+__all__ = ["translate", "translate_tgba", "make_alphabet", "MAX_STATES", "EDGES_PER_STATE"]
 
 #: Default bound on TGBA states before the translation gives up with a LimitError.
 MAX_STATES = 50_000
+
+#: Edges allowed per allowed state: the bound on edges (and so on time) is this times the
+#: bound on states (200,000 edges by default, some 20 s of construction).
+EDGES_PER_STATE = 4
+
+#: One state's edges are pruned pairwise (quadratic): at most the edge bound over this
+#: many (4,166 by default, some 15 s for that state).
+STATE_SHARE = 48
+
+#: A small ``max_states`` bounds the states, not the edges: never fewer edges than this.
+MIN_EDGES = 48_000
 
 def make_alphabet(
     formula: Formula,
@@ -89,10 +100,17 @@ def make_alphabet(
     return Events(names)
 
 
+class _TooManyEdges(Exception):
+    """A state's edges would pass the edge budget of :func:`translate_tgba`."""
+
+
 def _edges_of_state(
-    builder: Alternating, targets_of_state: Iterable[int]
+    builder: Alternating, targets_of_state: Iterable[int], budget: int
 ) -> list[tuple[Label, int, int]]:
     """The TGBA edges ``(label, target set, fulfilled eventualities)`` of that state.
+
+    Raises :class:`_TooManyEdges` as soon as more than ``budget`` are in the making
+    (the pruning below is quadratic in them).
 
     The marks are not returned: they depend on every eventuality of the formula,
     and eventualities nested under ``X`` or inside another eventuality are only
@@ -113,6 +131,8 @@ def _edges_of_state(
             continue
         own = ((sigma.true, 1 << i, 0),) if i in waiting else None
         step = product_of(sigma, trans, own or builder.delta(builder.states[i]))
+        if len(step) > budget:
+            raise _TooManyEdges
         trans = prune_alternating(sigma, step)
     if gf:
         fulfil = [(1 << i, label_of_formula(sigma, builder.states[i].args[0].args[0])) for i in gf]
@@ -127,6 +147,8 @@ def _edges_of_state(
         else:
             by_key[key] = (c, f & builder.eventualities)
     items = [(c, t, m, f) for (t, m), (c, f) in by_key.items()]
+    if len(items) > budget:
+        raise _TooManyEdges
     # Restrict each edge to the letters where no better edge is kept: one towards
     # weaker obligations (implied by its own) that visits every set of an
     # eventuality the first one fulfils and the second still has pending.  Then,
@@ -178,10 +200,21 @@ def translate_tgba(
     number: dict[int, int] = {init: 0}
     order = [init]
     raw_edges: list[tuple[int, Label, int, int]] = []
+    max_edges = max(EDGES_PER_STATE * max_states, MIN_EDGES)
+    per_state = max_edges // STATE_SHARE
     k = 0
     while k < len(order):
         s = order[k]
-        for label, t, fulfilled in _edges_of_state(builder, bits(s)):
+        try:
+            budget = min(per_state, max_edges - len(raw_edges))
+            edges_of_s = _edges_of_state(builder, bits(s), budget)
+        except _TooManyEdges:
+            raise LimitError(
+                f"the automaton of {to_spot(formula)} has more edges than the {max_states} "
+                f"states allowed bound ({max_edges} in all, {per_state} from one state); "
+                "simplify the formula or raise the limit"
+            ) from None
+        for label, t, fulfilled in edges_of_s:
             if t not in number:
                 if len(order) >= max_states:
                     raise LimitError(
