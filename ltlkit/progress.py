@@ -32,7 +32,9 @@ class ProgressBar:
     Use as a context manager and call :meth:`advance` as items finish; leaving the
     context draws the final state and ends the line (with ``erase``, clears it
     instead).  ``enabled=False``, or a stream that is not a TTY, makes every call a
-    no-op.
+    no-op.  With ``delay``, nothing is drawn before that many seconds have passed, so
+    that quick work leaves no trace; ``estimate=False`` leaves out the time left
+    (for a bound rather than a known total).
     """
 
     def __init__(
@@ -46,6 +48,8 @@ class ProgressBar:
         interval: float = 0.1,
         clock: Callable[[], float] = time.monotonic,
         erase: bool = False,
+        delay: float = 0.0,
+        estimate: bool = True,
     ) -> None:
         self.total = max(0, total)
         self.label = label
@@ -56,6 +60,8 @@ class ProgressBar:
         except (OSError, ValueError):
             self.enabled = False
         self.erase = erase
+        self.delay = delay
+        self.estimate = estimate
         self.width = width
         self.interval = interval
         self.clock = clock
@@ -71,7 +77,7 @@ class ProgressBar:
         bar = "#" * filled + "." * (self.width - filled)
         elapsed = self.clock() - self._start
         text = f"|{bar}| {self.done}/{self.total} {frac:4.0%} {format_duration(elapsed)}"
-        if 0 < self.done < self.total:
+        if self.estimate and 0 < self.done < self.total:
             left = elapsed * (self.total - self.done) / self.done
             text += f", ~{format_duration(left)} left"
         return f"{self.label} {text}" if self.label else text
@@ -80,6 +86,8 @@ class ProgressBar:
         """Count ``n`` more finished items and redraw if it is time to."""
         self.done = min(self.total, self.done + n)
         now = self.clock()
+        if now - self._start < self.delay:
+            return
         if self.done >= self.total or now - self._last_draw >= self.interval:
             self._draw(now)
 
@@ -88,7 +96,7 @@ class ProgressBar:
         if self._closed:
             return
         self._closed = True
-        if self.enabled:
+        if self.enabled and self._last_draw > -float("inf"):
             self._draw(self.clock())
             self._write("\r\x1b[K" if self.erase else "\n")
 
@@ -106,7 +114,7 @@ class ProgressBar:
             self.enabled = False
 
     def __enter__(self) -> ProgressBar:
-        if self.enabled:
+        if self.enabled and not self.delay:
             self._draw(self.clock())
         return self
 

@@ -97,6 +97,24 @@ def test_progress_bar_line_counts_and_estimates() -> None:
     assert bar.done == 4 and "~" not in bar.line()
 
 
+def test_progress_bar_with_a_delay_draws_nothing_for_quick_work() -> None:
+    """With ``delay``, work done sooner leaves no trace; later work draws (no estimate
+    when ``estimate=False``) and is erased at the end."""
+    now = [0.0]
+    quick, slow = FakeTTY(), FakeTTY()
+    with ProgressBar(100, stream=quick, delay=1.0, erase=True, clock=lambda: now[0]) as bar:
+        now[0] = 0.5
+        bar.advance()
+    assert quick.getvalue() == ""
+    now[0] = 0.0
+    with ProgressBar(100, stream=slow, delay=1.0, erase=True, estimate=False,
+                     clock=lambda: now[0]) as bar:
+        now[0] = 2.0
+        bar.advance(3)
+        assert "3/100" in slow.getvalue() and "left" not in slow.getvalue()
+    assert slow.getvalue().endswith("\r\x1b[K")
+
+
 def test_format_duration() -> None:
     assert format_duration(0) == "0:00"
     assert format_duration(61.4) == "1:01"

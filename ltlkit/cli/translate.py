@@ -65,7 +65,9 @@ def add_max_states_option(p: argparse.ArgumentParser) -> None:
     )
 
 
-def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: ignore[no-untyped-def]
+def translate_input(  # type: ignore[no-untyped-def]
+    item: FormulaInput, args: argparse.Namespace, *, progress: bool = True
+):
     """Translate one formula with the command line's options; returns (automaton, seconds)."""
     from ltlkit.translation.tableau import translate
 
@@ -73,14 +75,19 @@ def translate_input(item: FormulaInput, args: argparse.Namespace):  # type: igno
     limit = getattr(args, "max_states", None) or MAX_STATES
     start = time.perf_counter()
     try:
-        aut = translate(
-            item.formula,
-            alphabet=args.alphabet,
-            kind=args.kind,
-            events=events,
-            simplify_formula=not args.no_simplify,
-            max_states=limit,
-        )
+        # A bar against the state bound, drawn only on a terminal and only for a
+        # translation that takes more than a second (docs/cli.md).
+        with ProgressBar(limit, label=f"{item.origin}: states (of at most)", erase=True,
+                         delay=1.0, estimate=False, enabled=progress) as bar:
+            aut = translate(
+                item.formula,
+                alphabet=args.alphabet,
+                kind=args.kind,
+                events=events,
+                simplify_formula=not args.no_simplify,
+                max_states=limit,
+                progress=bar.advance,
+            )
     except LimitError as exc:
         hint = ""
         if "states" in exc.message:
@@ -142,7 +149,7 @@ def _run(args: argparse.Namespace) -> int:
     ) as progress:
         for item in inputs:
             try:
-                aut, seconds = translate_input(item, args)
+                aut, seconds = translate_input(item, args, progress=len(inputs) == 1)
                 outputs.append(_render(aut, fmt, stats_format, seconds))
             except LtlkitError as exc:
                 report(exc, "translate")

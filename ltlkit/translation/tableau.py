@@ -25,7 +25,7 @@ The formula is rewritten first (:mod:`ltlkit.ltl.simplify`,
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Literal
 
 from ltlkit.automata.alphabet import (
@@ -189,9 +189,11 @@ def translate_tgba(
     *,
     max_states: int = MAX_STATES,
     names: bool = True,
+    progress: Callable[[int], None] | None = None,
 ) -> Automaton:
     """The TGBA of an NNF ``formula`` over ``alphabet``, before reduction (its states
-    named by their obligations unless ``names`` is false)."""
+    named by their obligations unless ``names`` is false; ``progress(1)`` after each
+    state is expanded)."""
     builder = Alternating(alphabet, implication=Implication(alphabet))
     # One initial state: the conjunction of obligations of the formula, or, for a
     # disjunction, the formula itself as a state (its transitions are δ(formula)).
@@ -214,6 +216,8 @@ def translate_tgba(
                 f"states allowed bound ({max_edges} in all, {per_state} from one state); "
                 "simplify the formula or raise the limit"
             ) from None
+        if progress is not None:
+            progress(1)
         for label, t, fulfilled in edges_of_s:
             if t not in number:
                 if len(order) >= max_states:
@@ -254,6 +258,7 @@ def translate(
     simplify_formula: bool = True,
     max_states: int = MAX_STATES,
     symbolic_labels: bool | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> Automaton:
     """Translate an LTL formula into a reduced TGBA or state-based BA.
 
@@ -275,6 +280,9 @@ def translate(
     symbolic_labels:
         Propositional labels as BDDs (``True``) or truth tables (``False``); by default
         BDDs above :data:`~ltlkit.automata.alphabet.TABLE_ATOMS` atoms.
+    progress:
+        Called with ``1`` for every TGBA state of the formula expanded (the command
+        line draws it against ``max_states`` on a terminal).
 
     Examples
     --------
@@ -290,7 +298,9 @@ def translate(
         g = nnf(f)
         if simplify_formula:
             g = simplify(simplify_by_containment(simplify(g), unsatisfiable_over(sigma)))
-        tgba = reduce_automaton(translate_tgba(g, sigma, max_states=max_states))
+        tgba = reduce_automaton(
+            translate_tgba(g, sigma, max_states=max_states, progress=progress)
+        )
         tgba = iterated_simulations(tgba)
 
         def negation() -> Automaton:  # built only if a check of postprocess needs it
