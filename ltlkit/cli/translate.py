@@ -86,7 +86,7 @@ def translate_input(  # type: ignore[no-untyped-def]
                 events=events,
                 simplify_formula=not args.no_simplify,
                 max_states=limit,
-                progress=bar.advance,
+                progress=bar.advance if bar.enabled else None,
             )
     except LimitError as exc:
         hint = ""
