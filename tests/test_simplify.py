@@ -68,6 +68,13 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F a | F b | c", "F(a | b) | c"),
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
+        ("F(b | F a)", "F(a | b)"),
+        # F and suspendable terms only, no X: one F (an initial self-loop)
+        ("F a | G F b", "F(a | G F b)"),
+        ("F G a | G F b", "F(G a | G F b)"),
+        ("(G F a & F G b) | F c", "F((G F a & F G b) | c)"),
+        ("F a | G F b | G c", "F a | G F b | G c"),  # G c is not suspendable
+        ("F a | G F b | X c", "F a | G F b | X c"),
         # pure eventualities, universalities, suspendable formulas (ltlkit.ltl.eventual)
         ("G(a & X F b)", "G a & G F b"),
         ("G(a & XF(b & XFc))", "G a & G F b & G F c"),
