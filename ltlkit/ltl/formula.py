@@ -89,7 +89,10 @@ class Formula:
         The atom's name when ``op is Op.AP``.
     """
 
-    __slots__ = ("op", "args", "name", "key", "size", "_hash", "_boolean", "__weakref__")
+    __slots__ = (
+        "op", "args", "name", "key", "size", "_hash", "_boolean", "spot_text",
+        "simplified", "__weakref__",
+    )
 
     op: Op
     args: tuple[Formula, ...]
@@ -98,6 +101,12 @@ class Formula:
     size: int
     _hash: int
     _boolean: bool
+    #: The formula's text in Spot's syntax once :func:`ltlkit.ltl.printer.to_spot` has
+    #: rendered it (formulas are immutable, so it never goes stale).
+    spot_text: str | None
+    #: What the rewriting rules of :mod:`ltlkit.ltl.simplify` make of the formula, once
+    #: computed (a pure function of the formula, kept with it).
+    simplified: Formula | None
 
     _table: ClassVar[weakref.WeakValueDictionary[tuple[object, ...], Formula]] = (
         weakref.WeakValueDictionary()
@@ -121,6 +130,8 @@ class Formula:
         object.__setattr__(self, "_hash", hash(key))
         boolean = op not in TEMPORAL_OPS and all(a._boolean for a in args)
         object.__setattr__(self, "_boolean", boolean)
+        object.__setattr__(self, "spot_text", None)
+        object.__setattr__(self, "simplified", None)
         cls._table[ident] = self
         return self
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ltlkit.ltl.eventual import EVENTUAL_RULES, first_occurrences
+from ltlkit.ltl.eventual import EVENTUAL_RULES, first_occurrences, is_suspendable
 from ltlkit.ltl.formula import (
     FALSE,
     TRUE,
@@ -111,6 +111,10 @@ def is_gf(f: Formula) -> bool:
 Rule = Callable[[Formula], Formula | None]
 
 
+def _temporal(f: Formula) -> bool:
+    return not f.is_boolean
+
+
 def _x_constant(f: Formula) -> Formula | None:
     """X true = true, X false = false."""
     if f.op is Op.X and f.args[0] in (TRUE, FALSE):
@@ -120,7 +124,7 @@ def _x_constant(f: Formula) -> Formula | None:
 
 def _f_rules(f: Formula) -> Formula | None:
     """F true = true; F false = false; F F a = F a; F(a U b) = F b; F(a M b) = F(a & b);
-    F G F a = G F a."""
+    F G F a = G F a; F(a | F b) = F(a | b)."""
     if f.op is not Op.F:
         return None
     a = f.args[0]
@@ -134,6 +138,8 @@ def _f_rules(f: Formula) -> Formula | None:
         return F(And(*a.args))
     if a.op is Op.G and a.args[0].op is Op.F:
         return a
+    if a.op is Op.OR and any(x.op is Op.F for x in a.args):  # F(a | F b) = F(a | b)
+        return F(Or(*(x.args[0] if x.op is Op.F else x for x in a.args)))
     return None
 
 
@@ -252,11 +258,18 @@ def _and_rules(f: Formula) -> Formula | None:
 
 
 def _or_rules(f: Formula) -> Formula | None:
-    """F a | F b = F(a | b); X a | X b = X(a | b)."""
+    """F a | F b = F(a | b); X a | X b = X(a | b); with no ``X`` term, at least one
+    ``F`` term and only suspendable terms beside, F a | s = F(a | s) (Spot's rule:
+    the automaton of ``F(a | G F b)`` has an initial self-loop, that of
+    ``F a | G F b`` a transient initial state)."""
     if f.op is not Op.OR:
         return None
     fs = [x for x in f.args if x.op is Op.F]
     xs = [x for x in f.args if x.op is Op.X]
+    if fs and not xs:
+        others = [x for x in f.args if x.op is not Op.F]
+        if others and all(_temporal(x) and is_suspendable(x) for x in others):
+            return F(Or(*(x.args[0] for x in fs), *others))
     if len(fs) < 2 and len(xs) < 2:
         return None
     merged = set(fs if len(fs) >= 2 else []) | set(xs if len(xs) >= 2 else [])
@@ -292,22 +305,23 @@ def simplify(f: Formula) -> Formula:
     >>> str(simplify(parse("F F a | F b")))
     'F(a | b)'
     """
-    return first_occurrences(_simplify(f, {}))
+    return first_occurrences(_simplify(f))
 
 
-def _simplify(f: Formula, memo: dict[Formula, Formula]) -> Formula:
-    if f in memo:
-        return memo[f]
+def _simplify(f: Formula) -> Formula:
+    found = f.simplified  # the rules are a pure function of the formula: kept with it
+    if found is not None:
+        return found
     out = f
     if f.args:
-        out = make(f.op, (_simplify(a, memo) for a in f.args))
+        out = make(f.op, (_simplify(a) for a in f.args))
     for _ in range(1000):  # every rule shrinks or reshapes towards a normal form
         for rule in RULES:
             new = rule(out)
             if new is not None and new is not out:
-                out = _simplify(new, memo) if new.args else new
+                out = _simplify(new) if new.args else new
                 break
         else:
             break
-    memo[f] = out
+    object.__setattr__(f, "simplified", out)
     return out
