@@ -23,6 +23,7 @@ from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import direct_simulation, simulation_reduce
 from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.semantics import Lasso
 from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.degeneralize import degeneralize
 from ltlkit.translation.tableau import translate_tgba
@@ -104,3 +105,26 @@ def test_an_edge_to_a_simulated_state_is_pruned() -> None:
     small = simulation_reduce(aut)
     assert small.num_states == 2
     assert sorted((e.src, e.dst) for e in small.edges) == [(0, 0), (0, 1), (1, 1)]
+
+
+def test_a_transient_initial_state_merges_into_its_successor() -> None:
+    # F G a with a transient initial state: 0 -true, {0}-> 1 and 0 -a, {0}-> 2; 1
+    # loops on true and goes to 2 on a; 2 loops on a, marked.  The marks of 0's
+    # edges lie on no cycle and cannot matter: read as none, 0 and 1 simulate each
+    # other and merge, which mark-respecting bisimulation cannot do.
+    sigma = Propositional(("a",))
+    a = sigma.atom("a")
+    aut = Automaton(
+        alphabet=sigma, num_states=3, initial=(0,), num_sets=1,
+        edges=(Edge(0, sigma.full, 1, 1), Edge(0, a, 2, 1), Edge(1, sigma.full, 1, 0),
+               Edge(1, a, 2, 0), Edge(2, a, 2, 1)),
+    )
+    assert reduce_automaton(aut).num_states == 3
+    small = simulation_reduce(aut)
+    assert small.num_states == 2
+    (yes,) = sigma.letters_of(a)
+    (no,) = sigma.letters_of(sigma.full & ~a)
+    words = (Lasso((), (yes,)), Lasso((), (no,)), Lasso((no, yes), (yes,)),
+             Lasso((yes,), (no, yes)))
+    for word in words:
+        assert accepts(small, word) == accepts(aut, word) == (no not in word.cycle)

@@ -73,6 +73,9 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
         aut = simulation_reduce(aut, keep_acceptance=keep_acceptance)
         if aut.num_states > MAX_SIMULATION_STATES:
             return aut
-        aut = reduce_automaton(cosimulation_quotient(aut), keep_acceptance=keep_acceptance)
+        merged = cosimulation_quotient(aut)
+        if merged is aut:
+            return aut  # simulation_reduce is already stable
+        aut = reduce_automaton(merged, keep_acceptance=keep_acceptance)
         if (aut.num_states, len(aut.edges), aut.num_sets) == before:
             return aut

@@ -15,6 +15,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.bisimulation import quotient
@@ -28,9 +30,12 @@ __all__ = [
 ]
 
 
-def normalize_transient_marks(aut: Automaton) -> Automaton:
-    """Normalise marks that cannot matter: all sets on edges between two different
-    SCCs (taken at most once), none on edges inside SCCs that are not accepting.
+def normalize_transient_marks(
+    aut: Automaton, *, transient: Literal["all", "none"] = "all"
+) -> Automaton:
+    """Normalise marks that cannot matter: all sets (or none, ``transient="none"``) on
+    edges between two different SCCs (taken at most once), none on edges inside SCCs
+    that are not accepting.
 
     Only for transition-based automata (no state marks): a state-based automaton
     stays state-based.  A non-accepting SCC stays non-accepting as long as one set
@@ -39,7 +44,7 @@ def normalize_transient_marks(aut: Automaton) -> Automaton:
     if aut.semantics != "omega" or aut.num_sets == 0 or any(aut.state_marks):
         return aut
     scc_of, accepting = scc_info(aut)
-    full = (1 << aut.num_sets) - 1
+    full = (1 << aut.num_sets) - 1 if transient == "all" else 0
 
     def marks(e: Edge) -> int:
         c = scc_of[e.src]
