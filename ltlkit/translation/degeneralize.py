@@ -30,7 +30,7 @@ from itertools import permutations
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.trim import reachable_part, scc_info
 
-__all__ = ["degeneralize", "permute_sets", "smallest_degeneralization"]
+__all__ = ["degeneralize", "degeneralize_tba", "permute_sets", "smallest_degeneralization"]
 
 #: Up to this many acceptance sets, every order of the sets is tried.
 MAX_ORDERED_SETS = 4
@@ -98,6 +98,77 @@ def degeneralize(aut: Automaton) -> Automaton:
             edges=tuple(edges),
             num_sets=1,
             state_marks=tuple(1 if lv == k else 0 for _, lv in order),
+            state_names=names,
+        )
+    )
+
+
+def degeneralize_tba(aut: Automaton) -> Automaton:
+    """A transition-based Büchi automaton (one set, on edges) with the language of ``aut``.
+
+    The same counter as :func:`degeneralize`, kept on edges: a state ``(q, level)``
+    has ``level < k``; an edge advances the level over the consecutive sets it
+    carries, and when it completes the round it is marked and the count starts
+    again at 0 (over the rest of its marks, which it visits too).  Levels are kept
+    only inside accepting SCCs, and an edge entering an SCC goes to a copy that the
+    SCC's own edges reach.  No accepting copy is needed, so it is often one state
+    smaller than the state-based automaton.
+    """
+    if aut.semantics != "omega":
+        raise ValueError("degeneralize_tba() needs an ω-automaton")
+    k = aut.num_sets
+    if k <= 1:
+        return aut
+    scc_of, accepting = scc_info(aut)
+
+    def step(level: int, marks: int) -> tuple[int, int]:
+        while level < k and marks >> level & 1:
+            level += 1
+        if level < k:
+            return level, 0
+        level = 0
+        while level < k and marks >> level & 1:  # a full edge ends a round and leaves
+            level += 1  # its marks to the next one, which it cannot complete alone
+        return min(level, k - 1), 1
+
+    start = [(q, 0) for q in aut.initial]
+    number: dict[tuple[int, int], int] = {}
+    order: list[tuple[int, int]] = []
+    for s in start:
+        if s not in number:
+            number[s] = len(order)
+            order.append(s)
+    edges: list[Edge] = []
+    i = 0
+    while i < len(order):
+        q, level = order[i]
+        for e in aut.out[q]:
+            inside = scc_of[e.src] == scc_of[e.dst]
+            if inside and accepting[scc_of[q]]:
+                level2, mark = step(level, aut.visited_sets(e))
+            else:
+                level2, mark = 0, 0
+            target = (e.dst, level2)
+            if target not in number:
+                number[target] = len(order)
+                order.append(target)
+            edges.append(Edge(i, e.label, number[target], mark))
+        i += 1
+    names = None
+    if aut.state_names is not None:
+        names = tuple(
+            aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] else "") for q, lv in order
+        )
+    initial, edges = _enter_reached_copies(
+        [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
+    )
+    return reachable_part(
+        aut.replace(
+            num_states=len(order),
+            initial=tuple(initial),
+            edges=tuple(edges),
+            num_sets=1,
+            state_marks=(0,) * len(order),
             state_names=names,
         )
     )

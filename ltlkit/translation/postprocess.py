@@ -7,7 +7,9 @@ module picks what :func:`ltlkit.translation.tableau.translate` returns (see
 * for a BA, the smallest degeneralisation over the orders of the acceptance sets
   (:func:`ltlkit.translation.degeneralize.smallest_degeneralization`), each reduced by
   :func:`ltlkit.automata.cosimulation.iterated_simulations`; for a TGBA with two sets or
-  more, its BA (sets in their own order) read as a one-set TGBA when smaller;
+  more, a one-set TGBA when smaller: its transition-based degeneralisation
+  (:func:`~ltlkit.translation.degeneralize.degeneralize_tba`, over the orders of
+  :func:`_tba_orders`) or its BA read as a one-set TGBA;
 * the minimal weak deterministic automaton (:mod:`ltlkit.translation.wdba`) instead, when it
   has fewer states, or as many and is deterministic where the other is not
   (determinism where it is free).  It is exact for syntactic obligation
@@ -18,20 +20,29 @@ module picks what :func:`ltlkit.translation.tableau.translate` returns (see
 from __future__ import annotations
 
 from collections.abc import Callable
+from itertools import permutations
 from typing import Literal
 
 from ltlkit.automata.automaton import Automaton
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula
-from ltlkit.translation.degeneralize import degeneralize, smallest_degeneralization
+from ltlkit.translation.degeneralize import (
+    degeneralize,
+    degeneralize_tba,
+    permute_sets,
+    smallest_degeneralization,
+)
 from ltlkit.translation.wdba import included, is_syntactic_obligation, minimize_wdba
 
-__all__ = ["finish", "better", "WDBA_MAX_STATES"]
+__all__ = ["finish", "better", "WDBA_MAX_STATES", "TBA_ORDERED_SETS"]
 
 #: Largest subset construction tried when looking for a weak deterministic automaton
 #: (and at most 4 times the states of the TGBA, plus 4).
 WDBA_MAX_STATES = 256
+
+#: Up to this many sets, every order is tried for the one-set TGBA.
+TBA_ORDERED_SETS = 3
 
 
 def better(new: Automaton, old: Automaton) -> bool:
@@ -55,6 +66,14 @@ def _as_tgba(ba: Automaton) -> Automaton:
     return iterated_simulations(reduce_automaton(marked))
 
 
+def _tba_orders(k: int) -> list[tuple[int, ...]]:
+    """The orders of the sets tried for the transition-based degeneralisation: all of
+    them up to :data:`TBA_ORDERED_SETS` sets, else the given one and its reverse."""
+    if k <= TBA_ORDERED_SETS:
+        return list(permutations(range(k)))
+    return [tuple(range(k)), tuple(reversed(range(k)))]
+
+
 def finish(
     nnf_formula: Formula,
     tgba: Automaton,
@@ -68,7 +87,12 @@ def finish(
         best = smallest_degeneralization(tgba, _reduce_ba)
     else:
         best = tgba
-        if tgba.num_sets >= 2:  # the BA, read as a one-set TGBA, is sometimes smaller
+        if tgba.num_sets >= 2:  # a one-set degeneralisation is sometimes smaller
+            for order in _tba_orders(tgba.num_sets):
+                tba = degeneralize_tba(permute_sets(tgba, order))
+                via_tba = iterated_simulations(reduce_automaton(tba))
+                if better(via_tba, best):
+                    best = via_tba
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
                 best = via_ba
