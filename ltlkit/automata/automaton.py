@@ -94,6 +94,12 @@ class Automaton:
             lists[e.src].append(e)
         return tuple(tuple(x) for x in lists)
 
+    @cached_property
+    def memo(self) -> dict[str, Any]:
+        """Facts that other modules derive from the automaton, each computed once (the
+        automaton is immutable, so they never go stale): ``memo["scc_info"]``, ..."""
+        return {}
+
     @property
     def is_state_based(self) -> bool:
         """No edge carries an acceptance mark."""

@@ -38,7 +38,16 @@ def reachable_part(aut: Automaton) -> Automaton:
 
 def scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
     """``(scc_of_state, accepting_scc)``: SCC index of each state and whether that SCC
-    holds a cycle visiting every acceptance set (finite words: a marked state)."""
+    holds a cycle visiting every acceptance set (finite words: a marked state).
+    Computed once per automaton (:attr:`Automaton.memo`); the lists are not to be
+    changed."""
+    found = aut.memo.get("scc_info")
+    if found is None:
+        found = aut.memo["scc_info"] = _scc_info(aut)
+    return found
+
+
+def _scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
     comps = aut.sccs()  # without networkx: the translator's hot path
     scc_of = [0] * aut.num_states
     for i, comp in enumerate(comps):

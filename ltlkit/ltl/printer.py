@@ -128,6 +128,16 @@ def _prec(f: Formula) -> int:
 
 
 def _render(f: Formula, syn: Syntax) -> str:
+    if syn is not SPOT:
+        return _render_node(f, syn)
+    text = f.spot_text  # state names render the same subformulas over and over
+    if text is None:
+        text = _render_node(f, syn)
+        object.__setattr__(f, "spot_text", text)
+    return text
+
+
+def _render_node(f: Formula, syn: Syntax) -> str:
     op = f.op
     if op is Op.TRUE:
         return syn.true
