@@ -44,24 +44,29 @@ class Alternating:
     # For each state bit g: (number of states checked, bitset of the states f with f -> g).
     implied_by: dict[int, tuple[int, int]] = field(default_factory=dict)
 
-    def weaker(self, strong: int, weak: int) -> bool:
-        """Does the conjunction of the states ``strong`` imply that of ``weak``?"""
-        missing = weak & ~strong
-        if not missing:
-            return True
+    def implied_mask(self, g: int) -> int:
+        """The bitset of the states that imply state ``g`` (brought up to date with
+        the states added since it was last asked)."""
         if self.implication is None:
-            return False
-        for g in bits(missing):
-            checked, mask = self.implied_by.get(g, (0, 0))
-            if checked < len(self.states):
-                goal = self.states[g]
-                for f in range(checked, len(self.states)):
-                    if self.implication.implies(self.states[f], goal):
-                        mask |= 1 << f
-                self.implied_by[g] = (len(self.states), mask)
-            if not mask & strong:
-                return False
-        return True
+            return 1 << g
+        checked, mask = self.implied_by.get(g, (0, 1 << g))
+        if checked < len(self.states):
+            goal = self.states[g]
+            for f in range(checked, len(self.states)):
+                if f != g and self.implication.implies(self.states[f], goal):
+                    mask |= 1 << f
+            self.implied_by[g] = (len(self.states), mask)
+        return mask
+
+    def implied_closure(self, strong: int, among: int) -> int:
+        """``strong`` and the states of ``among`` that a state of ``strong`` implies: the
+        conjunction of ``strong`` implies that of any ``weak`` within ``among`` iff
+        ``weak & ~implied_closure(strong, among) == 0``."""
+        out = strong
+        for g in bits(among & ~strong):
+            if self.implied_mask(g) & strong:
+                out |= 1 << g
+        return out
 
     def bit(self, f: Formula) -> int:
         i = self.index.get(f)

@@ -156,7 +156,12 @@ def _edges_of_state(
     # better ones, which is what an accepting run needs (the argument of Gastin &
     # Oddoux's simplification, with implication in place of inclusion).  Only kept
     # edges restrict others, so no letter is lost; weak targets go first.
-    weakness = [sum(builder.weaker(t2, t) for _, t2, _, _ in items) for _, t, _, _ in items]
+    among = 0
+    for _, t, _, _ in items:
+        among |= t
+    # up[i]: the states item i's target implies, so "t_i implies t_j" is t_j & ~up[i] == 0.
+    up = [builder.implied_closure(t, among) for _, t, _, _ in items]
+    weakness = [sum(1 for u in up if t & ~u == 0) for _, t, _, _ in items]
     order = sorted(
         range(len(items)),
         key=lambda i: (
@@ -170,9 +175,10 @@ def _edges_of_state(
     kept_marks: list[int] = []
     for i in order:
         c, t, m, f = items[i]
+        up_t = up[i]
         empty = False
         for (c2, t2, _), m2 in zip(out, kept_marks, strict=True):
-            if f & t2 & ~m2 == 0 and sigma.overlaps(c, c2) and builder.weaker(t, t2):
+            if f & t2 & ~m2 == 0 and t2 & ~up_t == 0 and sigma.overlaps(c, c2):
                 c = sigma.diff(c, c2)
                 if sigma.is_false(c):
                     empty = True
