@@ -58,24 +58,21 @@ def direct_simulation(aut: Automaton) -> list[int]:
                 sim[p] |= 1 << q
 
     false = sigma.false
-
-    def matched(p: int, q: int) -> bool:
-        for label, marks, dst in out[p]:
-            better = sim[dst]
-            cover = false
-            for label2, marks2, dst2 in out[q]:
-                if marks & ~marks2 == 0 and better >> dst2 & 1:
-                    cover = disj(cover, label2)
-            if disj(label, cover) != cover:  # some letter of label is not covered
-                return False
-        return True
-
     work = deque((p, q) for p in range(n) for q in range(n) if q != p and sim[p] >> q & 1)
     queued = [sim[p] & ~(1 << p) for p in range(n)]
     while work:
         p, q = work.popleft()
         queued[p] &= ~(1 << q)
-        if matched(p, q):
+        out_q = out[q]
+        for label, marks, dst in out[p]:  # is every edge of p matched by edges of q?
+            better = sim[dst]
+            cover = false
+            for label2, marks2, dst2 in out_q:
+                if better >> dst2 & 1 and not marks & ~marks2:
+                    cover = disj(cover, label2)
+            if disj(label, cover) != cover:  # some letter of label is not covered
+                break
+        else:
             continue
         sim[p] &= ~(1 << q)
         for p2 in preds[p]:
