@@ -58,15 +58,11 @@ class Alternating:
             self.implied_by[g] = (len(self.states), mask)
         return mask
 
-    def implied_closure(self, strong: int, among: int) -> int:
-        """``strong`` and the states of ``among`` that a state of ``strong`` implies: the
-        conjunction of ``strong`` implies that of any ``weak`` within ``among`` iff
-        ``weak & ~implied_closure(strong, among) == 0``."""
-        out = strong
-        for g in bits(among & ~strong):
-            if self.implied_mask(g) & strong:
-                out |= 1 << g
-        return out
+    def implied_masks(self, among: int) -> list[tuple[int, int]]:
+        """``(1 << g, implied_mask(g))`` for each state ``g`` of ``among``: with
+        :func:`closure`, the conjunction of ``strong`` implies that of any ``weak``
+        within ``among`` iff ``weak & ~closure(strong, masks) == 0``."""
+        return [(1 << g, self.implied_mask(g)) for g in bits(among)]
 
     def bit(self, f: Formula) -> int:
         i = self.index.get(f)
@@ -155,6 +151,16 @@ class Alternating:
         if not targets:
             return "true"
         return to_spot(And(*(self.states[i] for i in bits(targets))))
+
+
+def closure(strong: int, masks: list[tuple[int, int]]) -> int:
+    """``strong`` and every state ``g`` of ``masks`` (pairs ``(1 << g, implied_mask(g))``
+    from :meth:`Alternating.implied_masks`) that a state of ``strong`` implies."""
+    out = strong
+    for bit, mask in masks:
+        if mask & strong:
+            out |= bit
+    return out
 
 
 def fulfil(trans: Iterable[Trans], me: int) -> list[Trans]:

@@ -49,6 +49,7 @@ from ltlkit.translation.alternating import (
     MAX_CROSSED_GF,
     Alternating,
     Trans,
+    closure,
     one_at_a_time,
     postponed,
     product_of,
@@ -160,7 +161,8 @@ def _edges_of_state(
     for _, t, _, _ in items:
         among |= t
     # up[i]: the states item i's target implies, so "t_i implies t_j" is t_j & ~up[i] == 0.
-    up = [builder.implied_closure(t, among) for _, t, _, _ in items]
+    masks = builder.implied_masks(among)
+    up = [closure(t, masks) for _, t, _, _ in items]
     weakness = [sum(1 for u in up if t & ~u == 0) for _, t, _, _ in items]
     order = sorted(
         range(len(items)),
