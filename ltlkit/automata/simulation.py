@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections import deque
 
-from ltlkit.automata.alphabet import Label
+from ltlkit.automata.alphabet import Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 
@@ -50,12 +50,20 @@ def direct_simulation(aut: Automaton) -> list[int]:
     preds: list[set[int]] = [set() for _ in range(n)]
     for e in aut.edges:
         preds[e.dst].add(e.src)
-    enabled = [sigma.disj_all(label for label, _, _ in out[p]) for p in range(n)]
-    sim = [0] * n
+    # The first approximation: q has at least p's state marks and letters.  States
+    # are grouped by the two, so the check runs once per pair of groups.
+    groups: dict[tuple[int, object], int] = {}
     for p in range(n):
-        for q in range(n):
-            if sm[p] & ~sm[q] == 0 and sigma.implies(enabled[p], enabled[q]):
-                sim[p] |= 1 << q
+        key = (sm[p], sigma.disj_all(label for label, _, _ in out[p]))
+        groups[key] = groups.get(key, 0) | 1 << p
+    sim = [0] * n
+    for (marks, enabled), members in groups.items():
+        above = 0
+        for (marks2, enabled2), members2 in groups.items():
+            if marks & ~marks2 == 0 and sigma.implies(enabled, enabled2):
+                above |= members2
+        for p in bits(members):
+            sim[p] = above
 
     false = sigma.false
     work = deque((p, q) for p in range(n) for q in range(n) if q != p and sim[p] >> q & 1)
