@@ -69,15 +69,16 @@ class Automaton:
             if not 0 <= q < n:
                 raise AutomatonError(f"initial state {q} is not a state (0..{n - 1})")
         allowed = (1 << self.num_sets) - 1 if self.semantics == "omega" else 0
-        sigma = self.alphabet
+        is_edge_label = self.alphabet.is_edge_label
         for e in self.edges:
-            if not (0 <= e.src < n and 0 <= e.dst < n):
-                raise AutomatonError(f"edge {e.src} -> {e.dst} names a state outside 0..{n - 1}")
-            if not sigma.is_edge_label(e.label):
-                raise AutomatonError(f"edge {e.src} -> {e.dst} has an empty or foreign label")
-            if e.marks & ~allowed:
+            src, label, dst, marks = e
+            if not (0 <= src < n and 0 <= dst < n):
+                raise AutomatonError(f"edge {src} -> {dst} names a state outside 0..{n - 1}")
+            if not is_edge_label(label):
+                raise AutomatonError(f"edge {src} -> {dst} has an empty or foreign label")
+            if marks & ~allowed:
                 raise AutomatonError(
-                    f"edge {e.src} -> {e.dst} marks a set outside 0..{self.num_sets - 1}"
+                    f"edge {src} -> {dst} marks a set outside 0..{self.num_sets - 1}"
                 )
         state_allowed = allowed if self.semantics == "omega" else 1
         for q, m in enumerate(self.state_marks):
