@@ -57,49 +57,16 @@ def degeneralize(aut: Automaton) -> Automaton:
             level += 1
         return level
 
-    def entry_level(q: int, level: int, e: Edge) -> int:
+    def move(e: Edge, level: int) -> tuple[int, int]:
         if not accepting[scc_of[e.dst]]:
-            return 0
+            return 0, 0
         if scc_of[e.src] != scc_of[e.dst]:
-            return k
-        return step(level, aut.visited_sets(e))
+            return k, 0
+        return step(level, aut.visited_sets(e)), 0
 
     start = [(q, k if accepting[scc_of[q]] else 0) for q in aut.initial]
-    number: dict[tuple[int, int], int] = {}
-    order: list[tuple[int, int]] = []
-    for s in start:
-        if s not in number:
-            number[s] = len(order)
-            order.append(s)
-    edges: list[Edge] = []
-    i = 0
-    while i < len(order):
-        q, level = order[i]
-        for e in aut.out[q]:
-            target = (e.dst, entry_level(q, level, e))
-            if target not in number:
-                number[target] = len(order)
-                order.append(target)
-            edges.append(Edge(i, e.label, number[target], 0))
-        i += 1
-    names = None
-    if aut.state_names is not None:
-        names = tuple(
-            aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] and k > 1 else "")
-            for q, lv in order
-        )
-    initial, edges = _enter_reached_copies(
-        [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
-    )
-    return reachable_part(
-        aut.replace(
-            num_states=len(order),
-            initial=tuple(initial),
-            edges=tuple(edges),
-            num_sets=1,
-            state_marks=tuple(1 if lv == k else 0 for _, lv in order),
-            state_names=names,
-        )
+    return _counter_automaton(
+        aut, start, move, lambda level: 1 if level == k else 0, k > 1, scc_of, accepting
     )
 
 
@@ -131,7 +98,27 @@ def degeneralize_tba(aut: Automaton) -> Automaton:
             level += 1  # its marks to the next one, which it cannot complete alone
         return min(level, k - 1), 1
 
+    def move(e: Edge, level: int) -> tuple[int, int]:
+        if scc_of[e.src] == scc_of[e.dst] and accepting[scc_of[e.src]]:
+            return step(level, aut.visited_sets(e))
+        return 0, 0
+
     start = [(q, 0) for q in aut.initial]
+    return _counter_automaton(aut, start, move, lambda level: 0, True, scc_of, accepting)
+
+
+def _counter_automaton(
+    aut: Automaton,
+    start: list[tuple[int, int]],
+    move: Callable[[Edge, int], tuple[int, int]],
+    state_mark: Callable[[int], int],
+    show_levels: bool,
+    scc_of: list[int],
+    accepting: list[bool],
+) -> Automaton:
+    """The one-set automaton on the pairs ``(state, level)`` reachable from ``start``:
+    ``move(e, level)`` gives the level after edge ``e`` and the edge's mark,
+    ``state_mark(level)`` a copy's mark; then :func:`_enter_reached_copies`."""
     number: dict[tuple[int, int], int] = {}
     order: list[tuple[int, int]] = []
     for s in start:
@@ -143,11 +130,7 @@ def degeneralize_tba(aut: Automaton) -> Automaton:
     while i < len(order):
         q, level = order[i]
         for e in aut.out[q]:
-            inside = scc_of[e.src] == scc_of[e.dst]
-            if inside and accepting[scc_of[q]]:
-                level2, mark = step(level, aut.visited_sets(e))
-            else:
-                level2, mark = 0, 0
+            level2, mark = move(e, level)
             target = (e.dst, level2)
             if target not in number:
                 number[target] = len(order)
@@ -157,7 +140,8 @@ def degeneralize_tba(aut: Automaton) -> Automaton:
     names = None
     if aut.state_names is not None:
         names = tuple(
-            aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] else "") for q, lv in order
+            aut.state_label(q) + (f" [{lv}]" if accepting[scc_of[q]] and show_levels else "")
+            for q, lv in order
         )
     initial, edges = _enter_reached_copies(
         [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
@@ -168,7 +152,7 @@ def degeneralize_tba(aut: Automaton) -> Automaton:
             initial=tuple(initial),
             edges=tuple(edges),
             num_sets=1,
-            state_marks=(0,) * len(order),
+            state_marks=tuple(state_mark(lv) for _, lv in order),
             state_names=names,
         )
     )
