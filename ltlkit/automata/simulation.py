@@ -28,6 +28,7 @@ from collections import deque
 
 from ltlkit.automata.alphabet import Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.bisimulation import quotient
 from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 
 __all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simulation_reduce"]
@@ -168,7 +169,14 @@ def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Autom
     while aut.num_states <= MAX_SIMULATION_STATES:
         before = (aut.num_states, len(aut.edges), aut.num_sets)
         normal = normalize_transient_marks(aut, transient="none")
-        reduced = simulation_quotient(normal)
+        # On a deterministic automaton each edge can only be matched by the one edge
+        # of the other state on each letter, so mutual direct simulation is
+        # bisimulation, and no two edges of a state share a letter to prune: the
+        # bisimulation quotient is the same result, without the quadratic fixpoint.
+        if normal.is_deterministic:
+            reduced = quotient(normal)
+        else:
+            reduced = simulation_quotient(normal)
         if reduced is normal:
             break
         aut = reduce_automaton(reduced, keep_acceptance=keep_acceptance)
