@@ -122,3 +122,16 @@ def automata(
         state_names=state_names,
         name=name,
     )
+
+
+def made_deterministic(aut: Automaton) -> Automaton:
+    """``aut`` with each state's edges cut down to the letters no earlier edge took."""
+    sigma = aut.alphabet
+    edges = []
+    seen = [sigma.false] * aut.num_states
+    for e in aut.edges:
+        label = sigma.diff(e.label, seen[e.src])
+        if not sigma.is_false(label):
+            seen[e.src] = sigma.disj(seen[e.src], label)
+            edges.append(e._replace(label=label))
+    return aut.replace(edges=tuple(edges))

@@ -22,10 +22,13 @@ from ltlkit.automata.compose import product
 from ltlkit.automata.cosimulation import cosimulation, cosimulation_quotient, iterated_simulations
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.simulation import mutual_classes
+from ltlkit.automata.trim import reachable_part
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.degeneralize import degeneralize
 from ltlkit.translation.tableau import translate_tgba
+from tests.automaton_strategies import automata, made_deterministic
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(
@@ -105,3 +108,15 @@ def test_two_states_entered_alike_are_merged() -> None:
     sim = cosimulation(aut)
     assert sim[1] >> 2 & 1 and sim[2] >> 1 & 1 and not sim[0] >> 1 & 1
     assert cosimulation_quotient(aut).num_states == 2
+
+
+@SETTINGS
+@given(automata(max_states=6, max_edges=14, num_sets=None, state_based=None))
+def test_no_two_reachable_states_of_a_deterministic_automaton_co_simulate(
+    aut: Automaton,
+) -> None:
+    # cosimulation_quotient relies on it to leave deterministic automata alone.
+    det = reachable_part(made_deterministic(aut))
+    assert det.is_deterministic
+    classes, reps = mutual_classes(cosimulation(det))
+    assert len(reps) == det.num_states

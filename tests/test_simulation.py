@@ -28,7 +28,7 @@ from ltlkit.ltl.semantics import Lasso
 from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.degeneralize import degeneralize
 from ltlkit.translation.tableau import translate_tgba
-from tests.automaton_strategies import automata
+from tests.automaton_strategies import automata, made_deterministic
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(
@@ -132,19 +132,6 @@ def test_a_transient_initial_state_merges_into_its_successor() -> None:
         assert accepts(small, word) == accepts(aut, word) == (no not in word.cycle)
 
 
-def _deterministic(aut: Automaton) -> Automaton:
-    """``aut`` with each state's edges cut down to the letters no earlier edge took."""
-    sigma = aut.alphabet
-    edges = []
-    seen = [sigma.false] * aut.num_states
-    for e in aut.edges:
-        label = sigma.diff(e.label, seen[e.src])
-        if not sigma.is_false(label):
-            seen[e.src] = sigma.disj(seen[e.src], label)
-            edges.append(e._replace(label=label))
-    return aut.replace(edges=tuple(edges))
-
-
 def _partition(cls: list[int]) -> set[frozenset[int]]:
     return {frozenset(q for q, c in enumerate(cls) if c == k) for k in set(cls)}
 
@@ -153,7 +140,7 @@ def _partition(cls: list[int]) -> set[frozenset[int]]:
 @given(automata(max_states=6, max_edges=14, num_sets=None, state_based=None))
 def test_on_a_deterministic_automaton_mutual_simulation_is_bisimulation(aut: Automaton) -> None:
     # simulation_reduce relies on it to skip the fixpoint on deterministic automata.
-    det = _deterministic(aut)
+    det = made_deterministic(aut)
     assert det.is_deterministic
     classes, _ = mutual_classes(direct_simulation(det))
     assert _partition(classes) == _partition(signature_classes(det))

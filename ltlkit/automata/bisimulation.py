@@ -85,7 +85,8 @@ def signature_classes(aut: Automaton) -> list[int]:
 
     The initial partition puts together the states with the same state marks; a
     round splits a class by the signature of each state: for each (class of the
-    target, edge marks), the union of the labels of the edges towards it.  Two
+    target, sets the edge visits: its marks and its source's), the union of the
+    labels of the edges towards it.  Two
     states whose edges cover the same letters towards the same classes with the
     same marks stay together even when their edges are split differently.  For an
     event automaton this is strong bisimulation with marking (a label is the set of
@@ -96,13 +97,14 @@ def signature_classes(aut: Automaton) -> list[int]:
     block = list(aut.state_marks)
     count = len(set(block))
     disj = aut.alphabet.disj
+    sm = aut.state_marks
     while True:
         sigs: dict[tuple[object, ...], int] = {}
         new = []
         for q in range(aut.num_states):
             grouped: dict[tuple[int, int], Any] = {}
             for e in aut.out[q]:
-                key = (block[e.dst], e.marks)
+                key = (block[e.dst], e.marks | sm[q])  # the sets the edge visits
                 grouped[key] = disj(grouped[key], e.label) if key in grouped else e.label
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))

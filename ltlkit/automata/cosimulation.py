@@ -47,6 +47,10 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
     """The quotient of ``aut`` by mutual cosimulation (every member's edges kept)."""
     if aut.semantics != "omega" or aut.num_states < 2:
         return aut
+    if aut.is_deterministic:
+        # Each reachable state is reached by one run per word, so two reachable
+        # states never co-simulate each other: nothing to merge (property-tested).
+        return aut
     n = aut.num_states
     cls, reps = mutual_classes(cosimulation(aut))
     if len(reps) == n:
