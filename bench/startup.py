@@ -6,7 +6,8 @@ Prints the wall-time medians of ``python -c pass``, ``ltlkit --help`` and
 ``ltlkit translate a`` (each a fresh process, pinned to one core where the system
 allows it), then the time of one ``ltlkit translate -F FILE`` process over
 ``--count`` seeded random formulas (size 15, 4 atoms: ``bench/randformulas.py``).
-Targets: 0.25 s for the two commands, 5 s for the file.  See ``docs/cli.md``.
+Targets: 0.25 s for the two commands, 5 s for the file.  The commands run with
+bytecode caching on, as an installed package has it.  See ``docs/cli.md``.
 """
 
 from __future__ import annotations
@@ -40,12 +41,19 @@ def _cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
+#: The children run with bytecode caching on, as an installed package has it: with
+#: ``PYTHONDONTWRITEBYTECODE`` set, every start would compile every module again.
+CHILD_ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def _wall(argv: list[str], runs: int) -> tuple[float, float]:
     """Median wall time and median CPU time (user + system) of ``runs`` processes."""
     walls, cpus = [], []
     for _ in range(runs):
         start, cpu = time.perf_counter(), _cpu()
-        subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        subprocess.run(
+            argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, env=CHILD_ENV
+        )
         walls.append(time.perf_counter() - start)
         cpus.append(_cpu() - cpu)
     return statistics.median(walls), statistics.median(cpus)
@@ -65,7 +73,9 @@ def report(runs: int, count: int) -> None:
     pin = _one_core()
     py = [*pin, sys.executable]
     cli = [*py, "-m", "ltlkit"]
-    _wall([*cli, "translate", "a"], 1)  # warm the parser cache and the OS file cache
+    _wall([*cli, "translate", "a"], 1)  # warm the parser, bytecode and OS file caches
+    if "PYTHONDONTWRITEBYTECODE" in os.environ:
+        print("(PYTHONDONTWRITEBYTECODE is set here; the commands ran without it)")
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(
         f"startup, medians of {runs} runs{' on one core' if pin else ''} "
