@@ -224,14 +224,18 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
     items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
     kept: list[Trans] = []
     for c, t, f in items:
-        if any(t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2) for c2, t2, f2 in kept):
-            continue
-        kept = [
-            (c2, t2, f2)
-            for c2, t2, f2 in kept
-            if not (t & ~t2 == 0 and f2 & ~f & t == 0 and implies(c2, c))
-        ]
-        kept.append((c, t, f))
+        for c2, t2, f2 in kept:
+            if t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2):
+                break  # dominated by a kept transition
+        else:
+            # A kept transition has no more targets than this one (the order), so
+            # this one can only dominate those with exactly its targets.
+            kept = [
+                (c2, t2, f2)
+                for c2, t2, f2 in kept
+                if not (t2 == t and f2 & ~f & t == 0 and implies(c2, c))
+            ]
+            kept.append((c, t, f))
     return kept
 
 
