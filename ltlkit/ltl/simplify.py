@@ -111,10 +111,6 @@ def is_gf(f: Formula) -> bool:
 Rule = Callable[[Formula], Formula | None]
 
 
-def _temporal(f: Formula) -> bool:
-    return not f.is_boolean
-
-
 def _x_constant(f: Formula) -> Formula | None:
     """X true = true, X false = false."""
     if f.op is Op.X and f.args[0] in (TRUE, FALSE):
@@ -268,7 +264,7 @@ def _or_rules(f: Formula) -> Formula | None:
     xs = [x for x in f.args if x.op is Op.X]
     if fs and not xs:
         others = [x for x in f.args if x.op is not Op.F]
-        if others and all(_temporal(x) and is_suspendable(x) for x in others):
+        if others and all(not x.is_boolean and is_suspendable(x) for x in others):
             return F(Or(*(x.args[0] for x in fs), *others))
     if len(fs) < 2 and len(xs) < 2:
         return None
