@@ -114,9 +114,22 @@ def test_gf_is_not_an_obligation() -> None:
     sigma = Propositional(("a",))
     f = parse("GFa")
     aut = _tgba(f, sigma)
-    candidate = minimize_wdba(aut)
+    assert minimize_wdba(aut) is None  # the cycles on a and on !a disagree
+    candidate = minimize_wdba(aut, cycles=0)  # one cycle decides: a wrong candidate
     assert candidate is not None
     assert not equivalent(candidate, aut, _tgba(Not(f), sigma))
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]))
+def test_a_refuted_candidate_is_never_equivalent(f: Formula, kind: str) -> None:
+    sigma = _alphabet(kind)
+    aut = _tgba(f, sigma)
+    if minimize_wdba(aut) is not None:
+        return
+    unchecked = minimize_wdba(aut, cycles=0)
+    if unchecked is not None:  # refuted by a cycle, not too large: it must be wrong
+        assert not equivalent(unchecked, aut, _tgba(Not(f), sigma)), str(f)
 
 
 def test_the_subset_construction_is_complete_and_deterministic() -> None:

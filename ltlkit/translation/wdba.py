@@ -11,7 +11,10 @@ steps:
    SCC and goes round that cycle (Dax, Eisinger & Klaedtke, *Mechanizing the
    powerset construction for restricted classes of ω-automata*, ATVA 2007: for a
    WDBA-recognisable language every cycle of an SCC gives the same answer, and
-   the powerset automaton so labelled recognises the language);
+   the powerset automaton so labelled recognises the language).  A few more
+   cycles of each SCC are tried: one with another answer is a word on which the
+   candidate would be wrong, so the language is refused at once (on the random
+   formulas of ``bench/``, this spares most of the automata of negations);
 3. Löding's minimisation (*Efficient minimization of deterministic weak
    ω-automata*, IPL 79, 2001): a maximal colouring of the complete automaton,
    non-increasing along edges, even exactly on accepting SCCs, after which the
@@ -124,8 +127,12 @@ def _scc_index(det: _Det) -> tuple[list[int], int]:
     return of, len(comps)
 
 
-def _cycle_word(det: _Det, scc_of: list[int], target: int, sigma: Alphabet) -> Lasso:
-    """A word reaching ``target`` from state 0 and then going round a cycle of its SCC."""
+def _cycle_word(
+    det: _Det, scc_of: list[int], target: int, sigma: Alphabet, first: tuple[int, int] | None = None
+) -> Lasso:
+    """A word reaching ``target`` from state 0 and then going round a cycle of its SCC
+    (the shortest one, or the shortest that starts with ``first``: a letter and the
+    successor it leads to)."""
 
     def path(start: int, goal: int, inside: int | None) -> list[int]:
         # Breadth-first; ``start`` is left unseen when it is the goal (a non-empty cycle).
@@ -152,7 +159,11 @@ def _cycle_word(det: _Det, scc_of: list[int], target: int, sigma: Alphabet) -> L
         raise AssertionError("the goal is reachable")
 
     prefix = [] if target == 0 else path(0, target, None)
-    return Lasso(tuple(prefix), tuple(path(target, target, scc_of[target])))
+    if first is None:
+        return Lasso(tuple(prefix), tuple(path(target, target, scc_of[target])))
+    letter, d = first
+    back = [] if d == target else path(d, target, scc_of[target])
+    return Lasso(tuple(prefix), (letter, *back))
 
 
 def _colours(det: _Det, accepting_scc: list[bool], scc_of: list[int], count: int) -> list[int]:
@@ -197,13 +208,58 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
         block, count = new, len(sigs)
 
 
-def minimize_wdba(aut: Automaton, max_states: int = 256) -> Automaton | None:
+#: Cycles tried per SCC of the subset construction by :func:`_disagreeing_cycle`.
+CYCLES_PER_SCC = 16
+
+
+def _disagreeing_cycle(
+    aut: Automaton,
+    sets: list[frozenset[int]],
+    det: _Det,
+    scc_of: list[int],
+    accepting: list[bool],
+    cycles: int,
+) -> bool:
+    """Does some cycle of an SCC get another verdict from ``aut`` than the one that
+    decided the SCC?  Then ``L(aut)`` is not what the subset construction recognises
+    (that word is a counterexample), and the candidate is refuted without the
+    automaton of the negation.
+
+    Up to ``cycles`` cycles per SCC are tried, in rounds over its edges: each starts
+    with one edge of the SCC, on a letter that one edge of the original automaton
+    takes there (so that the runs' marks vary), and returns by a shortest path."""
+    sigma = aut.alphabet
+    starts: list[list[tuple[int, int, int, int]]] = [[] for _ in accepting]
+    for q, row in enumerate(det):
+        c = scc_of[q]
+        for label, d in row:
+            if scc_of[d] != c:
+                continue
+            letters = []
+            for e in (e for p in sets[q] for e in aut.out[p]):
+                inside = sigma.conj(label, e.label)
+                if not sigma.is_false(inside):
+                    letters.append(sigma.pick(inside))
+            for rank, letter in enumerate(dict.fromkeys(letters or [sigma.pick(label)])):
+                starts[c].append((rank, q, letter, d))
+    for c, tried in enumerate(starts):
+        chosen = sorted(tried)[:cycles]
+        words = {_cycle_word(det, scc_of, q, sigma, first=(x, d)) for _, q, x, d in chosen}
+        if any(accepts(aut, word) != accepting[c] for word in words):
+            return True
+    return False
+
+
+def minimize_wdba(
+    aut: Automaton, max_states: int = 256, *, cycles: int = CYCLES_PER_SCC
+) -> Automaton | None:
     """The minimal WDBA of ``L(aut)`` *if that language is WDBA-recognisable*.
 
     The result is deterministic, has one acceptance set carried by the edges that
     leave accepting states, and no rejecting sink.  It is only a candidate: check
     it with :func:`equivalent`.  ``None`` when the subset construction exceeds
-    ``max_states`` states.
+    ``max_states`` states, or when one of ``cycles`` cycles tried per SCC shows that
+    the language is not the candidate's (:func:`_disagreeing_cycle`).
     """
     built = powerset(aut, max_states)
     if built is None:
@@ -219,6 +275,8 @@ def minimize_wdba(aut: Automaton, max_states: int = 256) -> Automaton | None:
         if not decided[c] and sets[q] and any(scc_of[d] == c for _, d in det[q]):
             decided[c] = True
             accepting[c] = accepts(aut, _cycle_word(det, scc_of, q, aut.alphabet))
+    if _disagreeing_cycle(aut, sets, det, scc_of, accepting, cycles):
+        return None
     colour = _colours(det, accepting, scc_of, count)
     sigma = aut.alphabet
     cls = _minimal_dfa_classes(det, [c % 2 == 0 for c in colour], sigma)
