@@ -22,7 +22,13 @@ from ltlkit.automata.bisimulation import signature_classes
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
-from ltlkit.automata.simulation import direct_simulation, mutual_classes, simulation_reduce
+from ltlkit.automata.simulation import (
+    _signature_simulation,
+    _worklist_simulation,
+    direct_simulation,
+    mutual_classes,
+    simulation_reduce,
+)
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.semantics import Lasso
 from ltlkit.ltl.simplify import nnf
@@ -71,6 +77,25 @@ def _is_direct_simulation(aut: Automaton, sim: list[int]) -> bool:
 def test_the_relation_is_a_direct_simulation(f: Formula, kind: str, ba: bool) -> None:
     aut = _automaton(f, kind, ba)
     assert _is_direct_simulation(aut, direct_simulation(aut))
+
+
+@SETTINGS
+@given(automata(max_states=7, max_edges=20, num_sets=None, state_based=None))
+def test_signatures_and_the_worklist_compute_the_same_relation(aut: Automaton) -> None:
+    # Two algorithms for one greatest fixpoint, checked against the definition too.
+    sim = _signature_simulation(aut)
+    assert sim == _worklist_simulation(aut)
+    assert _is_direct_simulation(aut, sim)
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]),
+       st.booleans())
+def test_signatures_and_the_worklist_agree_on_translated_automata(
+    f: Formula, kind: str, ba: bool
+) -> None:
+    aut = _automaton(f, kind, ba)
+    assert _signature_simulation(aut) == _worklist_simulation(aut), str(f)
 
 
 @SETTINGS

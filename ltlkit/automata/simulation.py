@@ -36,13 +36,125 @@ __all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simula
 #: Automata larger than this are left alone (the fixpoint is quadratic in states).
 MAX_SIMULATION_STATES = 400
 
+#: The largest signature (in bits) that :func:`_signature_simulation` builds.
+MAX_SIGNATURE_BITS = 1 << 16
+
 
 def direct_simulation(aut: Automaton) -> list[int]:
     """For each state ``p`` the bitset of the states ``q`` with ``p ≤ q``.
 
-    A pair is checked again only when a pair of successors of its two states has
-    just been removed (the usual worklist refinement of the greatest fixpoint).
+    By signatures (:func:`_signature_simulation`) when the labels are bitsets and a
+    signature fits in :data:`MAX_SIGNATURE_BITS` bits, else by a worklist of pairs
+    (:func:`_worklist_simulation`); the two give the same relation (property-tested).
     """
+    sigma = aut.alphabet
+    if sigma.symbolic:
+        return _worklist_simulation(aut)
+    bits_needed = aut.num_states * (1 << aut.num_sets) * sigma.num_letters
+    if bits_needed > MAX_SIGNATURE_BITS:
+        return _worklist_simulation(aut)
+    return _signature_simulation(aut)
+
+
+def _first_approximation(aut: Automaton, enabled: list[Label]) -> list[int]:
+    """``q`` above ``p`` when it has at least ``p``'s state marks and letters
+    (``enabled``).  States are grouped by the two, so the check runs once per pair
+    of groups."""
+    sigma = aut.alphabet
+    sm = aut.state_marks
+    groups: dict[tuple[int, object], int] = {}
+    for p in range(aut.num_states):
+        key = (sm[p], enabled[p])
+        groups[key] = groups.get(key, 0) | 1 << p
+    sim = [0] * aut.num_states
+    for (marks, letters), members in groups.items():
+        above = 0
+        for (marks2, letters2), members2 in groups.items():
+            if marks & ~marks2 == 0 and sigma.implies(letters, letters2):
+                above |= members2
+        for p in bits(members):
+            sim[p] = above
+    return sim
+
+
+def _submask_shifts(marks: int, width: int) -> tuple[int, ...]:
+    """``s * width`` for every subset ``s`` of ``marks`` (the empty one included)."""
+    shifts = []
+    s = marks
+    while True:
+        shifts.append(s * width)
+        if s == 0:
+            return tuple(shifts)
+        s = (s - 1) & marks
+
+
+def _signature_simulation(aut: Automaton) -> list[int]:
+    """:func:`direct_simulation` on bitset labels, by signatures of big integers.
+
+    With ``K = 2**num_sets`` and ``L`` letters, bit ``(r*K + S)*L + a`` of the
+    signature of ``q`` says: ``q`` has an edge on letter ``a``, with at least the
+    marks ``S``, to a state that simulates ``r``.  The requirement of ``p`` has bit
+    ``(d*K + M)*L + a`` for each of its edges ``(a, M, d)``.  Then ``q`` still
+    simulates ``p`` iff the requirement of ``p`` lies within the signature of ``q``:
+    one integer operation per pair.  Only the signatures of the predecessors of a
+    state that lost a simulated state are computed again, until nothing changes.
+    """
+    n = aut.num_states
+    sm = aut.state_marks
+    width = aut.alphabet.num_letters
+    stride = (1 << aut.num_sets) * width  # the bits of one state's block
+    out: list[list[tuple[Label, int, tuple[int, ...]]]] = [[] for _ in range(n)]
+    enabled = [0] * n
+    req = [0] * n
+    preds = [0] * n
+    shifts_of: dict[int, tuple[int, ...]] = {}
+    for src, label, dst, marks in aut.edges:
+        m = marks | sm[src]
+        shifts = shifts_of.get(m)
+        if shifts is None:
+            shifts = shifts_of[m] = _submask_shifts(m, width)
+        out[src].append((label, dst, shifts))
+        enabled[src] |= label
+        req[src] |= label << (dst * stride + m * width)
+        preds[dst] |= 1 << src
+    sim = _first_approximation(aut, enabled)
+    spread = [0] * n  # spread[d]: bit r*stride for each state r that d simulates
+    for r in range(n):
+        for d in bits(sim[r]):
+            spread[d] |= 1 << (r * stride)
+    sig = [0] * n
+    dirty = (1 << n) - 1  # the states whose signature is computed again
+    while True:
+        for q in bits(dirty):
+            s = 0
+            for label, d, shifts in out[q]:
+                block = label * spread[d]  # label copied into the block of each r
+                for shift in shifts:
+                    s |= block << shift
+            sig[q] = s
+        changed = 0
+        for p in range(n):
+            need = req[p]
+            x = sim[p] & dirty & ~(1 << p)
+            while x:
+                low = x & -x
+                x ^= low
+                q = low.bit_length() - 1
+                if need & ~sig[q]:
+                    sim[p] &= ~low
+                    spread[q] &= ~(1 << (p * stride))
+                    changed |= low
+        if not changed:
+            return sim
+        dirty = 0
+        for q in bits(changed):
+            dirty |= preds[q]
+
+
+def _worklist_simulation(aut: Automaton) -> list[int]:
+    """:func:`direct_simulation` for any label algebra: a pair is checked again only
+    when a pair of successors of its two states has just been removed (the usual
+    worklist refinement of the greatest fixpoint)."""
     n = aut.num_states
     sm = aut.state_marks
     sigma = aut.alphabet
@@ -51,20 +163,8 @@ def direct_simulation(aut: Automaton) -> list[int]:
     preds: list[set[int]] = [set() for _ in range(n)]
     for e in aut.edges:
         preds[e.dst].add(e.src)
-    # The first approximation: q has at least p's state marks and letters.  States
-    # are grouped by the two, so the check runs once per pair of groups.
-    groups: dict[tuple[int, object], int] = {}
-    for p in range(n):
-        key = (sm[p], sigma.disj_all(label for label, _, _ in out[p]))
-        groups[key] = groups.get(key, 0) | 1 << p
-    sim = [0] * n
-    for (marks, enabled), members in groups.items():
-        above = 0
-        for (marks2, enabled2), members2 in groups.items():
-            if marks & ~marks2 == 0 and sigma.implies(enabled, enabled2):
-                above |= members2
-        for p in bits(members):
-            sim[p] = above
+    enabled = [sigma.disj_all(label for label, _, _ in out[p]) for p in range(n)]
+    sim = _first_approximation(aut, enabled)
 
     false = sigma.false
     work = deque((p, q) for p in range(n) for q in range(n) if q != p and sim[p] >> q & 1)
