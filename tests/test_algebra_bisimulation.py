@@ -11,11 +11,18 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import bisimulation_classes, quotient, signature_classes
+from ltlkit.automata.bisimulation import (
+    REDUCED,
+    bisimulation_classes,
+    quotient,
+    signature_classes,
+)
 from ltlkit.automata.bisimulation_game import bisimilar
 from ltlkit.automata.lts import LTS
 from ltlkit.automata.minimize import minimize
+from ltlkit.automata.reduce import merge_parallel_edges
 from ltlkit.automata.refinement import coarsest_partition, hopcroft, valmari
+from tests.automaton_strategies import automata
 from tests.event_automata_strategies import (
     all_words,
     deterministic_event_automata,
@@ -149,6 +156,19 @@ def test_quotient_is_bisimilar_and_has_no_bisimilar_states(a: Automaton) -> None
     assert bisimilar(a, q).holds
     classes = bisimulation_classes(q)
     assert classes == list(range(q.num_states))
+
+
+@SETTINGS
+@given(automata(max_states=6, max_edges=14, num_sets=None, state_based=None))
+def test_an_omega_quotient_is_known_to_be_reduced(a: Automaton) -> None:
+    # quotient() records that its result has no bisimilar states and returns such an
+    # automaton as it is: the record must be true.
+    q = quotient(a)
+    assert q.memo.get(REDUCED)
+    assert signature_classes(q) == list(range(q.num_states))
+    assert quotient(q) is q
+    merged = merge_parallel_edges(q)  # keeps the fact: it must stay true
+    assert signature_classes(merged) == list(range(merged.num_states))
 
 
 # Verdicts --------------------------------------------------------------------------

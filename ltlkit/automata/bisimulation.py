@@ -24,7 +24,11 @@ from ltlkit.automata.automaton import Automaton, Edge
 if TYPE_CHECKING:
     from ltlkit.automata.lts import LTS
 
-__all__ = ["bisimulation_classes", "quotient", "signature_classes"]
+__all__ = ["bisimulation_classes", "quotient", "signature_classes", "REDUCED"]
+
+#: The :attr:`~ltlkit.automata.automaton.Automaton.memo` key of the fact "no two states
+#: are bisimilar" (set on each quotient, so that reducing it again costs nothing).
+REDUCED = "bisimulation_reduced"
 
 
 def bisimulation_classes(aut: Automaton | LTS, *, max_rounds: int = 8) -> list[int]:
@@ -68,7 +72,11 @@ def quotient(aut: Automaton | LTS) -> Automaton:
     nondeterministic.
     """
     if isinstance(aut, Automaton) and not _is_event_automaton(aut):
-        return _labelled_quotient(aut, signature_classes(aut))
+        if aut.memo.get(REDUCED):
+            return aut
+        result = _labelled_quotient(aut, signature_classes(aut))
+        result.memo[REDUCED] = True  # a quotient has no two bisimilar states
+        return result
     from ltlkit.automata.lts import as_lts
     from ltlkit.automata.quotient import quotient_by
 
@@ -94,18 +102,20 @@ def signature_classes(aut: Automaton) -> list[int]:
     ω-automaton, language preserving.  Labels are used only through the alphabet's
     ``disj`` and equality, so any label algebra of :mod:`ltlkit.automata.alphabet` serves.
     """
-    block = list(aut.state_marks)
+    sm = aut.state_marks
+    block = list(sm)
     count = len(set(block))
     disj = aut.alphabet.disj
-    sm = aut.state_marks
+    # Each state's edges as (target, the sets the edge visits: its marks and its source's, label).
+    outs = [[(e.dst, e.marks | sm[q], e.label) for e in edges] for q, edges in enumerate(aut.out)]
     while True:
         sigs: dict[tuple[object, ...], int] = {}
         new = []
-        for q in range(aut.num_states):
+        for q, edges in enumerate(outs):
             grouped: dict[tuple[int, int], Any] = {}
-            for e in aut.out[q]:
-                key = (block[e.dst], e.marks | sm[q])  # the sets the edge visits
-                grouped[key] = disj(grouped[key], e.label) if key in grouped else e.label
+            for dst, visited, label in edges:
+                key = (block[dst], visited)
+                grouped[key] = disj(grouped[key], label) if key in grouped else label
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
         if len(sigs) == count:

@@ -19,7 +19,7 @@ from typing import Literal
 
 from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import quotient
+from ltlkit.automata.bisimulation import REDUCED, quotient
 from ltlkit.automata.trim import scc_info, trim
 
 __all__ = [
@@ -53,6 +53,8 @@ def normalize_transient_marks(
         return e.marks if accepting[c] else 0
 
     edges = tuple(e if marks(e) == e.marks else e._replace(marks=marks(e)) for e in aut.edges)
+    if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
+        return aut
     return aut.replace(edges=edges)
 
 
@@ -66,7 +68,12 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
     if len(joined) == len(aut.edges):
         return aut
     edges = tuple(Edge(s, label, d, m) for (s, d, m), label in joined.items())
-    return aut.replace(edges=edges)
+    merged = aut.replace(edges=edges)
+    # The same graph, and the same signature of each state: these facts still hold.
+    for fact in ("scc_info", REDUCED):
+        if fact in aut.memo:
+            merged.memo[fact] = aut.memo[fact]
+    return merged
 
 
 def drop_redundant_sets(aut: Automaton) -> Automaton:
