@@ -222,21 +222,25 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
         key = (t, f)
         merged[key] = sigma.disj(merged[key], c) if key in merged else c
     items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
-    kept: list[Trans] = []
+    kept: list[Trans | None] = []  # None: dropped since
+    with_targets: dict[int, list[int]] = {}  # the positions in kept of each target set
     for c, t, f in items:
-        for c2, t2, f2 in kept:
-            if t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2):
-                break  # dominated by a kept transition
+        for x in kept:
+            if x is not None:
+                c2, t2, f2 = x
+                if t2 & ~t == 0 and f & ~f2 & t2 == 0 and implies(c, c2):
+                    break  # dominated by a kept transition
         else:
             # A kept transition has no more targets than this one (the order), so
             # this one can only dominate those with exactly its targets.
-            kept = [
-                (c2, t2, f2)
-                for c2, t2, f2 in kept
-                if not (t2 == t and f2 & ~f & t == 0 and implies(c2, c))
-            ]
+            same = with_targets.setdefault(t, [])
+            for i in same:
+                x = kept[i]
+                if x is not None and x[2] & ~f & t == 0 and implies(x[0], c):
+                    kept[i] = None
+            same.append(len(kept))
             kept.append((c, t, f))
-    return kept
+    return [x for x in kept if x is not None]
 
 
 def postponed(builder: Alternating, members: list[int]) -> set[int]:

@@ -23,6 +23,7 @@ from collections.abc import Callable
 
 from ltlkit.automata.alphabet import Alphabet
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, make
+from ltlkit.ltl.implication import Implication
 
 __all__ = ["simplify_by_containment", "unsatisfiable_over", "MAX_SIZE", "CHECK_MAX_STATES"]
 
@@ -32,9 +33,12 @@ MAX_SIZE = 20
 CHECK_MAX_STATES = 500
 
 
-def unsatisfiable_over(sigma: Alphabet) -> Callable[[Formula], bool]:
+def unsatisfiable_over(
+    sigma: Alphabet, implication: Implication | None = None
+) -> Callable[[Formula], bool]:
     """A test of unsatisfiability of NNF formulas over ``sigma`` by the translator's
-    own automata (False when the automaton grows beyond :data:`CHECK_MAX_STATES`)."""
+    own automata (False when the automaton grows beyond :data:`CHECK_MAX_STATES`),
+    sharing the translator's ``implication`` checker when given."""
     from ltlkit.automata.emptiness import is_empty
     from ltlkit.errors import LimitError
     from ltlkit.ltl.simplify import simplify
@@ -42,7 +46,13 @@ def unsatisfiable_over(sigma: Alphabet) -> Callable[[Formula], bool]:
 
     def empty(g: Formula) -> bool:
         try:
-            aut = translate_tgba(simplify(g), sigma, max_states=CHECK_MAX_STATES, names=False)
+            aut = translate_tgba(
+                simplify(g),
+                sigma,
+                max_states=CHECK_MAX_STATES,
+                names=False,
+                implication=implication,
+            )
         except LimitError:
             return False
         return is_empty(aut)

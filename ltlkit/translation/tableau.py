@@ -198,11 +198,15 @@ def translate_tgba(
     max_states: int = MAX_STATES,
     names: bool = True,
     progress: Callable[[int], None] | None = None,
+    implication: Implication | None = None,
 ) -> Automaton:
     """The TGBA of an NNF ``formula`` over ``alphabet``, before reduction (its states
     named by their obligations unless ``names`` is false; ``progress(1)`` after each
-    state is expanded)."""
-    builder = Alternating(alphabet, implication=Implication(alphabet))
+    state is expanded).  ``implication`` is a checker over ``alphabet`` to share
+    with other translations (its memo serves them all)."""
+    if implication is None:
+        implication = Implication(alphabet)
+    builder = Alternating(alphabet, implication=implication)
     # One initial state: the conjunction of obligations of the formula, or, for a
     # disjunction, the formula itself as a state (its transitions are δ(formula)).
     start = builder.bar(formula)
@@ -302,18 +306,27 @@ def translate(
     """
     f = parse(formula) if isinstance(formula, str) else formula
     sigma = make_alphabet(f, alphabet, events, symbolic_labels)
+    # One implication checker for every translation over sigma below.
+    implication = Implication(sigma)
     try:
         g = nnf(f)
         if simplify_formula:
-            g = simplify(simplify_by_containment(simplify(g), unsatisfiable_over(sigma)))
+            empty = unsatisfiable_over(sigma, implication)
+            g = simplify(simplify_by_containment(simplify(g), empty))
         tgba = reduce_automaton(
-            translate_tgba(g, sigma, max_states=max_states, progress=progress)
+            translate_tgba(
+                g, sigma, max_states=max_states, progress=progress, implication=implication
+            )
         )
         tgba = iterated_simulations(tgba)
 
         def negation() -> Automaton:  # built only if a check of postprocess needs it
             h = simplify(nnf(Not(f))) if simplify_formula else nnf(Not(f))
-            return reduce_automaton(translate_tgba(h, sigma, max_states=max_states, names=False))
+            return reduce_automaton(
+                translate_tgba(
+                    h, sigma, max_states=max_states, names=False, implication=implication
+                )
+            )
 
         return finish(nnf(f), tgba, kind, negation, max_states).replace(name=to_spot(f))
     except RecursionError:
