@@ -21,7 +21,12 @@ from ltlkit.ltl.formula import FALSE, TRUE, Formula
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
 from ltlkit.ltl.simplify import nnf, simplify
-from ltlkit.translation.containment import simplify_by_containment
+from ltlkit.translation.containment import (
+    PROBE_WORDS,
+    probe_words,
+    simplify_by_containment,
+    unsatisfiable_over,
+)
 from ltlkit.translation.tableau import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
@@ -65,3 +70,22 @@ def test_the_event_alphabet_decides_its_own_implications() -> None:
     assert _rewrite(parse("F(a & b) & G(a | b)"), events) is FALSE
     assert _rewrite(parse("F a & F b"), events) is parse("F a & F b")
     assert _rewrite(parse("F(a & b) & G(a | b)"), Propositional(("a", "b"))) is not FALSE
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=12), st.sampled_from(["propositional", "events"]))
+def test_the_unsatisfiability_test_agrees_with_emptiness(f: Formula, kind: str) -> None:
+    # unsatisfiable_over answers from probe words when one is a model: the answer
+    # must be the automaton's all the same.
+    sigma: Alphabet = Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
+    g = nnf(f)
+    assert unsatisfiable_over(sigma)(g) == is_empty(translate_tgba(simplify(g), sigma)), str(f)
+
+
+def test_the_probe_words_are_fixed_and_valid() -> None:
+    for sigma in (Propositional(ATOMS), Events(ATOMS), Propositional(("a",))):
+        words = probe_words(sigma)
+        assert words == probe_words(sigma)
+        assert len(set(words)) == len(words) == PROBE_WORDS
+        for w in words:
+            assert all(0 <= x < sigma.num_letters for x in w.prefix + w.cycle)

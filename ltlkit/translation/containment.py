@@ -11,8 +11,9 @@ an ``|`` whose negation is unsatisfiable is ``true`` and an ``&`` that is
 unsatisfiable is ``false`` (pairwise implications between operands were tried
 as well and gained nothing on the benchmark families, at twice the cost).
 
-Each check translates a small formula (no recursion into this module), over the
-alphabet of the formula being translated, so implications true of single events
+Each check first evaluates the formula on a few fixed words (a model found is
+the answer), and only then translates it (no recursion into this module), over
+the alphabet of the formula being translated, so implications true of single events
 count under the event alphabet.  Subformulas larger than :data:`MAX_SIZE` nodes
 are not checked.
 """
@@ -24,13 +25,47 @@ from collections.abc import Callable
 from ltlkit.automata.alphabet import Alphabet
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, make
 from ltlkit.ltl.implication import Implication
+from ltlkit.ltl.semantics import Lasso, satisfies
 
-__all__ = ["simplify_by_containment", "unsatisfiable_over", "MAX_SIZE", "CHECK_MAX_STATES"]
+__all__ = [
+    "simplify_by_containment",
+    "unsatisfiable_over",
+    "probe_words",
+    "MAX_SIZE",
+    "CHECK_MAX_STATES",
+    "PROBE_WORDS",
+]
 
 #: Largest subformula (in nodes) that a containment check is tried on.
 MAX_SIZE = 20
 #: Largest automaton built to decide one check.
 CHECK_MAX_STATES = 500
+
+#: Words tried on a formula before its automaton is built: one that satisfies it shows
+#: it satisfiable (717 of the 720 satisfiable checks on the random formulas of bench/).
+PROBE_WORDS = 32
+
+
+def probe_words(sigma: Alphabet, count: int = PROBE_WORDS) -> list[Lasso]:
+    """Up to ``count`` distinct fixed lasso words over ``sigma``: first each of the
+    first letters repeated forever, then prefixes of up to 2 letters and cycles of up
+    to 3 drawn by a linear congruential sequence (the same words on every run)."""
+    letters = sigma.num_letters
+    words = dict.fromkeys(Lasso((), (a,)) for a in range(min(letters, count // 2)))
+    state = 1
+
+    def draw(bound: int) -> int:
+        nonlocal state
+        state = (state * 1103515245 + 12345) % (1 << 31)
+        return (state >> 16) % bound
+
+    for _ in range(8 * count):
+        if len(words) >= count:
+            break
+        prefix = tuple(draw(letters) for _ in range(draw(3)))
+        cycle = tuple(draw(letters) for _ in range(1 + draw(3)))
+        words[Lasso(prefix, cycle)] = None
+    return list(words)
 
 
 def unsatisfiable_over(
@@ -44,7 +79,11 @@ def unsatisfiable_over(
     from ltlkit.ltl.simplify import simplify
     from ltlkit.translation.tableau import translate_tgba  # translate imports this module
 
+    words = probe_words(sigma)
+
     def empty(g: Formula) -> bool:
+        if any(satisfies(g, word, sigma) for word in words):
+            return False  # a model: no automaton needed
         try:
             aut = translate_tgba(
                 simplify(g),

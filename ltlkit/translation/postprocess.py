@@ -14,7 +14,8 @@ module picks what :func:`ltlkit.translation.tableau.translate` returns (see
   has fewer states, or as many and is deterministic where the other is not
   (determinism where it is free).  It is exact for syntactic obligation
   formulas; for any other formula it is kept only when both inclusions hold,
-  checked against the TGBA and against the automaton of the negation.
+  checked against the TGBA and against the automaton of the negation (built only
+  when no word of the candidate's accepting cycles refutes it first).
 """
 
 from __future__ import annotations
@@ -33,7 +34,12 @@ from ltlkit.translation.degeneralize import (
     permute_sets,
     smallest_degeneralization,
 )
-from ltlkit.translation.wdba import included, is_syntactic_obligation, minimize_wdba
+from ltlkit.translation.wdba import (
+    included,
+    is_syntactic_obligation,
+    minimize_wdba,
+    refuted_by_cycles,
+)
 
 __all__ = ["finish", "better", "WDBA_MAX_STATES", "TBA_ORDERED_SETS"]
 
@@ -116,6 +122,8 @@ def finish(
         return best
     if is_syntactic_obligation(nnf_formula):
         return shaped  # the subset construction is exact (Dax et al.), no check needed
-    if included(tgba, candidate) and included(candidate, negation(), disjoint=True):
+    if not included(tgba, candidate) or refuted_by_cycles(candidate, tgba):
+        return best
+    if included(candidate, negation(), disjoint=True):
         return shaped
     return best

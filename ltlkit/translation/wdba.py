@@ -11,10 +11,7 @@ steps:
    SCC and goes round that cycle (Dax, Eisinger & Klaedtke, *Mechanizing the
    powerset construction for restricted classes of ω-automata*, ATVA 2007: for a
    WDBA-recognisable language every cycle of an SCC gives the same answer, and
-   the powerset automaton so labelled recognises the language).  A few more
-   cycles of each SCC are tried: one with another answer is a word on which the
-   candidate would be wrong, so the language is refused at once (on the random
-   formulas of ``bench/``, this spares most of the automata of negations);
+   the powerset automaton so labelled recognises the language);
 3. Löding's minimisation (*Efficient minimization of deterministic weak
    ω-automata*, IPL 79, 2001): a maximal colouring of the complete automaton,
    non-increasing along edges, even exactly on accepting SCCs, after which the
@@ -24,6 +21,10 @@ Whether the language is an obligation at all is not decided here: the caller
 checks the result against the automata of the formula and of its negation
 (:func:`equivalent`), as Spot's ``minimize_obligation`` does, and keeps the
 original automaton when they differ or the subset construction grows too large.
+The inclusion that needs the negation is tried on a few words first
+(:func:`refuted_by_cycles`): on the random formulas of ``bench/``, a word of an
+accepting cycle that the original automaton rejects spares most of the automata
+of negations.
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ from ltlkit.ltl.semantics import Lasso
 __all__ = [
     "powerset",
     "minimize_wdba",
+    "refuted_by_cycles",
     "included",
     "equivalent",
     "is_syntactic_safety",
@@ -128,11 +130,16 @@ def _scc_index(det: _Det) -> tuple[list[int], int]:
 
 
 def _cycle_word(
-    det: _Det, scc_of: list[int], target: int, sigma: Alphabet, first: tuple[int, int] | None = None
+    det: _Det,
+    scc_of: list[int],
+    target: int,
+    sigma: Alphabet,
+    first: tuple[int, int] | None = None,
+    initial: int = 0,
 ) -> Lasso:
-    """A word reaching ``target`` from state 0 and then going round a cycle of its SCC
-    (the shortest one, or the shortest that starts with ``first``: a letter and the
-    successor it leads to)."""
+    """A word reaching ``target`` from ``initial`` and then going round a cycle of its
+    SCC (the shortest one, or the shortest that starts with ``first``: a letter and
+    the successor it leads to)."""
 
     def path(start: int, goal: int, inside: int | None) -> list[int]:
         # Breadth-first; ``start`` is left unseen when it is the goal (a non-empty cycle).
@@ -158,7 +165,7 @@ def _cycle_word(
                 queue.append(d)
         raise AssertionError("the goal is reachable")
 
-    prefix = [] if target == 0 else path(0, target, None)
+    prefix = [] if target == initial else path(initial, target, None)
     if first is None:
         return Lasso(tuple(prefix), tuple(path(target, target, scc_of[target])))
     letter, d = first
@@ -208,58 +215,61 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
         block, count = new, len(sigs)
 
 
-#: Cycles tried per SCC of the subset construction by :func:`_disagreeing_cycle`.
+#: Cycles tried per accepting SCC by :func:`refuted_by_cycles`.
 CYCLES_PER_SCC = 16
 
 
-def _disagreeing_cycle(
-    aut: Automaton,
-    sets: list[frozenset[int]],
-    det: _Det,
-    scc_of: list[int],
-    accepting: list[bool],
-    cycles: int,
-) -> bool:
-    """Does some cycle of an SCC get another verdict from ``aut`` than the one that
-    decided the SCC?  Then ``L(aut)`` is not what the subset construction recognises
-    (that word is a counterexample), and the candidate is refuted without the
-    automaton of the negation.
+def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES_PER_SCC) -> bool:
+    """Does ``aut`` reject a word that the weak deterministic ``candidate`` accepts, among
+    words that go round up to ``cycles`` cycles of each accepting SCC of ``candidate``?
 
-    Up to ``cycles`` cycles per SCC are tried, in rounds over its edges: each starts
-    with one edge of the SCC, on a letter that one edge of the original automaton
-    takes there (so that the runs' marks vary), and returns by a shortest path."""
+    True is a proof that ``L(candidate) ⊄ L(aut)`` (the word is a counterexample),
+    found without the automaton of the negation; False proves nothing.  The cycles
+    come in rounds over the edges of the SCC: each starts with one edge, on a letter
+    that one edge of ``aut`` also takes (so that the runs of ``aut`` vary), and
+    returns by a shortest path.
+    """
+    if not candidate.initial:
+        return False
+    init = candidate.initial[0]
     sigma = aut.alphabet
-    starts: list[list[tuple[int, int, int, int]]] = [[] for _ in accepting]
+    det: _Det = [[(e.label, e.dst) for e in edges] for edges in candidate.out]
+    scc_of, count = _scc_index(det)
+    accepting = [False] * count
+    for e in candidate.edges:
+        if scc_of[e.src] == scc_of[e.dst] and e.marks | candidate.state_marks[e.src]:
+            accepting[scc_of[e.src]] = True  # weak: one marked cycle edge marks them all
+    labels = list(dict.fromkeys(e.label for e in aut.edges))
+    starts: list[list[tuple[int, int, int, int]]] = [[] for _ in range(count)]
     for q, row in enumerate(det):
         c = scc_of[q]
+        if not accepting[c]:
+            continue
         for label, d in row:
             if scc_of[d] != c:
                 continue
-            letters = []
-            for e in (e for p in sets[q] for e in aut.out[p]):
-                inside = sigma.conj(label, e.label)
+            letters = [sigma.pick(label)]
+            for other in labels:
+                inside = sigma.conj(label, other)
                 if not sigma.is_false(inside):
                     letters.append(sigma.pick(inside))
-            for rank, letter in enumerate(dict.fromkeys(letters or [sigma.pick(label)])):
+            for rank, letter in enumerate(dict.fromkeys(letters)):
                 starts[c].append((rank, q, letter, d))
-    for c, tried in enumerate(starts):
+    for tried in starts:
         chosen = sorted(tried)[:cycles]
-        words = {_cycle_word(det, scc_of, q, sigma, first=(x, d)) for _, q, x, d in chosen}
-        if any(accepts(aut, word) != accepting[c] for word in words):
+        words = {_cycle_word(det, scc_of, q, sigma, (x, d), init) for _, q, x, d in chosen}
+        if not all(accepts(aut, word) for word in words):
             return True
     return False
 
 
-def minimize_wdba(
-    aut: Automaton, max_states: int = 256, *, cycles: int = CYCLES_PER_SCC
-) -> Automaton | None:
+def minimize_wdba(aut: Automaton, max_states: int = 256) -> Automaton | None:
     """The minimal WDBA of ``L(aut)`` *if that language is WDBA-recognisable*.
 
     The result is deterministic, has one acceptance set carried by the edges that
     leave accepting states, and no rejecting sink.  It is only a candidate: check
     it with :func:`equivalent`.  ``None`` when the subset construction exceeds
-    ``max_states`` states, or when one of ``cycles`` cycles tried per SCC shows that
-    the language is not the candidate's (:func:`_disagreeing_cycle`).
+    ``max_states`` states.
     """
     built = powerset(aut, max_states)
     if built is None:
@@ -275,8 +285,6 @@ def minimize_wdba(
         if not decided[c] and sets[q] and any(scc_of[d] == c for _, d in det[q]):
             decided[c] = True
             accepting[c] = accepts(aut, _cycle_word(det, scc_of, q, aut.alphabet))
-    if _disagreeing_cycle(aut, sets, det, scc_of, accepting, cycles):
-        return None
     colour = _colours(det, accepting, scc_of, count)
     sigma = aut.alphabet
     cls = _minimal_dfa_classes(det, [c % 2 == 0 for c in colour], sigma)
