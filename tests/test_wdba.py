@@ -23,7 +23,7 @@ from ltlkit.ltl.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.tableau import translate_tgba
-from ltlkit.translation.wdba import equivalent, minimize_wdba, powerset
+from ltlkit.translation.wdba import equivalent, minimize_wdba, powerset, refuted_by_cycles
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(
@@ -112,12 +112,15 @@ def test_minimal_sizes_of_known_obligations() -> None:
 
 def test_gf_is_not_an_obligation() -> None:
     sigma = Propositional(("a",))
-    f = parse("GFa")
-    aut = _tgba(f, sigma)
-    assert minimize_wdba(aut) is None  # the cycles on a and on !a disagree
-    candidate = minimize_wdba(aut, cycles=0)  # one cycle decides: a wrong candidate
-    assert candidate is not None
-    assert not equivalent(candidate, aut, _tgba(Not(f), sigma))
+    for text, accepting_cycle in (("GFa", False), ("GF!a", True)):
+        f = parse(text)
+        aut = _tgba(f, sigma)
+        candidate = minimize_wdba(aut)  # one cycle decides the SCC: a wrong candidate
+        assert candidate is not None
+        assert not equivalent(candidate, aut, _tgba(Not(f), sigma))
+        # Decided by its cycle on !a, the SCC of GF !a accepts; its cycle on a is
+        # then a counterexample.  That of GF a rejects: no accepting cycle to try.
+        assert refuted_by_cycles(candidate, aut) == accepting_cycle
 
 
 @SETTINGS
@@ -125,11 +128,21 @@ def test_gf_is_not_an_obligation() -> None:
 def test_a_refuted_candidate_is_never_equivalent(f: Formula, kind: str) -> None:
     sigma = _alphabet(kind)
     aut = _tgba(f, sigma)
-    if minimize_wdba(aut) is not None:
-        return
-    unchecked = minimize_wdba(aut, cycles=0)
-    if unchecked is not None:  # refuted by a cycle, not too large: it must be wrong
-        assert not equivalent(unchecked, aut, _tgba(Not(f), sigma)), str(f)
+    candidate = minimize_wdba(aut)
+    if candidate is not None and refuted_by_cycles(candidate, aut):
+        assert not equivalent(candidate, aut, _tgba(Not(f), sigma)), str(f)
+
+
+def test_an_equivalent_candidate_is_never_refuted() -> None:
+    sigma = Propositional(("p0", "p1"))
+    obligations = ("Fp0", "Gp0", "Fp0 -> (!p1 U p0)", "p0 U p1", "G(p0 -> G!p1)",
+                   "F(p0 & XXp1) | Gp1")
+    for text in obligations:
+        f = parse(text)
+        aut = _tgba(f, sigma)
+        candidate = minimize_wdba(aut)
+        assert candidate is not None and equivalent(candidate, aut, _tgba(Not(f), sigma))
+        assert not refuted_by_cycles(candidate, aut), text
 
 
 def test_the_subset_construction_is_complete_and_deterministic() -> None:
