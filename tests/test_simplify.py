@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Propositional
 from ltlkit.ltl.eventual import is_eventual, is_suspendable, is_universal
-from ltlkit.ltl.formula import F, Formula, G, Op
+from ltlkit.ltl.formula import F, Formula, G, Not, Op
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
 from ltlkit.ltl.simplify import nnf, simplify
@@ -140,6 +140,19 @@ def test_nnf_has_negations_on_atoms_only(f: Formula) -> None:
         assert node.op not in (Op.IMPLIES, Op.EQUIV, Op.XOR)
         if node.op is Op.NOT:
             assert node.args[0].op is Op.AP
+
+
+@settings(max_examples=300, deadline=None)
+@given(formulas(max_leaves=8), st.data())
+def test_the_kept_normal_forms_are_right(f: Formula, data: st.DataObject) -> None:
+    # nnf() keeps its results with the formulas (and marks each result its own
+    # normal form): a second call must give the same, and the form of the negation
+    # must be the negation.
+    g = nnf(f)
+    assert nnf(g) is g and nnf(f) is g
+    h = nnf(Not(f))
+    assert nnf(Not(f)) is h and nnf(h) is h
+    _equivalent_on(Not(f), h, data)
 
 
 @settings(max_examples=300, deadline=None)

@@ -91,7 +91,7 @@ class Formula:
 
     __slots__ = (
         "op", "args", "name", "key", "size", "_hash", "_boolean", "spot_text",
-        "simplified", "__weakref__",
+        "simplified", "nnf_of", "nnf_of_negation", "__weakref__",
     )
 
     op: Op
@@ -107,6 +107,10 @@ class Formula:
     #: What the rewriting rules of :mod:`ltlkit.ltl.simplify` make of the formula, once
     #: computed (a pure function of the formula, kept with it).
     simplified: Formula | None
+    #: The negation normal forms of the formula and of its negation
+    #: (:func:`ltlkit.ltl.simplify.nnf`), once computed.
+    nnf_of: Formula | None
+    nnf_of_negation: Formula | None
 
     _table: ClassVar[weakref.WeakValueDictionary[tuple[object, ...], Formula]] = (
         weakref.WeakValueDictionary()
@@ -132,6 +136,8 @@ class Formula:
         object.__setattr__(self, "_boolean", boolean)
         object.__setattr__(self, "spot_text", None)
         object.__setattr__(self, "simplified", None)
+        object.__setattr__(self, "nnf_of", None)
+        object.__setattr__(self, "nnf_of_negation", None)
         cls._table[ident] = self
         return self
 
