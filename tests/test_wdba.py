@@ -112,15 +112,16 @@ def test_minimal_sizes_of_known_obligations() -> None:
 
 def test_gf_is_not_an_obligation() -> None:
     sigma = Propositional(("a",))
-    for text, accepting_cycle in (("GFa", False), ("GF!a", True)):
+    for text, refuted in (("GFa", False), ("GF!a", True)):
         f = parse(text)
         aut = _tgba(f, sigma)
         candidate = minimize_wdba(aut)  # one cycle decides the SCC: a wrong candidate
         assert candidate is not None
         assert not equivalent(candidate, aut, _tgba(Not(f), sigma))
-        # Decided by its cycle on !a, the SCC of GF !a accepts; its cycle on a is
-        # then a counterexample.  That of GF a rejects: no accepting cycle to try.
-        assert refuted_by_cycles(candidate, aut) == accepting_cycle
+        # Decided by its cycle on !a, the SCC of GF !a accepts, and its cycle on a
+        # is a counterexample.  That of GF a rejects and is trimmed away: no cycle
+        # is left to try, the exact inclusion refutes it.
+        assert refuted_by_cycles(candidate, aut) == refuted
 
 
 @SETTINGS

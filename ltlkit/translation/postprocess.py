@@ -14,8 +14,8 @@ module picks what :func:`ltlkit.translation.tableau.translate` returns (see
   has fewer states, or as many and is deterministic where the other is not
   (determinism where it is free).  It is exact for syntactic obligation
   formulas; for any other formula it is kept only when both inclusions hold,
-  checked against the TGBA and against the automaton of the negation (built only
-  when no word of the candidate's accepting cycles refutes it first).
+  checked against the TGBA and against the automaton of the negation (after no
+  word of the candidate's cycles refutes it).
 """
 
 from __future__ import annotations
@@ -122,7 +122,7 @@ def finish(
         return best
     if is_syntactic_obligation(nnf_formula):
         return shaped  # the subset construction is exact (Dax et al.), no check needed
-    if not included(tgba, candidate) or refuted_by_cycles(candidate, tgba):
+    if refuted_by_cycles(candidate, tgba) or not included(tgba, candidate):
         return best
     if included(candidate, negation(), disjoint=True):
         return shaped

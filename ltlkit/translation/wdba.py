@@ -21,10 +21,9 @@ Whether the language is an obligation at all is not decided here: the caller
 checks the result against the automata of the formula and of its negation
 (:func:`equivalent`), as Spot's ``minimize_obligation`` does, and keeps the
 original automaton when they differ or the subset construction grows too large.
-The inclusion that needs the negation is tried on a few words first
-(:func:`refuted_by_cycles`): on the random formulas of ``bench/``, a word of an
-accepting cycle that the original automaton rejects spares most of the automata
-of negations.
+Both inclusions are tried on a few words first (:func:`refuted_by_cycles`): on
+the random formulas of ``bench/``, a word of a cycle on which the original
+automaton and the candidate disagree spares most of the automata of negations.
 """
 
 from __future__ import annotations
@@ -215,15 +214,15 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
         block, count = new, len(sigs)
 
 
-#: Cycles tried per accepting SCC by :func:`refuted_by_cycles`.
+#: Cycles tried per SCC by :func:`refuted_by_cycles`.
 CYCLES_PER_SCC = 16
 
 
 def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES_PER_SCC) -> bool:
-    """Does ``aut`` reject a word that the weak deterministic ``candidate`` accepts, among
-    words that go round up to ``cycles`` cycles of each accepting SCC of ``candidate``?
+    """Do ``aut`` and the weak deterministic ``candidate`` disagree on a word that goes
+    round one of up to ``cycles`` cycles of an SCC of ``candidate`` (for each SCC)?
 
-    True is a proof that ``L(candidate) ⊄ L(aut)`` (the word is a counterexample),
+    True is a proof that the two languages differ (the word is a counterexample),
     found without the automaton of the negation; False proves nothing.  The cycles
     come in rounds over the edges of the SCC: each starts with one edge, on a letter
     that one edge of ``aut`` also takes (so that the runs of ``aut`` vary), and
@@ -243,8 +242,6 @@ def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES
     starts: list[list[tuple[int, int, int, int]]] = [[] for _ in range(count)]
     for q, row in enumerate(det):
         c = scc_of[q]
-        if not accepting[c]:
-            continue
         for label, d in row:
             if scc_of[d] != c:
                 continue
@@ -255,10 +252,10 @@ def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES
                     letters.append(sigma.pick(inside))
             for rank, letter in enumerate(dict.fromkeys(letters)):
                 starts[c].append((rank, q, letter, d))
-    for tried in starts:
+    for c, tried in enumerate(starts):
         chosen = sorted(tried)[:cycles]
         words = {_cycle_word(det, scc_of, q, sigma, (x, d), init) for _, q, x, d in chosen}
-        if not all(accepts(aut, word) for word in words):
+        if any(accepts(aut, word) != accepting[c] for word in words):
             return True
     return False
 
