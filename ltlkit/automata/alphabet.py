@@ -320,8 +320,17 @@ class Propositional(Alphabet):
         return "{" + ", ".join(sorted(self.letter_names(letter))) + "}"
 
     def cubes(self, label: Any) -> list[Cube]:
-        full: int = self.true  # type: ignore[assignment]
-        return table_cover(label, self._atom_tables, full)
+        # A pure function of the label, asked for the same labels again and again
+        # (every edge printed, every label turned back into a formula): kept.
+        found = self._covers.get(label)
+        if found is None:
+            full: int = self.true  # type: ignore[assignment]
+            found = self._covers[label] = table_cover(label, self._atom_tables, full)
+        return list(found)
+
+    @cached_property
+    def _covers(self) -> dict[int, list[Cube]]:
+        return {}
 
 
 @dataclass(frozen=True)
