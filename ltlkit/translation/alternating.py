@@ -41,28 +41,30 @@ class Alternating:
     eventualities: int = 0  # bitset of states that are U / F / M / GF obligations
     memo: dict[Formula, tuple[Trans, ...]] = field(default_factory=dict)
     implication: Implication | None = None
-    # For each state bit g: (number of states checked, bitset of the states f with f -> g).
+    # For each state bit g: (bitset of the states checked, bitset of those f with f -> g).
     implied_by: dict[int, tuple[int, int]] = field(default_factory=dict)
 
-    def implied_mask(self, g: int) -> int:
-        """The bitset of the states that imply state ``g`` (brought up to date with
-        the states added since it was last asked)."""
+    def implied_mask(self, g: int, among: int) -> int:
+        """The bitset of the states of ``among`` that imply state ``g`` (each pair is
+        decided once; states outside ``among`` may be missing)."""
         if self.implication is None:
             return 1 << g
-        checked, mask = self.implied_by.get(g, (0, 1 << g))
-        if checked < len(self.states):
+        checked, mask = self.implied_by.get(g, (1 << g, 1 << g))
+        todo = among & ~checked
+        if todo:
             goal = self.states[g]
-            for f in range(checked, len(self.states)):
-                if f != g and self.implication.implies(self.states[f], goal):
+            implies = self.implication.implies
+            for f in bits(todo):
+                if implies(self.states[f], goal):
                     mask |= 1 << f
-            self.implied_by[g] = (len(self.states), mask)
+            self.implied_by[g] = (checked | todo, mask)
         return mask
 
     def implied_masks(self, among: int) -> list[tuple[int, int]]:
-        """``(1 << g, implied_mask(g))`` for each state ``g`` of ``among``: with
+        """``(1 << g, implied_mask(g, among))`` for each state ``g`` of ``among``: with
         :func:`closure`, the conjunction of ``strong`` implies that of any ``weak``
         within ``among`` iff ``weak & ~closure(strong, masks) == 0``."""
-        return [(1 << g, self.implied_mask(g)) for g in bits(among)]
+        return [(1 << g, self.implied_mask(g, among)) for g in bits(among)]
 
     def bit(self, f: Formula) -> int:
         i = self.index.get(f)
@@ -154,7 +156,7 @@ class Alternating:
 
 
 def closure(strong: int, masks: list[tuple[int, int]]) -> int:
-    """``strong`` and every state ``g`` of ``masks`` (pairs ``(1 << g, implied_mask(g))``
+    """``strong`` and every state ``g`` of ``masks`` (pairs ``(1 << g, implied_mask(g, ...))``
     from :meth:`Alternating.implied_masks`) that a state of ``strong`` implies."""
     out = strong
     for bit, mask in masks:
