@@ -21,6 +21,7 @@ are not checked.
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import lru_cache
 
 from ltlkit.automata.alphabet import Alphabet
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, make
@@ -50,7 +51,11 @@ def probe_words(sigma: Alphabet, count: int = PROBE_WORDS) -> list[Lasso]:
     """Up to ``count`` distinct fixed lasso words over ``sigma``: first each of the
     first letters repeated forever, then prefixes of up to 2 letters and cycles of up
     to 3 drawn by a linear congruential sequence (the same words on every run)."""
-    letters = sigma.num_letters
+    return list(_probe_words(sigma.num_letters, count))
+
+
+@lru_cache(maxsize=16)
+def _probe_words(letters: int, count: int) -> tuple[Lasso, ...]:
     words = dict.fromkeys(Lasso((), (a,)) for a in range(min(letters, count // 2)))
     state = 1
 
@@ -65,7 +70,7 @@ def probe_words(sigma: Alphabet, count: int = PROBE_WORDS) -> list[Lasso]:
         prefix = tuple(draw(letters) for _ in range(draw(3)))
         cycle = tuple(draw(letters) for _ in range(1 + draw(3)))
         words[Lasso(prefix, cycle)] = None
-    return list(words)
+    return tuple(words)
 
 
 def unsatisfiable_over(
@@ -79,9 +84,11 @@ def unsatisfiable_over(
     from ltlkit.ltl.simplify import simplify
     from ltlkit.translation.tableau import translate_tgba  # translate imports this module
 
-    words = probe_words(sigma)
+    words: list[Lasso] = []  # drawn at the first check
 
     def empty(g: Formula) -> bool:
+        if not words:
+            words.extend(probe_words(sigma))
         if any(satisfies(g, word, sigma) for word in words):
             return False  # a model: no automaton needed
         try:
