@@ -55,17 +55,21 @@ def satisfies(f: Formula, word: Lasso, alphabet: Alphabet) -> bool:
     Each subformula is evaluated at every position of the folded word; U and M are
     least fixpoints, R and W greatest ones, computed by iterating backwards.
     """
-    return _values(f, word, alphabet, {})[0]
+    succ = [word.successor(i) for i in range(len(word))]
+    return _values(f, word, succ, alphabet, {})[0]
 
 
 def _values(
-    f: Formula, word: Lasso, alphabet: Alphabet, memo: dict[Formula, list[bool]]
+    f: Formula,
+    word: Lasso,
+    succ: list[int],
+    alphabet: Alphabet,
+    memo: dict[Formula, list[bool]],
 ) -> list[bool]:
     if f in memo:
         return memo[f]
     n = len(word)
     op = f.op
-    succ = [word.successor(i) for i in range(n)]
     if op is Op.TRUE:
         out = [True] * n
     elif op is Op.FALSE:
@@ -74,7 +78,7 @@ def _values(
         assert f.name is not None
         out = [alphabet.holds(f.name, word.letter(i)) for i in range(n)]
     else:
-        args = [_values(a, word, alphabet, memo) for a in f.args]
+        args = [_values(a, word, succ, alphabet, memo) for a in f.args]
         if op is Op.NOT:
             out = [not v for v in args[0]]
         elif op is Op.AND:
