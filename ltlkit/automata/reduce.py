@@ -52,7 +52,9 @@ def normalize_transient_marks(
             return full
         return e.marks if accepting[c] else 0
 
-    edges = tuple(e if marks(e) == e.marks else e._replace(marks=marks(e)) for e in aut.edges)
+    edges = tuple(
+        e if marks(e) == e.marks else Edge(e.src, e.label, e.dst, marks(e)) for e in aut.edges
+    )
     if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
         return aut
     return aut.replace(edges=edges)
@@ -117,7 +119,7 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
 
     return aut.replace(
         num_sets=len(keep),
-        edges=tuple(e._replace(marks=project(e.marks)) for e in aut.edges),
+        edges=tuple(Edge(e.src, e.label, e.dst, project(e.marks)) for e in aut.edges),
         state_marks=tuple(project(m) for m in aut.state_marks),
     )
 

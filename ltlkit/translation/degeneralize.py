@@ -45,7 +45,7 @@ def degeneralize(aut: Automaton) -> Automaton:
         # Every infinite run accepts: every state is accepting.
         return aut.replace(
             num_sets=1,
-            edges=tuple(e._replace(marks=0) for e in aut.edges),
+            edges=tuple(Edge(e.src, e.label, e.dst) for e in aut.edges),
             state_marks=(1,) * aut.num_states,
         )
     scc_of, accepting = scc_info(aut)
@@ -173,7 +173,9 @@ def _enter_reached_copies(
         return inner.get(state_of[copy], copy)
 
     new_edges = [
-        e if scc_of[state_of[e.src]] == scc_of[state_of[e.dst]] else e._replace(dst=target(e.dst))
+        e
+        if scc_of[state_of[e.src]] == scc_of[state_of[e.dst]]
+        else Edge(e.src, e.label, target(e.dst), e.marks)
         for e in edges
     ]
     return list(dict.fromkeys(target(i) for i in initial)), new_edges
@@ -191,7 +193,7 @@ def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
         return out
 
     return aut.replace(
-        edges=tuple(e._replace(marks=rename(e.marks)) for e in aut.edges),
+        edges=tuple(Edge(e.src, e.label, e.dst, rename(e.marks)) for e in aut.edges),
         state_marks=tuple(rename(m) for m in aut.state_marks),
     )
 

@@ -24,7 +24,7 @@ from collections.abc import Callable
 from itertools import permutations
 from typing import Literal
 
-from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula
@@ -66,7 +66,7 @@ def _as_tgba(ba: Automaton) -> Automaton:
     """A state-based BA as a one-set TGBA (the edges leaving accepting states marked),
     reduced as TGBAs are."""
     marked = ba.replace(
-        edges=tuple(e._replace(marks=ba.state_marks[e.src] & 1) for e in ba.edges),
+        edges=tuple(Edge(e.src, e.label, e.dst, ba.state_marks[e.src] & 1) for e in ba.edges),
         state_marks=(0,) * ba.num_states,
     )
     return iterated_simulations(reduce_automaton(marked))
