@@ -55,3 +55,18 @@ def test_boolean_and_literal_queries() -> None:
     assert And(a, Not(b)).is_boolean and not G(a).is_boolean
     assert Not(a).is_literal and not Not(G(a)).is_literal
     assert G(F(a)).atoms() == ("a",)
+
+
+def test_the_hash_consing_table_forgets_formulas_that_are_gone() -> None:
+    import gc
+
+    from ltlkit.ltl.formula import _TABLE
+
+    before = len(_TABLE)
+    kept = [And(ap(f"zz{i}"), ap("yy")) for i in range(50)]
+    assert len(_TABLE) >= before + 101  # 50 conjunctions, 50 atoms and yy
+    again = And(ap("zz0"), ap("yy"))
+    assert again is kept[0]  # one object per formula
+    del kept, again
+    gc.collect()
+    assert len(_TABLE) <= before

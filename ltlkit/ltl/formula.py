@@ -112,15 +112,18 @@ class Formula:
     nnf_of: Formula | None
     nnf_of_negation: Formula | None
 
-    _table: ClassVar[weakref.WeakValueDictionary[tuple[object, ...], Formula]] = (
-        weakref.WeakValueDictionary()
-    )
+    #: The hash-consing table: each formula by its (op, name, args), weakly (an entry
+    #: goes with its formula).  A plain dict of keyed weak references, as inside
+    #: ``weakref.WeakValueDictionary``, read without its Python-level ``get``.
+    _table: ClassVar[dict[tuple[object, ...], weakref.KeyedRef]] = {}
 
     def __new__(cls, op: Op, args: tuple[Formula, ...] = (), name: str | None = None) -> Formula:
         ident = (op, name, args)
-        found = cls._table.get(ident)
-        if found is not None:
-            return found
+        ref = _TABLE.get(ident)
+        if ref is not None:
+            found = ref()
+            if found is not None:
+                return found  # type: ignore[no-any-return]
         self = object.__new__(cls)
         object.__setattr__(self, "op", op)
         object.__setattr__(self, "args", args)
@@ -138,7 +141,7 @@ class Formula:
         object.__setattr__(self, "simplified", None)
         object.__setattr__(self, "nnf_of", None)
         object.__setattr__(self, "nnf_of_negation", None)
-        cls._table[ident] = self
+        _TABLE[ident] = weakref.KeyedRef(self, _forget, ident)
         return self
 
     def __setattr__(self, name: str, value: object) -> None:
@@ -196,6 +199,15 @@ class Formula:
             seen.add(id(node))
             yield node
             stack.extend(reversed(node.args))
+
+
+_TABLE = Formula._table
+
+
+def _forget(ref: weakref.KeyedRef) -> None:
+    """Drop the table entry of a formula that is gone (unless a new one took its key)."""
+    if _TABLE.get(ref.key) is ref:
+        del _TABLE[ref.key]
 
 
 def sort_key(f: Formula) -> tuple[int, int, str]:
