@@ -80,7 +80,10 @@ def test_the_relation_is_a_direct_simulation(f: Formula, kind: str, ba: bool) ->
 
 
 @SETTINGS
-@given(automata(max_states=7, max_edges=20, num_sets=None, state_based=None))
+@given(
+    automata(max_states=7, max_edges=20, num_sets=None, state_based=None)
+    | automata(max_states=7, max_edges=20, semantics="finite", max_initial=3)
+)
 def test_signatures_and_the_worklist_compute_the_same_relation(aut: Automaton) -> None:
     # Two algorithms for one greatest fixpoint, checked against the definition too.
     sim = _signature_simulation(aut)

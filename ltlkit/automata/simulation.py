@@ -50,10 +50,16 @@ def direct_simulation(aut: Automaton) -> list[int]:
     sigma = aut.alphabet
     if sigma.symbolic:
         return _worklist_simulation(aut)
-    bits_needed = aut.num_states * (1 << aut.num_sets) * sigma.num_letters
+    bits_needed = aut.num_states * (1 << _mark_width(aut)) * sigma.num_letters
     if bits_needed > MAX_SIGNATURE_BITS:
         return _worklist_simulation(aut)
     return _signature_simulation(aut)
+
+
+def _mark_width(aut: Automaton) -> int:
+    """The bits that the sets an edge visits can take: the acceptance sets, or bit 0
+    of the state marks of a finite-word automaton (which has no sets)."""
+    return max(aut.num_sets, max(aut.state_marks, default=0).bit_length())
 
 
 def _first_approximation(aut: Automaton, enabled: list[Label]) -> list[int]:
@@ -91,7 +97,7 @@ def _submask_shifts(marks: int, width: int) -> tuple[int, ...]:
 def _signature_simulation(aut: Automaton) -> list[int]:
     """:func:`direct_simulation` on bitset labels, by signatures of big integers.
 
-    With ``K = 2**num_sets`` and ``L`` letters, bit ``(r*K + S)*L + a`` of the
+    With ``K = 2**sets`` (:func:`_mark_width`) and ``L`` letters, bit ``(r*K + S)*L + a`` of the
     signature of ``q`` says: ``q`` has an edge on letter ``a``, with at least the
     marks ``S``, to a state that simulates ``r``.  The requirement of ``p`` has bit
     ``(d*K + M)*L + a`` for each of its edges ``(a, M, d)``.  Then ``q`` still
@@ -102,7 +108,7 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     n = aut.num_states
     sm = aut.state_marks
     width = aut.alphabet.num_letters
-    stride = (1 << aut.num_sets) * width  # the bits of one state's block
+    stride = (1 << _mark_width(aut)) * width  # the bits of one state's block
     out: list[list[tuple[Label, int, tuple[int, ...]]]] = [[] for _ in range(n)]
     enabled = [0] * n
     req = [0] * n
