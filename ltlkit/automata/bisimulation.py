@@ -118,7 +118,7 @@ def signature_classes(aut: Automaton) -> list[int]:
                 grouped[key] = disj(grouped[key], label) if key in grouped else label
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
-        if len(sigs) == count:
+        if len(sigs) == count or len(sigs) == len(outs):  # stable, or nothing left to split
             return new
         block, count = new, len(sigs)
 

@@ -209,7 +209,7 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
                 grouped[b] = sigma.disj(grouped[b], label) if b in grouped else label
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
-        if len(sigs) == count:
+        if len(sigs) == count or len(sigs) == len(det):  # stable, or nothing left to split
             return new
         block, count = new, len(sigs)
 
