@@ -209,8 +209,8 @@ def mutual_classes(sim: list[int]) -> tuple[list[int], list[int]]:
         if cls[p] >= 0:
             continue
         cls[p] = len(reps)
-        for q in range(p + 1, n):
-            if cls[q] < 0 and sim[p] >> q & 1 and sim[q] >> p & 1:
+        for q in bits(sim[p] >> (p + 1) << (p + 1)):  # the states above p after it
+            if cls[q] < 0 and sim[q] >> p & 1:
                 cls[q] = len(reps)
         reps.append(p)
     return cls, reps
@@ -225,9 +225,8 @@ def simulation_quotient(aut: Automaton) -> Automaton:
     # The simulation between classes (members of a class simulate the same states).
     above = [0] * k
     for c, p in enumerate(reps):
-        for q in range(n):
-            if sim[p] >> q & 1:
-                above[c] |= 1 << cls[q]
+        for q in bits(sim[p]):
+            above[c] |= 1 << cls[q]
     sigma = aut.alphabet
     grouped: dict[tuple[int, int, int], Label] = {}
     for e in aut.edges:
