@@ -49,6 +49,10 @@ __all__ = [
 class Op(enum.Enum):
     """The operators of LTL; the value is the Spot-syntax spelling."""
 
+    # Members are singletons: the identity hash (a C slot) in place of Enum's Python
+    # one, which every lookup in the table of formulas would call.
+    __hash__ = object.__hash__
+
     TRUE = "true"
     FALSE = "false"
     AP = "ap"
@@ -90,7 +94,7 @@ class Formula:
     """
 
     __slots__ = (
-        "op", "args", "name", "key", "size", "_hash", "_boolean", "spot_text",
+        "op", "args", "name", "key", "size", "_boolean", "spot_text",
         "simplified", "nnf_of", "nnf_of_negation", "__weakref__",
     )
 
@@ -99,7 +103,6 @@ class Formula:
     name: str | None
     key: str
     size: int
-    _hash: int
     _boolean: bool
     #: The formula's text in Spot's syntax once :func:`ltlkit.ltl.printer.to_spot` has
     #: rendered it (formulas are immutable, so it never goes stale).
@@ -134,7 +137,6 @@ class Formula:
             key = op.value + "(" + ",".join(a.key for a in args) + ")"
         object.__setattr__(self, "key", key)
         object.__setattr__(self, "size", 1 + sum(a.size for a in args))
-        object.__setattr__(self, "_hash", hash(key))
         boolean = op not in TEMPORAL_OPS and all(a._boolean for a in args)
         object.__setattr__(self, "_boolean", boolean)
         object.__setattr__(self, "spot_text", None)
@@ -147,11 +149,11 @@ class Formula:
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("formulas are immutable")
 
-    def __hash__(self) -> int:
-        return self._hash
-
-    def __eq__(self, other: object) -> bool:
-        return self is other
+    # Equality is identity (formulas are hash-consed: one object per formula), so the
+    # hash and equality of ``object`` serve: C slots, without a Python call for every
+    # dict and set of formulas.
+    __hash__ = object.__hash__
+    __eq__ = object.__eq__
 
     def __lt__(self, other: Formula) -> bool:
         return sort_key(self) < sort_key(other)
