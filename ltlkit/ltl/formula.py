@@ -94,7 +94,7 @@ class Formula:
     """
 
     __slots__ = (
-        "op", "args", "name", "key", "size", "_boolean", "spot_text",
+        "op", "args", "name", "key", "size", "is_boolean", "spot_text",
         "simplified", "nnf_of", "nnf_of_negation", "__weakref__",
     )
 
@@ -103,7 +103,8 @@ class Formula:
     name: str | None
     key: str
     size: int
-    _boolean: bool
+    #: True when the formula has no temporal operator (a slot, read on every hot path).
+    is_boolean: bool
     #: The formula's text in Spot's syntax once :func:`ltlkit.ltl.printer.to_spot` has
     #: rendered it (formulas are immutable, so it never goes stale).
     spot_text: str | None
@@ -137,8 +138,8 @@ class Formula:
             key = op.value + "(" + ",".join(a.key for a in args) + ")"
         object.__setattr__(self, "key", key)
         object.__setattr__(self, "size", 1 + sum(a.size for a in args))
-        boolean = op not in TEMPORAL_OPS and all(a._boolean for a in args)
-        object.__setattr__(self, "_boolean", boolean)
+        boolean = op not in TEMPORAL_OPS and all(a.is_boolean for a in args)
+        object.__setattr__(self, "is_boolean", boolean)
         object.__setattr__(self, "spot_text", None)
         object.__setattr__(self, "simplified", None)
         object.__setattr__(self, "nnf_of", None)
@@ -170,11 +171,6 @@ class Formula:
         return to_spot(self)
 
     # Queries -----------------------------------------------------------------
-
-    @property
-    def is_boolean(self) -> bool:
-        """True when the formula has no temporal operator."""
-        return self._boolean
 
     @property
     def is_literal(self) -> bool:
