@@ -62,11 +62,16 @@ def test_the_hash_consing_table_forgets_formulas_that_are_gone() -> None:
 
     from ltlkit.ltl.formula import _TABLE
 
-    before = len(_TABLE)
+    def ours() -> int:  # the table's entries of this test's atoms and conjunctions
+        return sum(
+            1 for op, name, args in list(_TABLE)
+            if (name or "").startswith("zz") or any((a.name or "").startswith("zz") for a in args)
+        )
+
     kept = [And(ap(f"zz{i}"), ap("yy")) for i in range(50)]
-    assert len(_TABLE) >= before + 101  # 50 conjunctions, 50 atoms and yy
+    assert ours() == 100  # 50 atoms, 50 conjunctions
     again = And(ap("zz0"), ap("yy"))
     assert again is kept[0]  # one object per formula
     del kept, again
     gc.collect()
-    assert len(_TABLE) <= before
+    assert ours() == 0
