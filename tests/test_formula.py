@@ -7,7 +7,7 @@ import pickle
 import pytest
 from hypothesis import given, settings
 
-from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Not, Op, Or, U, ap
+from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Not, Op, Or, U, ap, make, rebuild
 from ltlkit.ltl.parser import parse
 from tests.formula_strategies import formulas
 
@@ -75,3 +75,12 @@ def test_the_hash_consing_table_forgets_formulas_that_are_gone() -> None:
     del kept, again
     gc.collect()
     assert ours() == 0
+
+
+@settings(max_examples=300, deadline=None)
+@given(formulas(max_leaves=8), formulas(max_leaves=4))
+def test_rebuild_gives_the_formula_back_over_its_own_operands(f: Formula, g: Formula) -> None:
+    assert rebuild(f, f.args) is f is make(f.op, f.args) if f.args else True
+    if f.args:  # over other operands it is make
+        other = (g, *f.args[1:])
+        assert rebuild(f, other) is make(f.op, other)

@@ -25,7 +25,7 @@ fewer states (``G F a`` costs no state at all, only an acceptance set):
 
 from __future__ import annotations
 
-from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, W, make
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, W, rebuild
 
 __all__ = ["is_eventual", "is_universal", "is_suspendable", "EVENTUAL_RULES", "first_occurrences"]
 
@@ -149,7 +149,7 @@ def first_occurrences(f: Formula) -> Formula:
                 boolean = [x for x in parts if x.is_boolean]
                 if boolean and all(x.is_boolean or is_eventual(x) for x in parts):
                     out = U(Not(And(*boolean)), g.args[0])  # decided on the original children
-            out = make(out.op, (walk(a) for a in out.args))
+            out = rebuild(out, (walk(a) for a in out.args))
             if out.op is Op.OR:
                 out = _fold_weak_until(out)
         memo[g] = out

@@ -21,6 +21,7 @@ from __future__ import annotations
 import enum
 import weakref
 from collections.abc import Iterable, Iterator
+from operator import is_
 from typing import ClassVar
 
 __all__ = [
@@ -43,6 +44,7 @@ __all__ = [
     "W",
     "M",
     "make",
+    "rebuild",
 ]
 
 
@@ -333,6 +335,16 @@ _BUILDERS = {
     Op.W: W,
     Op.M: M,
 }
+
+
+def rebuild(f: Formula, args: Iterable[Formula]) -> Formula:
+    """``make(f.op, args)``, which is ``f`` itself when the operands are ``f``'s (every
+    formula comes from the builders, so rebuilding it over its own operands gives it
+    back): rewriters call this on every node, most of which they leave alone."""
+    args = tuple(args)
+    if len(args) == len(f.args) and all(map(is_, args, f.args)):
+        return f
+    return make(f.op, args)
 
 
 def make(op: Op, args: Iterable[Formula]) -> Formula:

@@ -36,6 +36,7 @@ from ltlkit.ltl.formula import (
     W,
     X,
     make,
+    rebuild,
 )
 from ltlkit.ltl.implied import IMPLIED_RULES
 
@@ -313,7 +314,7 @@ def _simplify(f: Formula) -> Formula:
         return found
     out = f
     if f.args:
-        out = make(f.op, (_simplify(a) for a in f.args))
+        out = rebuild(f, (_simplify(a) for a in f.args))
     for _ in range(1000):  # every rule shrinks or reshapes towards a normal form
         for rule in RULES:
             new = rule(out)

@@ -24,7 +24,7 @@ from collections.abc import Callable
 from functools import lru_cache
 
 from ltlkit.automata.alphabet import Alphabet
-from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, make
+from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, rebuild
 from ltlkit.ltl.implication import Implication
 from ltlkit.ltl.semantics import Lasso, satisfies
 
@@ -124,7 +124,7 @@ def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> For
     def walk(g: Formula) -> Formula:
         if g.is_boolean or not g.args:
             return g
-        g = make(g.op, (walk(a) for a in g.args))
+        g = rebuild(g, (walk(a) for a in g.args))
         if g.op not in (Op.AND, Op.OR) or g.size > MAX_SIZE:
             return g
         if sum(not a.is_boolean for a in g.args) < 2:
