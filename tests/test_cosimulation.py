@@ -19,7 +19,12 @@ from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.compose import product
-from ltlkit.automata.cosimulation import cosimulation, cosimulation_quotient, iterated_simulations
+from ltlkit.automata.cosimulation import (
+    _may_merge,
+    cosimulation,
+    cosimulation_quotient,
+    iterated_simulations,
+)
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import mutual_classes
@@ -120,3 +125,14 @@ def test_no_two_reachable_states_of_a_deterministic_automaton_co_simulate(
     assert det.is_deterministic
     classes, reps = mutual_classes(cosimulation(det))
     assert len(reps) == det.num_states
+
+
+@SETTINGS
+@given(automata(max_states=6, max_edges=14, num_sets=None, state_based=None, max_initial=3))
+def test_states_told_apart_by_their_first_approximation_never_co_simulate(
+    aut: Automaton,
+) -> None:
+    # cosimulation_quotient skips the fixpoint when _may_merge says no pair can merge.
+    if not _may_merge(aut):
+        cls, reps = mutual_classes(cosimulation(aut))
+        assert len(reps) == aut.num_states

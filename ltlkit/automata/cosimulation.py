@@ -52,6 +52,8 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
         # states never co-simulate each other: nothing to merge (property-tested).
         return aut
     n = aut.num_states
+    if not _may_merge(aut):
+        return aut
     cls, reps = mutual_classes(cosimulation(aut))
     if len(reps) == n:
         return aut
@@ -67,6 +69,19 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
         state_marks=tuple(aut.state_marks[p] for p in reps),
         state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
     )
+
+
+def _may_merge(aut: Automaton) -> bool:
+    """Can two states co-simulate each other?  Only if they agree on being initial,
+    on their state marks and on the letters of the edges into them (the first
+    approximation of the fixpoint, which mutual cosimulation needs both ways)."""
+    sigma = aut.alphabet
+    into: list[Label] = [sigma.false] * aut.num_states
+    for e in aut.edges:
+        into[e.dst] = sigma.disj(into[e.dst], e.label)
+    init = set(aut.initial)
+    keys = {(q in init, aut.state_marks[q], into[q]) for q in range(aut.num_states)}
+    return len(keys) < aut.num_states
 
 
 def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
