@@ -108,6 +108,11 @@ class Alphabet:
         return 0
 
     @cached_property
+    def labels_of_formulas(self) -> dict[Formula, Label]:
+        """The labels :func:`label_of_formula` has computed over this alphabet."""
+        return {}
+
+    @cached_property
     def index(self) -> dict[str, int]:
         """Position of each name."""
         return {name: i for i, name in enumerate(self.names)}
@@ -378,7 +383,16 @@ class Events(Alphabet):
 
 
 def label_of_formula(alphabet: Alphabet, f: Formula) -> Label:
-    """The label of a Boolean formula over the alphabet's names."""
+    """The label of a Boolean formula over the alphabet's names (kept per alphabet:
+    the translator asks for the same subformulas' labels again and again)."""
+    known = alphabet.labels_of_formulas
+    found = known.get(f)
+    if found is None:
+        found = known[f] = _label_of_formula(alphabet, f)
+    return found
+
+
+def _label_of_formula(alphabet: Alphabet, f: Formula) -> Label:
     if not f.is_boolean:
         raise ValueError(f"{f} is not a Boolean formula")
     op = f.op
