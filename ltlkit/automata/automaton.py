@@ -70,19 +70,11 @@ class Automaton:
                 raise AutomatonError(f"initial state {q} is not a state (0..{n - 1})")
         allowed = (1 << self.num_sets) - 1 if self.semantics == "omega" else 0
         is_edge_label = self.alphabet.is_edge_label
-        symbolic = self.alphabet.symbolic
-        full = self.alphabet.true
         for e in self.edges:
             src, label, dst, marks = e
             if not (0 <= src < n and 0 <= dst < n):
                 raise AutomatonError(f"edge {src} -> {dst} names a state outside 0..{n - 1}")
-            # The bitset test of Alphabet.is_edge_label, inline: every automaton built
-            # checks every edge.
-            if not (
-                (type(label) is int and 0 < label <= full)
-                if not symbolic
-                else is_edge_label(label)
-            ):
+            if not is_edge_label(label):
                 raise AutomatonError(f"edge {src} -> {dst} has an empty or foreign label")
             if marks & ~allowed:
                 raise AutomatonError(

@@ -22,7 +22,6 @@ import enum
 import weakref
 from collections.abc import Iterable, Iterator
 from operator import is_
-from typing import ClassVar
 
 __all__ = [
     "Op",
@@ -118,11 +117,6 @@ class Formula:
     nnf_of: Formula | None
     nnf_of_negation: Formula | None
 
-    #: The hash-consing table: each formula by its (op, name, args), weakly (an entry
-    #: goes with its formula).  A plain dict of keyed weak references, as inside
-    #: ``weakref.WeakValueDictionary``, read without its Python-level ``get``.
-    _table: ClassVar[dict[tuple[object, ...], weakref.KeyedRef]] = {}
-
     def __new__(cls, op: Op, args: tuple[Formula, ...] = (), name: str | None = None) -> Formula:
         ident = (op, name, args)
         ref = _TABLE.get(ident)
@@ -201,7 +195,10 @@ class Formula:
             stack.extend(reversed(node.args))
 
 
-_TABLE = Formula._table
+#: The hash-consing table of :class:`Formula`: each formula by its (op, name, args),
+#: weakly (an entry goes with its formula).  A plain dict of keyed weak references, as
+#: inside ``weakref.WeakValueDictionary``, read without its Python-level ``get``.
+_TABLE: dict[tuple[object, ...], weakref.KeyedRef] = {}
 
 
 def _forget(ref: weakref.KeyedRef) -> None:

@@ -84,11 +84,9 @@ def unsatisfiable_over(
     from ltlkit.ltl.simplify import simplify
     from ltlkit.translation.tableau import translate_tgba  # translate imports this module
 
-    words: list[Lasso] = []  # drawn at the first check
+    words = probe_words(sigma)
 
     def empty(g: Formula) -> bool:
-        if not words:
-            words.extend(probe_words(sigma))
         if any(satisfies(g, word, sigma) for word in words):
             return False  # a model: no automaton needed
         try:
