@@ -90,6 +90,13 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F(a & F(b & F c))", "!a U (a & (!b U (b & F c)))"),
         ("G !a | F(a & F b)", "!a W (a & F b)"),
         ("G F(a & F b)", "G F a & G F b"),
+        ("a U F b", "F b"),
+        ("a U X F b", "X F b"),
+        ("(a M b) U G F c", "G F c"),
+        ("a R G b", "G b"),
+        ("a R (G b | X G c)", "G b | X G c"),
+        ("G(F a R G b)", "G b"),
+        ("F(a U (F b & G F c))", "F b & G F c"),
         # folded by syntactic implication (ltlkit.ltl.implied)
         ("G a & F a", "G a"),
         ("F a | G a", "F a"),

@@ -129,6 +129,22 @@ def _suspended(f: Formula) -> Formula | None:
     return None
 
 
+def _absorbed(f: Formula) -> Formula | None:
+    """F e = e and a U e = e for a pure eventuality ``e``; G u = u and a R u = u for a
+    pure universality ``u`` (``a U e`` implies ``F e``, which is ``e``; ``a R u``
+    implies ``u``, which is ``G u``).  Not for ``F X u`` and ``G X e``, which
+    :func:`_f_universal` and :func:`_g_eventual` turn into ``F G u`` and ``G F e``."""
+    op = f.op
+    last = f.args[-1] if f.args else f
+    if op in (Op.F, Op.G) and last.op is Op.X:
+        return None  # F X u and G X e go the other way (F G X u, G F X e), see below
+    if op is Op.F or op is Op.U:
+        return last if is_eventual(last) else None
+    if op is Op.G or op is Op.R:
+        return last if is_universal(last) else None
+    return None
+
+
 def first_occurrences(f: Formula) -> Formula:
     """The last rewriting, top-down, outside ``G F`` (where ``F`` is cheaper):
     ``F(a & e) = !a U (a & e)`` for a Boolean ``a`` and a pure eventuality ``e``
@@ -169,4 +185,4 @@ def _fold_weak_until(f: Formula) -> Formula:
 
 
 #: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
-EVENTUAL_RULES = (_suspended, _gf_fg, _g_eventual, _f_universal)
+EVENTUAL_RULES = (_absorbed, _suspended, _gf_fg, _g_eventual, _f_universal)
