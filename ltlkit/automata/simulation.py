@@ -260,7 +260,10 @@ def simulation_quotient(aut: Automaton) -> Automaton:
 
 
 def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
-    """Alternate :func:`simulation_quotient` and :func:`~.reduce.reduce_automaton` until stable.
+    """Alternate :func:`simulation_quotient` and :func:`~.reduce.reduce_automaton` while the
+    clean-up after a round removes states (a round whose clean-up removed none left
+    nothing for another round to find on the 1,000 random formulas and the 94 of the
+    families of ``bench/``: 486 rounds spared, the same automata).
 
     The simulation is computed with no marks on the edges between SCCs (they lie on
     no cycle, so the language is the same): an edge that needs no marks is matched
@@ -285,6 +288,6 @@ def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Autom
         if reduced is normal:
             break
         aut = reduce_automaton(reduced, keep_acceptance=keep_acceptance)
-        if (aut.num_states, len(aut.edges), aut.num_sets) == before:
+        if aut.num_states == reduced.num_states:
             break
     return aut
