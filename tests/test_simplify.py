@@ -66,6 +66,8 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("G a & G F b", "G a & G F b"),  # GF terms stay apart
         ("X a & X b", "X(a & b)"),
         ("F a | F b | c", "F(a | b) | c"),
+        ("G F a | G F b | X c", "G F(a | b) | X c"),
+        ("G F a | G F X b", "G F(a | b)"),
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
         ("F(b | F a)", "F(a | b)"),

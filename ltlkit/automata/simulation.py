@@ -275,7 +275,6 @@ def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Autom
     if aut.semantics != "omega":
         return aut
     while aut.num_states <= MAX_SIMULATION_STATES:
-        before = (aut.num_states, len(aut.edges), aut.num_sets)
         normal = normalize_transient_marks(aut, transient="none")
         # On a deterministic automaton each edge can only be matched by the one edge
         # of the other state on each letter, so mutual direct simulation is

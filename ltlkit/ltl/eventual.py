@@ -72,13 +72,12 @@ def _temporal(f: Formula) -> bool:
 
 
 def _g_eventual(f: Formula) -> Formula | None:
-    """G X e = G F X e; G(a & e) = G a & G F e (e a pure eventuality); then
-    ``G F X e = G F e``."""
+    """G X e = G F X e = G F e; G(a & e) = G a & G F e (e a pure eventuality)."""
     if f.op is not Op.G:
         return None
     a = f.args[0]
     if a.op is Op.X and is_eventual(a):
-        return G(F(a))
+        return G(F(a.args[0]))
     if a.op is Op.AND:
         ev = [x for x in a.args if is_eventual(x) and x.op is not Op.G]
         if ev and len(ev) < len(a.args) or len(ev) > 1:
@@ -88,9 +87,9 @@ def _g_eventual(f: Formula) -> Formula | None:
 
 
 def _f_universal(f: Formula) -> Formula | None:
-    """F X u = F G X u (u a pure universality); then ``F G X u = F G u``."""
+    """F X u = F G X u = F G u (u a pure universality)."""
     if f.op is Op.F and f.args[0].op is Op.X and is_universal(f.args[0]):
-        return F(G(f.args[0]))
+        return F(G(f.args[0].args[0]))
     return None
 
 
@@ -132,15 +131,18 @@ def _suspended(f: Formula) -> Formula | None:
 def _absorbed(f: Formula) -> Formula | None:
     """F e = e and a U e = e for a pure eventuality ``e``; G u = u and a R u = u for a
     pure universality ``u`` (``a U e`` implies ``F e``, which is ``e``; ``a R u``
-    implies ``u``, which is ``G u``).  Not for ``F X u`` and ``G X e``, which
-    :func:`_f_universal` and :func:`_g_eventual` turn into ``F G u`` and ``G F e``."""
+    implies ``u``, which is ``G u``).  ``F X u`` and ``G X e`` are left to
+    :func:`_f_universal` and :func:`_g_eventual`, which do better."""
     op = f.op
-    last = f.args[-1] if f.args else f
-    if op in (Op.F, Op.G) and last.op is Op.X:
-        return None  # F X u and G X e go the other way (F G X u, G F X e), see below
     if op is Op.F or op is Op.U:
+        last = f.args[-1]
+        if op is Op.F and last.op is Op.X and is_universal(last):
+            return None  # F X u = F G u (_f_universal)
         return last if is_eventual(last) else None
     if op is Op.G or op is Op.R:
+        last = f.args[-1]
+        if op is Op.G and last.op is Op.X and is_eventual(last):
+            return None  # G X e = G F e (_g_eventual)
         return last if is_universal(last) else None
     return None
 

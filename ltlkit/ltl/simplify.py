@@ -258,12 +258,17 @@ def _and_rules(f: Formula) -> Formula | None:
 
 
 def _or_rules(f: Formula) -> Formula | None:
-    """F a | F b = F(a | b); X a | X b = X(a | b); with no ``X`` term, at least one
-    ``F`` term and only suspendable terms beside, F a | s = F(a | s) (Spot's rule:
+    """G F a | G F b = G F(a | b); F a | F b = F(a | b); X a | X b = X(a | b); with no
+    ``X`` term, at least one ``F`` term and only suspendable terms beside,
+    F a | s = F(a | s) (Spot's rule:
     the automaton of ``F(a | G F b)`` has an initial self-loop, that of
     ``F a | G F b`` a transient initial state)."""
     if f.op is not Op.OR:
         return None
+    gfs = [x for x in f.args if x.op is Op.G and x.args[0].op is Op.F]
+    if len(gfs) >= 2:  # G F a | G F b = G F(a | b)
+        rest = [x for x in f.args if x not in gfs]
+        return Or(G(F(Or(*(x.args[0].args[0] for x in gfs)))), *rest)
     fs = [x for x in f.args if x.op is Op.F]
     xs = [x for x in f.args if x.op is Op.X]
     if fs and not xs:
