@@ -126,9 +126,10 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     sim = _first_approximation(aut, enabled)
     spread = [0] * n  # spread[d]: bit r*stride for each state r that d simulates
     for r in range(n):
+        one = 1 << (r * stride)
         for d in bits(sim[r]):
-            spread[d] |= 1 << (r * stride)
-    sig = [0] * n
+            spread[d] |= one
+    missing = [0] * n  # missing[q]: the complement of q's signature
     dirty = (1 << n) - 1  # the states whose signature is computed again
     while True:
         for q in bits(dirty):
@@ -137,19 +138,25 @@ def _signature_simulation(aut: Automaton) -> list[int]:
                 block = label * spread[d]  # label copied into the block of each r
                 for shift in shifts:
                     s |= block << shift
-            sig[q] = s
+            missing[q] = ~s
         changed = 0
         for p in range(n):
-            need = req[p]
             x = sim[p] & dirty & ~(1 << p)
+            if not x:
+                continue
+            need = req[p]
+            lost = 0
+            one = 1 << (p * stride)
             while x:
                 low = x & -x
                 x ^= low
                 q = low.bit_length() - 1
-                if need & ~sig[q]:
-                    sim[p] &= ~low
-                    spread[q] &= ~(1 << (p * stride))
-                    changed |= low
+                if need & missing[q]:  # q no longer simulates p
+                    lost |= low
+                    spread[q] ^= one
+            if lost:
+                sim[p] ^= lost
+                changed |= lost
         if not changed:
             return sim
         dirty = 0
