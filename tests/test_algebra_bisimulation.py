@@ -13,7 +13,10 @@ from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.bisimulation import (
     REDUCED,
+    _bitset_signature_classes,
+    _labelled_signature_classes,
     bisimulation_classes,
+    mark_width,
     quotient,
     signature_classes,
 )
@@ -169,6 +172,24 @@ def test_an_omega_quotient_is_known_to_be_reduced(a: Automaton) -> None:
     assert quotient(q) is q
     merged = merge_parallel_edges(q)  # keeps the fact: it must stay true
     assert signature_classes(merged) == list(range(merged.num_states))
+
+
+@SETTINGS
+@given(automata(max_states=6, max_edges=14, num_sets=None, state_based=None), st.booleans())
+@example(  # two states apart only by the marks of their edges
+    Automaton(alphabet=AB, num_states=2, initial=(0,), num_sets=1,
+              edges=(Edge(0, 0b111, 0, 1), Edge(1, 0b111, 0, 0))),
+    False,
+)
+def test_bitset_signatures_give_the_labelled_classes(a: Automaton, finite: bool) -> None:
+    # The one-integer signatures of bitset labels must split exactly as the unions of
+    # labels per (target class, visited sets) do.
+    if finite:
+        a = a.replace(semantics="finite", num_sets=0, edges=tuple(
+            Edge(e.src, e.label, e.dst) for e in a.edges), state_marks=tuple(
+            m & 1 for m in a.state_marks))
+    stride = (1 << mark_width(a)) * a.alphabet.num_letters
+    assert _bitset_signature_classes(a, stride) == _labelled_signature_classes(a)
 
 
 # Verdicts --------------------------------------------------------------------------

@@ -24,11 +24,28 @@ from ltlkit.automata.automaton import Automaton, Edge
 if TYPE_CHECKING:
     from ltlkit.automata.lts import LTS
 
-__all__ = ["bisimulation_classes", "quotient", "signature_classes", "REDUCED"]
+__all__ = [
+    "bisimulation_classes",
+    "quotient",
+    "signature_classes",
+    "mark_width",
+    "REDUCED",
+    "MAX_SIGNATURE_BITS",
+]
 
 #: The :attr:`~ltlkit.automata.automaton.Automaton.memo` key of the fact "no two states
 #: are bisimilar" (set on each quotient, so that reducing it again costs nothing).
 REDUCED = "bisimulation_reduced"
+
+#: The largest signature (in bits) built as one integer, here and in
+#: :mod:`ltlkit.automata.simulation`.
+MAX_SIGNATURE_BITS = 1 << 16
+
+
+def mark_width(aut: Automaton) -> int:
+    """The bits that the sets an edge visits can take: the acceptance sets, or bit 0
+    of the state marks of a finite-word automaton (which has no sets)."""
+    return max(aut.num_sets, max(aut.state_marks, default=0).bit_length())
 
 
 def bisimulation_classes(aut: Automaton | LTS, *, max_rounds: int = 8) -> list[int]:
@@ -100,8 +117,18 @@ def signature_classes(aut: Automaton) -> list[int]:
     event automaton this is strong bisimulation with marking (a label is the set of
     its events), which the engine computes faster on large automata; for an
     ω-automaton, language preserving.  Labels are used only through the alphabet's
-    ``disj`` and equality, so any label algebra of :mod:`ltlkit.automata.alphabet` serves.
+    ``disj`` and equality, so any label algebra of :mod:`ltlkit.automata.alphabet` serves;
+    bitset labels take :func:`_bitset_signature_classes` (the same classes, faster).
     """
+    sigma = aut.alphabet
+    stride = (1 << mark_width(aut)) * sigma.num_letters
+    if not sigma.symbolic and aut.num_states * stride <= MAX_SIGNATURE_BITS:
+        return _bitset_signature_classes(aut, stride)
+    return _labelled_signature_classes(aut)
+
+
+def _labelled_signature_classes(aut: Automaton) -> list[int]:
+    """:func:`signature_classes` for any label algebra (labels joined with ``disj``)."""
     sm = aut.state_marks
     block = list(sm)
     count = len(set(block))
@@ -119,6 +146,33 @@ def signature_classes(aut: Automaton) -> list[int]:
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
         if len(sigs) == count or len(sigs) == len(outs):  # stable, or nothing left to split
+            return new
+        block, count = new, len(sigs)
+
+
+def _bitset_signature_classes(aut: Automaton, stride: int) -> list[int]:
+    """:func:`signature_classes` on bitset labels: a state's signature is one integer,
+    the label towards class ``c`` with visited sets ``V`` shifted to bit
+    ``c * stride + V * letters`` (OR-ing them is the union per key)."""
+    sm = aut.state_marks
+    n = aut.num_states
+    width = aut.alphabet.num_letters
+    first: dict[int, int] = {}
+    block = [first.setdefault(m, len(first)) for m in sm]
+    count = len(first)
+    outs = [
+        [(e.dst, (e.marks | sm[q]) * width, e.label) for e in edges]
+        for q, edges in enumerate(aut.out)
+    ]
+    while True:
+        sigs: dict[tuple[int, int], int] = {}
+        new = []
+        for q, edges in enumerate(outs):
+            s = 0
+            for dst, offset, label in edges:
+                s |= label << (block[dst] * stride + offset)
+            new.append(sigs.setdefault((block[q], s), len(sigs)))
+        if len(sigs) == count or len(sigs) == n:  # stable, or nothing left to split
             return new
         block, count = new, len(sigs)
 

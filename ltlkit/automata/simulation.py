@@ -28,16 +28,13 @@ from collections import deque
 
 from ltlkit.automata.alphabet import Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.bisimulation import quotient
+from ltlkit.automata.bisimulation import MAX_SIGNATURE_BITS, mark_width, quotient
 from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 
 __all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simulation_reduce"]
 
 #: Automata larger than this are left alone (the fixpoint is quadratic in states).
 MAX_SIMULATION_STATES = 400
-
-#: The largest signature (in bits) that :func:`_signature_simulation` builds.
-MAX_SIGNATURE_BITS = 1 << 16
 
 
 def direct_simulation(aut: Automaton) -> list[int]:
@@ -50,16 +47,10 @@ def direct_simulation(aut: Automaton) -> list[int]:
     sigma = aut.alphabet
     if sigma.symbolic:
         return _worklist_simulation(aut)
-    bits_needed = aut.num_states * (1 << _mark_width(aut)) * sigma.num_letters
+    bits_needed = aut.num_states * (1 << mark_width(aut)) * sigma.num_letters
     if bits_needed > MAX_SIGNATURE_BITS:
         return _worklist_simulation(aut)
     return _signature_simulation(aut)
-
-
-def _mark_width(aut: Automaton) -> int:
-    """The bits that the sets an edge visits can take: the acceptance sets, or bit 0
-    of the state marks of a finite-word automaton (which has no sets)."""
-    return max(aut.num_sets, max(aut.state_marks, default=0).bit_length())
 
 
 def _first_approximation(aut: Automaton, enabled: list[Label]) -> list[int]:
@@ -97,7 +88,8 @@ def _submask_shifts(marks: int, width: int) -> tuple[int, ...]:
 def _signature_simulation(aut: Automaton) -> list[int]:
     """:func:`direct_simulation` on bitset labels, by signatures of big integers.
 
-    With ``K = 2**sets`` (:func:`_mark_width`) and ``L`` letters, bit ``(r*K + S)*L + a`` of the
+    With ``K = 2**sets`` (:func:`~.bisimulation.mark_width`) and ``L`` letters, bit
+    ``(r*K + S)*L + a`` of the
     signature of ``q`` says: ``q`` has an edge on letter ``a``, with at least the
     marks ``S``, to a state that simulates ``r``.  The requirement of ``p`` has bit
     ``(d*K + M)*L + a`` for each of its edges ``(a, M, d)``.  Then ``q`` still
@@ -108,7 +100,7 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     n = aut.num_states
     sm = aut.state_marks
     width = aut.alphabet.num_letters
-    stride = (1 << _mark_width(aut)) * width  # the bits of one state's block
+    stride = (1 << mark_width(aut)) * width  # the bits of one state's block
     out: list[list[tuple[Label, int, tuple[int, ...]]]] = [[] for _ in range(n)]
     enabled = [0] * n
     req = [0] * n
