@@ -119,8 +119,11 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     spread = [0] * n  # spread[d]: bit r*stride for each state r that d simulates
     for r in range(n):
         one = 1 << (r * stride)
-        for d in bits(sim[r]):
-            spread[d] |= one
+        x = sim[r]
+        while x:
+            low = x & -x
+            x ^= low
+            spread[low.bit_length() - 1] |= one
     missing = [0] * n  # missing[q]: the complement of q's signature
     dirty = (1 << n) - 1  # the states whose signature is computed again
     while True:

@@ -96,7 +96,7 @@ class Formula:
 
     __slots__ = (
         "op", "args", "name", "key", "size", "is_boolean", "spot_text",
-        "simplified", "nnf_of", "nnf_of_negation", "__weakref__",
+        "simplified", "nnf_of", "nnf_of_negation", "atom_names", "__weakref__",
     )
 
     op: Op
@@ -116,6 +116,8 @@ class Formula:
     #: (:func:`ltlkit.ltl.simplify.nnf`), once computed.
     nnf_of: Formula | None
     nnf_of_negation: Formula | None
+    #: What :meth:`atoms` returns, once computed.
+    atom_names: tuple[str, ...] | None
 
     def __new__(cls, op: Op, args: tuple[Formula, ...] = (), name: str | None = None) -> Formula:
         ident = (op, name, args)
@@ -140,6 +142,7 @@ class Formula:
         object.__setattr__(self, "simplified", None)
         object.__setattr__(self, "nnf_of", None)
         object.__setattr__(self, "nnf_of_negation", None)
+        object.__setattr__(self, "atom_names", None)
         _TABLE[ident] = weakref.KeyedRef(self, _forget, ident)
         return self
 
@@ -175,12 +178,16 @@ class Formula:
 
     def atoms(self) -> tuple[str, ...]:
         """The atomic propositions, in order of first appearance (left to right)."""
-        seen: dict[str, None] = {}
-        for node in self.walk():
-            if node.op is Op.AP:
-                assert node.name is not None
-                seen.setdefault(node.name, None)
-        return tuple(seen)
+        found = self.atom_names
+        if found is None:
+            seen: dict[str, None] = {}
+            for node in self.walk():
+                if node.op is Op.AP:
+                    assert node.name is not None
+                    seen.setdefault(node.name, None)
+            found = tuple(seen)
+            object.__setattr__(self, "atom_names", found)
+        return found
 
     def walk(self) -> Iterator[Formula]:
         """Every node, pre-order, each distinct subformula once."""

@@ -245,10 +245,15 @@ def translate_tgba(
     ev_bits = list(bits(builder.eventualities))
     set_of = {b: i for i, b in enumerate(ev_bits)}
     edges = []
+    renumbered: dict[int, int] = {}  # the marks of the builder's states, as sets
     for src, label, targets, fulfilled in raw_edges:
-        m = 0
-        for b in bits(builder.marks(targets, fulfilled)):
-            m |= 1 << set_of[b]
+        marks = builder.marks(targets, fulfilled)
+        m = renumbered.get(marks)
+        if m is None:
+            m = 0
+            for b in bits(marks):
+                m |= 1 << set_of[b]
+            renumbered[marks] = m
         edges.append(Edge(src, label, number[targets], m))
     return Automaton(
         alphabet=alphabet,
