@@ -209,6 +209,26 @@ class Automaton:
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
+    def derive(self, **changes: Any) -> Automaton:
+        """A copy with some fields changed, its edges *not* validated again.
+
+        For ltlkit's own reductions (trimming, quotients, mark normalisation), whose
+        results keep every state, label and mark in range by construction; the test
+        suite validates them on random formulas and automata
+        (``tests/test_derived_automata.py``, see ``docs/translator.md``).  Anything
+        built from outside input goes through :meth:`replace` or the constructor.
+        """
+        values = {name: self.__dict__[name] for name in _FIELDS}
+        values.update(changes)
+        n = values["num_states"]
+        if len(values["state_marks"]) != n or (
+            values["state_names"] is not None and len(values["state_names"]) != n
+        ):
+            raise AutomatonError(f"derive(): state marks or names do not match {n} states")
+        new = object.__new__(Automaton)
+        new.__dict__.update(values)  # the fields of a frozen dataclass, set once
+        return new
+
     def mark_text(self, marks: int) -> str:
         """``{0 1}`` for a marks bitmask, '' for none."""
         return "{" + " ".join(str(i) for i in bits(marks)) + "}" if marks else ""
@@ -221,6 +241,9 @@ class Automaton:
         )
 
 
+_FIELDS = tuple(f.name for f in dataclasses.fields(Automaton))
+
+
 def renumber(aut: Automaton, keep: Sequence[int]) -> Automaton:
     """The sub-automaton on the states ``keep`` (in that order), renumbered from 0."""
     new = {q: i for i, q in enumerate(keep)}
@@ -230,7 +253,7 @@ def renumber(aut: Automaton, keep: Sequence[int]) -> Automaton:
         if e.src in new and e.dst in new
     )
     names = tuple(aut.state_label(q) for q in keep) if aut.state_names is not None else None
-    return aut.replace(
+    return aut.derive(
         num_states=len(keep),
         initial=tuple(new[q] for q in aut.initial if q in new),
         edges=edges,

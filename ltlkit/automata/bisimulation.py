@@ -191,7 +191,7 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
             continue
         key = (cls[e.src], cls[e.dst], e.marks)
         edges[key] = aut.alphabet.disj(edges[key], e.label) if key in edges else e.label
-    return aut.replace(
+    return aut.derive(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(Edge(s, label, d, m) for (s, d, m), label in edges.items()),

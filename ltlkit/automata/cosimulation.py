@@ -62,7 +62,7 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
     for e in aut.edges:
         key = (cls[e.src], cls[e.dst], e.marks)
         grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
-    return aut.replace(
+    return aut.derive(
         num_states=len(reps),
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(Edge(s, label, d, m) for (s, d, m), label in grouped.items()),

@@ -57,7 +57,7 @@ def normalize_transient_marks(
     )
     if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
         return aut
-    return aut.replace(edges=edges)
+    return aut.derive(edges=edges)
 
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
@@ -70,7 +70,7 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
     if len(joined) == len(aut.edges):
         return aut
     edges = tuple(Edge(s, label, d, m) for (s, d, m), label in joined.items())
-    merged = aut.replace(edges=edges)
+    merged = aut.derive(edges=edges)
     # The same graph, and the same signature of each state: these facts still hold.
     for fact in ("scc_info", REDUCED):
         if fact in aut.memo:
@@ -117,7 +117,7 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
                 out |= 1 << new
         return out
 
-    return aut.replace(
+    return aut.derive(
         num_sets=len(keep),
         edges=tuple(Edge(e.src, e.label, e.dst, project(e.marks)) for e in aut.edges),
         state_marks=tuple(project(m) for m in aut.state_marks),

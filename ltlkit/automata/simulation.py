@@ -252,7 +252,7 @@ def simulation_quotient(aut: Automaton) -> Automaton:
                 edges.append(Edge(s, label, d, m & ~aut.state_marks[reps[s]]))
     if k == n and not pruned and len(edges) == len(aut.edges):
         return aut  # nothing merged, nothing pruned
-    return aut.replace(
+    return aut.derive(
         num_states=k,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(edges),
