@@ -30,15 +30,14 @@ def cosimulation(aut: Automaton) -> list[int]:
     """For each state ``p`` the bitset of the states that co-simulate it."""
     flag = 1 << aut.num_sets
     init = set(aut.initial)
-    reverse = Automaton(
-        alphabet=aut.alphabet,
-        num_states=aut.num_states,
+    reverse = aut.derive(
         initial=tuple(range(min(1, aut.num_states))),
         edges=tuple(Edge(e.dst, e.label, e.src, e.marks) for e in aut.edges),
         num_sets=aut.num_sets + 1,
         state_marks=tuple(
             m | (flag if q in init else 0) for q, m in enumerate(aut.state_marks)
         ),
+        state_names=None,
     )
     return direct_simulation(reverse)
 
