@@ -19,9 +19,9 @@ is immutable; every algorithm returns a new automaton.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, partial
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 from ltlkit.automata.alphabet import Alphabet, Label, bits
@@ -30,7 +30,7 @@ from ltlkit.errors import AutomatonError
 if TYPE_CHECKING:
     import networkx as nx
 
-__all__ = ["Edge", "Automaton", "renumber"]
+__all__ = ["Edge", "new_edge", "Automaton", "renumber"]
 
 
 class Edge(NamedTuple):
@@ -40,6 +40,11 @@ class Edge(NamedTuple):
     label: Label
     dst: int
     marks: int = 0
+
+
+#: ``new_edge((src, label, dst, marks))``: the :class:`Edge` of a 4-tuple, made in C
+#: (without the named tuple's Python-level constructor; the reductions make many).
+new_edge: Callable[[tuple[int, Label, int, int]], Edge] = partial(tuple.__new__, Edge)
 
 
 @dataclass(frozen=True, eq=False)
@@ -248,9 +253,9 @@ def renumber(aut: Automaton, keep: Sequence[int]) -> Automaton:
     """The sub-automaton on the states ``keep`` (in that order), renumbered from 0."""
     new = {q: i for i, q in enumerate(keep)}
     edges = tuple(
-        Edge(new[e.src], e.label, new[e.dst], e.marks)
-        for e in aut.edges
-        if e.src in new and e.dst in new
+        new_edge((new[src], label, new[dst], marks))
+        for src, label, dst, marks in aut.edges
+        if src in new and dst in new
     )
     names = tuple(aut.state_label(q) for q in keep) if aut.state_names is not None else None
     return aut.derive(

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, new_edge
 
 if TYPE_CHECKING:
     from ltlkit.automata.lts import LTS
@@ -194,7 +194,7 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
     return aut.derive(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
-        edges=tuple(Edge(s, label, d, m) for (s, d, m), label in edges.items()),
+        edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in edges.items()),
         state_marks=tuple(aut.state_marks[rep[c]] for c in range(n)),
         state_names=tuple(aut.state_label(rep[c]) for c in range(n)) if aut.state_names else None,
     )

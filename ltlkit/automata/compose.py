@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import product as cartesian
 
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.errors import AutomatonError, LimitError
 
 __all__ = ["product", "compose"]
@@ -85,7 +85,7 @@ def product(left: Automaton, right: Automaton, *, max_states: int | None = None)
                 if sigma.is_false(label):
                     continue
                 marks = left.visited_sets(e) | right.visited_sets(f) << shift
-                edges.append(Edge(k, label, reached.add((e.dst, f.dst)), marks))
+                edges.append(new_edge((k, label, reached.add((e.dst, f.dst)), marks)))
         k += 1
     names = tuple(f"{left.state_label(p)} × {right.state_label(q)}" for p, q in order)
     return Automaton(

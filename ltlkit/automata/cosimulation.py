@@ -14,7 +14,7 @@ edges with a backward simulation is not sound on its own.
 from __future__ import annotations
 
 from ltlkit.automata.alphabet import Label
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, new_edge
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import (
     MAX_SIMULATION_STATES,
@@ -32,7 +32,7 @@ def cosimulation(aut: Automaton) -> list[int]:
     init = set(aut.initial)
     reverse = aut.derive(
         initial=tuple(range(min(1, aut.num_states))),
-        edges=tuple(Edge(e.dst, e.label, e.src, e.marks) for e in aut.edges),
+        edges=tuple(new_edge((dst, label, src, marks)) for src, label, dst, marks in aut.edges),
         num_sets=aut.num_sets + 1,
         state_marks=tuple(
             m | (flag if q in init else 0) for q, m in enumerate(aut.state_marks)
@@ -64,7 +64,7 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
     return aut.derive(
         num_states=len(reps),
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
-        edges=tuple(Edge(s, label, d, m) for (s, d, m), label in grouped.items()),
+        edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in grouped.items()),
         state_marks=tuple(aut.state_marks[p] for p in reps),
         state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
     )

@@ -18,7 +18,7 @@ from __future__ import annotations
 from typing import Literal
 
 from ltlkit.automata.alphabet import Label
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.bisimulation import REDUCED, quotient
 from ltlkit.automata.trim import scc_info, trim
 
@@ -53,7 +53,7 @@ def normalize_transient_marks(
         return e.marks if accepting[c] else 0
 
     edges = tuple(
-        e if marks(e) == e.marks else Edge(e.src, e.label, e.dst, marks(e)) for e in aut.edges
+        e if marks(e) == e.marks else new_edge((e.src, e.label, e.dst, marks(e))) for e in aut.edges
     )
     if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
         return aut
@@ -69,7 +69,7 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
         joined[key] = disj(joined[key], e.label) if key in joined else e.label
     if len(joined) == len(aut.edges):
         return aut
-    edges = tuple(Edge(s, label, d, m) for (s, d, m), label in joined.items())
+    edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
     merged = aut.derive(edges=edges)
     # The same graph, and the same signature of each state: these facts still hold.
     for fact in ("scc_info", REDUCED):

@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections import deque
 
 from ltlkit.automata.alphabet import Label, bits
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.bisimulation import MAX_SIGNATURE_BITS, mark_width, quotient
 from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 
@@ -249,7 +249,7 @@ def simulation_quotient(aut: Automaton) -> Automaton:
                     label = sigma.diff(label, label2)
                     pruned = True
             if not sigma.is_false(label):
-                edges.append(Edge(s, label, d, m & ~aut.state_marks[reps[s]]))
+                edges.append(new_edge((s, label, d, m & ~aut.state_marks[reps[s]])))
     if k == n and not pruned and len(edges) == len(aut.edges):
         return aut  # nothing merged, nothing pruned
     return aut.derive(

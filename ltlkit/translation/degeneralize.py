@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from itertools import permutations
 
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.trim import reachable_part, scc_info
 
 __all__ = ["degeneralize", "degeneralize_tba", "permute_sets", "smallest_degeneralization"]
@@ -135,7 +135,7 @@ def _counter_automaton(
             if target not in number:
                 number[target] = len(order)
                 order.append(target)
-            edges.append(Edge(i, e.label, number[target], mark))
+            edges.append(new_edge((i, e.label, number[target], mark)))
         i += 1
     names = None
     if aut.state_names is not None:
@@ -175,7 +175,7 @@ def _enter_reached_copies(
     new_edges = [
         e
         if scc_of[state_of[e.src]] == scc_of[state_of[e.dst]]
-        else Edge(e.src, e.label, target(e.dst), e.marks)
+        else new_edge((e.src, e.label, target(e.dst), e.marks))
         for e in edges
     ]
     return list(dict.fromkeys(target(i) for i in initial)), new_edges

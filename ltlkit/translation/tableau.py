@@ -36,7 +36,7 @@ from ltlkit.automata.alphabet import (
     bits,
     label_of_formula,
 )
-from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.automaton import Automaton, new_edge
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.errors import LimitError
@@ -254,7 +254,7 @@ def translate_tgba(
             for b in bits(marks):
                 m |= 1 << set_of[b]
             renumbered[marks] = m
-        edges.append(Edge(src, label, number[targets], m))
+        edges.append(new_edge((src, label, number[targets], m)))
     return Automaton(
         alphabet=alphabet,
         num_states=len(order),
