@@ -16,16 +16,15 @@ Examples
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
-from lark import Lark, Token, Tree, v_args
+from lark import Lark, Token, Tree
 from lark.exceptions import (
     UnexpectedCharacters,
     UnexpectedEOF,
     UnexpectedInput,
     UnexpectedToken,
-    VisitError,
 )
-from lark.visitors import Transformer_NonRecursive
 
 from ltlkit.errors import LtlSyntaxError
 from ltlkit.grammars import load, split_lines
@@ -109,75 +108,66 @@ def _operands(items: tuple[Formula | Token, ...]) -> list[Formula]:
     return [f for f in items[::2] if isinstance(f, Formula)]
 
 
-@v_args(inline=True)
-class _ToFormula(Transformer_NonRecursive):
-    """Turns the parse tree into hash-consed formulas (methods named after the aliases)."""
+def _word(tok: Token) -> Formula:
+    split = _SPLIT.match(tok)
+    if split:
+        tail = split.group(2)
+        operand = {"true": TRUE, "false": FALSE}.get(tail) or ap(tail)
+        return _apply_prefixes(split.group(1), operand)
+    return ap(str(tok))
 
-    def word(self, tok: Token) -> Formula:
-        split = _SPLIT.match(tok)
-        if split:
-            tail = split.group(2)
-            operand = {"true": TRUE, "false": FALSE}.get(tail) or ap(tail)
-            return _apply_prefixes(split.group(1), operand)
-        return ap(str(tok))
 
-    def quoted(self, tok: Token) -> Formula:
-        body = tok[1:-1]
-        text = re.sub(r"\\(.)", r"\1", body)
-        if not text:
-            raise ValueError("an atom cannot be the empty string")
-        return ap(text)
+def _quoted(tok: Token) -> Formula:
+    text = re.sub(r"\\(.)", r"\1", tok[1:-1])
+    if not text:
+        raise ValueError("an atom cannot be the empty string")
+    return ap(text)
 
-    def true(self, _tok: Token) -> Formula:
-        return TRUE
 
-    def false(self, _tok: Token) -> Formula:
-        return FALSE
+def _xor(*items: Formula | Token) -> Formula:
+    first, *rest = _operands(items)
+    for f in rest:
+        first = Xor(first, f)
+    return first
 
-    def not_(self, _op: Token, f: Formula) -> Formula:
-        return Not(f)
 
-    def eventually(self, _op: Token, f: Formula) -> Formula:
-        return F(f)
+# How each node of the parse tree (named by the aliases of the grammar) becomes a
+# formula, given its children (subformulas, and the tokens of its operators).
+_BUILD: dict[str, Callable[..., Formula]] = {
+    "word": _word,
+    "quoted": _quoted,
+    "true": lambda _tok: TRUE,
+    "false": lambda _tok: FALSE,
+    "not_": lambda _op, f: Not(f),
+    "eventually": lambda _op, f: F(f),
+    "always": lambda _op, f: G(f),
+    "next_": lambda _op, f: X(f),
+    "prefixes": lambda ops, f: _apply_prefixes(str(ops), f),
+    "and_": lambda *items: And(*_operands(items)),
+    "or_": lambda *items: Or(*_operands(items)),
+    "xor": _xor,
+    "implies": lambda a, _op, b: Implies(a, b),
+    "equiv": lambda a, _op, b: Equiv(a, b),
+    "until": lambda a, _op, b: U(a, b),
+    "release": lambda a, _op, b: R(a, b),
+    "weak_until": lambda a, _op, b: W(a, b),
+    "strong_release": lambda a, _op, b: M(a, b),
+}
 
-    def always(self, _op: Token, f: Formula) -> Formula:
-        return G(f)
 
-    def next_(self, _op: Token, f: Formula) -> Formula:
-        return X(f)
-
-    def prefixes(self, ops: Token, f: Formula) -> Formula:
-        return _apply_prefixes(str(ops), f)
-
-    def and_(self, *items: Formula | Token) -> Formula:
-        return And(*_operands(items))
-
-    def or_(self, *items: Formula | Token) -> Formula:
-        return Or(*_operands(items))
-
-    def xor(self, *items: Formula | Token) -> Formula:
-        first, *rest = _operands(items)
-        for f in rest:
-            first = Xor(first, f)
-        return first
-
-    def implies(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return Implies(a, b)
-
-    def equiv(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return Equiv(a, b)
-
-    def until(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return U(a, b)
-
-    def release(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return R(a, b)
-
-    def weak_until(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return W(a, b)
-
-    def strong_release(self, a: Formula, _op: Token, b: Formula) -> Formula:
-        return M(a, b)
+def _to_formula(tree: Tree[Token]) -> Formula:
+    """The hash-consed formula of a parse tree, children first, without recursion."""
+    order = []
+    stack = [tree]
+    while stack:  # pre-order: every node before its descendants
+        node = stack.pop()
+        order.append(node)
+        stack.extend(c for c in node.children if isinstance(c, Tree))
+    value: dict[int, Formula] = {}
+    for node in reversed(order):
+        args = [value[id(c)] if isinstance(c, Tree) else c for c in node.children]
+        value[id(node)] = _BUILD[node.data](*args)
+    return value[id(tree)]
 
 
 def _lark() -> Lark:
@@ -314,12 +304,12 @@ def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Form
                 line=1 + line_offset,
                 column=1,
             )
-        result = _ToFormula().transform(tree)
+        result = _to_formula(tree)
     except UnexpectedInput as exc:
         raise _error(text, exc, source, line_offset) from None
-    except VisitError as exc:
+    except ValueError as exc:  # an atom that cannot be one
         raise LtlSyntaxError(
-            f"syntax error: {exc.orig_exc}", file=source, line=1 + line_offset, column=1
+            f"syntax error: {exc}", file=source, line=1 + line_offset, column=1
         ) from None
     except RecursionError:
         raise LtlSyntaxError(
