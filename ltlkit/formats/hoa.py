@@ -160,14 +160,18 @@ def to_hoa(aut: Automaton) -> str:
         lines.append("ltlkit-semantics: " + " ".join(semantics))
 
     lines.append("--BODY--")
+    label_texts: dict[Label, str] = {}  # edges share their labels: each printed once
     for q in range(aut.num_states):
         head = f"State: {q}"
         if aut.state_names is not None:
             head += " " + hoa_string(aut.state_names[q])
         lines.append(head + ("" if finite else _marks_text(aut.state_marks[q])))
         for e in aut.out[q]:
-            cubes = [(p | alive, m) for p, m in _cubes(alphabet, e.label)]
-            lines.append(f"[{_label_text(cubes)}] {e.dst}{_marks_text(e.marks)}")
+            text = label_texts.get(e.label)
+            if text is None:
+                cubes = [(p | alive, m) for p, m in _cubes(alphabet, e.label)]
+                text = label_texts[e.label] = _label_text(cubes)
+            lines.append(f"[{text}] {e.dst}{_marks_text(e.marks)}")
         if finite and aut.state_marks[q] & 1:
             lines.append(f"[!{len(aps) - 1}] {aut.num_states}")
     if finite:  # the sink reached once the word has ended
