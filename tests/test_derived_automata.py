@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
-from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.reduce import drop_redundant_sets, normalize_transient_marks, reduce_automaton
+from ltlkit.automata.trim import _scc_info, scc_info
 from ltlkit.errors import AutomatonError
 from ltlkit.ltl.formula import Formula
 from ltlkit.translation.tableau import translate
@@ -71,3 +72,17 @@ def test_derive_still_checks_the_counts() -> None:
     bad = a.derive(edges=(Edge(0, a.alphabet.true, 7),))
     with pytest.raises(AutomatonError):
         bad.replace()
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    automata(max_states=6, max_edges=14, num_sets=None, state_based=False),
+    st.sampled_from(["all", "none"]),
+)
+def test_the_kept_scc_information_is_right(a: Automaton, transient: str) -> None:
+    # normalize_transient_marks and drop_redundant_sets hand on the SCC information
+    # of their input: it must be what the result's own edges give.
+    scc_info(a)
+    for b in (normalize_transient_marks(a, transient=transient), drop_redundant_sets(a)):
+        if "scc_info" in b.memo:
+            assert b.memo["scc_info"] == _scc_info(b)

@@ -57,7 +57,15 @@ def normalize_transient_marks(
     )
     if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
         return aut
-    return aut.derive(edges=edges)
+    return _same_sccs(aut, aut.derive(edges=edges))
+
+
+def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
+    """``changed`` (``aut`` with other marks, its SCCs and their acceptance the same)
+    with ``aut``'s SCC information kept."""
+    if "scc_info" in aut.memo:
+        changed.memo["scc_info"] = aut.memo["scc_info"]
+    return changed
 
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
@@ -117,10 +125,14 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
                 out |= 1 << new
         return out
 
-    return aut.derive(
-        num_sets=len(keep),
-        edges=tuple(Edge(e.src, e.label, e.dst, project(e.marks)) for e in aut.edges),
-        state_marks=tuple(project(m) for m in aut.state_marks),
+    # A dropped set is implied by a kept one or on every cycle: every SCC accepts as before.
+    return _same_sccs(
+        aut,
+        aut.derive(
+            num_sets=len(keep),
+            edges=tuple(Edge(e.src, e.label, e.dst, project(e.marks)) for e in aut.edges),
+            state_marks=tuple(project(m) for m in aut.state_marks),
+        ),
     )
 
 
