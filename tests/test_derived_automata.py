@@ -16,8 +16,13 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
-from ltlkit.automata.reduce import drop_redundant_sets, normalize_transient_marks, reduce_automaton
-from ltlkit.automata.trim import _scc_info, scc_info
+from ltlkit.automata.reduce import (
+    drop_redundant_sets,
+    merge_parallel_edges,
+    normalize_transient_marks,
+    reduce_automaton,
+)
+from ltlkit.automata.trim import TRIMMED, _scc_info, scc_info, trim
 from ltlkit.errors import AutomatonError
 from ltlkit.ltl.formula import Formula
 from ltlkit.translation.tableau import translate
@@ -82,7 +87,17 @@ def test_derive_still_checks_the_counts() -> None:
 def test_the_kept_scc_information_is_right(a: Automaton, transient: str) -> None:
     # normalize_transient_marks and drop_redundant_sets hand on the SCC information
     # of their input: it must be what the result's own edges give.
+    a = trim(a)  # and being trimmed: trim() of a copy without the fact changes nothing
     scc_info(a)
-    for b in (normalize_transient_marks(a, transient=transient), drop_redundant_sets(a)):
+    for b in (
+        normalize_transient_marks(a, transient=transient),
+        drop_redundant_sets(a),
+        merge_parallel_edges(a),
+    ):
         if "scc_info" in b.memo:
             assert b.memo["scc_info"] == _scc_info(b)
+        if b.memo.get(TRIMMED):
+            fresh = trim(b.replace())
+            assert (fresh.num_states, fresh.initial, fresh.edges) == (
+                b.num_states, b.initial, b.edges
+            )

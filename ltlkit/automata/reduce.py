@@ -20,7 +20,7 @@ from typing import Literal
 from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.bisimulation import REDUCED, quotient
-from ltlkit.automata.trim import scc_info, trim
+from ltlkit.automata.trim import TRIMMED, scc_info, trim
 
 __all__ = [
     "normalize_transient_marks",
@@ -62,9 +62,10 @@ def normalize_transient_marks(
 
 def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
     """``changed`` (``aut`` with other marks, its SCCs and their acceptance the same)
-    with ``aut``'s SCC information kept."""
-    if "scc_info" in aut.memo:
-        changed.memo["scc_info"] = aut.memo["scc_info"]
+    with the facts of ``aut`` that still hold: its SCC information, and being trimmed."""
+    for fact in ("scc_info", TRIMMED):
+        if fact in aut.memo:
+            changed.memo[fact] = aut.memo[fact]
     return changed
 
 
@@ -80,7 +81,7 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
     edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
     merged = aut.derive(edges=edges)
     # The same graph, and the same signature of each state: these facts still hold.
-    for fact in ("scc_info", REDUCED):
+    for fact in ("scc_info", REDUCED, TRIMMED):
         if fact in aut.memo:
             merged.memo[fact] = aut.memo[fact]
     return merged

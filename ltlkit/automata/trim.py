@@ -13,7 +13,11 @@ from __future__ import annotations
 
 from ltlkit.automata.automaton import Automaton, renumber
 
-__all__ = ["reachable_part", "scc_info", "useful_states", "useful_part", "trim"]
+__all__ = ["reachable_part", "scc_info", "useful_states", "useful_part", "trim", "TRIMMED"]
+
+#: The :attr:`~ltlkit.automata.automaton.Automaton.memo` key of the fact "trim() returns
+#: this automaton as it is" (set on what trim returns).
+TRIMMED = "trimmed"
 
 
 def reachable_part(aut: Automaton) -> Automaton:
@@ -132,4 +136,10 @@ def trim(aut: Automaton) -> Automaton:
     >>> trim(a).num_states  # state 2 is a dead end, state 3 unreachable
     2
     """
-    return useful_part(reachable_part(aut))
+    if aut.memo.get(TRIMMED):
+        return aut
+    reachable = reachable_part(aut)
+    result = useful_part(reachable)
+    if result is reachable:  # in BFS order, every state useful: trim() returns it as it is
+        result.memo[TRIMMED] = True
+    return result
