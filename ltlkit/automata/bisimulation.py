@@ -160,10 +160,9 @@ def _bitset_signature_classes(aut: Automaton, stride: int) -> list[int]:
     first: dict[int, int] = {}
     block = [first.setdefault(m, len(first)) for m in sm]
     count = len(first)
-    outs = [
-        [(e.dst, (e.marks | sm[q]) * width, e.label) for e in edges]
-        for q, edges in enumerate(aut.out)
-    ]
+    outs: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
+    for src, label, dst, marks in aut.edges:
+        outs[src].append((dst, (marks | sm[src]) * width, label))
     while True:
         sigs: dict[tuple[int, int], int] = {}
         new = []
