@@ -101,6 +101,15 @@ class Automaton:
         return tuple(tuple(x) for x in lists)
 
     @cached_property
+    def targets(self) -> tuple[list[int], ...]:
+        """The target of each edge of each state, in the order of the edges (for
+        searches that need no labels: reachability, SCCs)."""
+        succ: list[list[int]] = [[] for _ in range(self.num_states)]
+        for src, _, dst, _ in self.edges:
+            succ[src].append(dst)
+        return tuple(succ)
+
+    @cached_property
     def memo(self) -> dict[str, Any]:
         """Facts that other modules derive from the automaton, each computed once (the
         automaton is immutable, so they never go stale): ``memo["scc_info"]``, ..."""
@@ -196,10 +205,7 @@ class Automaton:
         """The strongly connected components, without networkx (:mod:`ltlkit.automata.scc`)."""
         from ltlkit.automata.scc import strongly_connected_components
 
-        succ: list[list[int]] = [[] for _ in range(self.num_states)]
-        for e in self.edges:
-            succ[e.src].append(e.dst)
-        return strongly_connected_components(succ)
+        return strongly_connected_components(self.targets)
 
     def graph(self) -> nx.DiGraph:
         """The plain successor graph (labels dropped), for SCCs and reachability."""

@@ -28,12 +28,13 @@ def reachable_part(aut: Automaton) -> Automaton:
         if q not in seen:
             seen.add(q)
             order.append(q)
+    succ = aut.targets
     k = 0
     while k < len(order):
-        for e in aut.out[order[k]]:
-            if e.dst not in seen:
-                seen.add(e.dst)
-                order.append(e.dst)
+        for dst in succ[order[k]]:
+            if dst not in seen:
+                seen.add(dst)
+                order.append(dst)
         k += 1
     if len(order) == aut.num_states and order == list(range(aut.num_states)):
         return aut
