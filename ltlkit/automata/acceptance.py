@@ -39,15 +39,19 @@ def accepts(aut: Automaton, word: Lasso) -> bool:
     todo: list[tuple[int, int]] = []
     for q in aut.initial:
         node(q, 0)
+    letters = word.prefix + word.cycle  # position i reads letters[i]
+    after = [*range(1, len(letters)), len(word.prefix)]  # the position after i
+    contains = aut.alphabet.contains
+    bitsets = not aut.alphabet.symbolic
+    out_of, state_marks = aut.out, aut.state_marks
     while todo:
         q, i = todo.pop()
-        here = number[(q, i)]
-        letter = word.letter(i)
-        j = word.successor(i)
-        for e in aut.successors(q, letter):
-            there = node(e.dst, j)
-            out = succ[here]
-            out[there] = out.get(there, 0) | e.marks | aut.state_marks[q]
+        out = succ[number[(q, i)]]
+        letter, j = letters[i], after[i]
+        for _, label, dst, marks in out_of[q]:
+            if (label >> letter & 1) if bitsets else contains(label, letter):
+                there = node(dst, j)
+                out[there] = out.get(there, 0) | marks | state_marks[q]
     want = (1 << aut.num_sets) - 1
     for comp in strongly_connected_components([list(d) for d in succ]):
         members = set(comp)
