@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from ltlkit.errors import LtlSyntaxError
 from ltlkit.ltl.formula import FALSE, TRUE, And, Equiv, F, G, Implies, Not, Or, U, W, X, Xor, ap
 from ltlkit.ltl.parser import parse, parse_many
-from ltlkit.ltl.printer import to_spot, to_unicode
+from ltlkit.ltl.printer import conjunction_text, to_spot, to_unicode
 from tests.formula_strategies import formulas
 
 a, b, c = ap("a"), ap("b"), ap("c")
@@ -148,3 +148,11 @@ def test_parse_many_reports_bad_lines_and_keeps_the_others() -> None:
     bad = results[1][1]
     assert isinstance(bad, LtlSyntaxError) and bad.line == 4 and bad.file == "x.ltl"
     assert results[2][1] is F(b)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(formulas(max_leaves=4) | st.sampled_from([TRUE, FALSE, ap("a"), Not(ap("a"))]),
+                max_size=5))
+def test_conjunction_text_is_the_text_of_the_conjunction(parts: list) -> None:
+    # The translator's state names: the text of And(*parts) without making it.
+    assert conjunction_text(parts) == to_spot(And(*parts))

@@ -7,11 +7,22 @@ Parentheses are emitted only where precedence and associativity need them, so
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ltlkit.ltl.formula import Formula, Op
+from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op, sort_key
 
-__all__ = ["to_spot", "to_unicode", "to_spin", "atom_text", "Syntax", "SPOT", "UNICODE", "SPIN"]
+__all__ = [
+    "to_spot",
+    "conjunction_text",
+    "to_unicode",
+    "to_spin",
+    "atom_text",
+    "Syntax",
+    "SPOT",
+    "UNICODE",
+    "SPIN",
+]
 
 # Binding strength, loosest first, as in Spot's grammar.
 _PREC = {
@@ -159,9 +170,15 @@ def _render_node(f: Formula, syn: Syntax) -> str:
             or (syn.glue_unary and _glues(op_text, text))
         )
         return op_text + ("" if glue else " ") + text
+    return _join(op, f.args, syn)
+
+
+def _join(op: Op, args: Sequence[Formula], syn: Syntax) -> str:
+    """The operands of a binary or n-ary ``op``, parenthesised where needed, joined."""
+    prec = _PREC[op]
     parts = []
-    last = len(f.args) - 1
-    for i, arg in enumerate(f.args):
+    last = len(args) - 1
+    for i, arg in enumerate(args):
         text = _render(arg, syn)
         ap = _prec(arg)
         if op is Op.OR and arg.op is Op.AND:
@@ -197,6 +214,24 @@ def _glues(op_text: str, operand: str) -> bool:
 def to_spot(f: Formula) -> str:
     """The formula in Spot's ASCII syntax, e.g. ``G(a -> F b)`` is ``G(a -> Fb)``."""
     return _render(f, SPOT)
+
+
+def conjunction_text(parts: Sequence[Formula]) -> str:
+    """``to_spot(And(*parts))`` without making the conjunction (the translator names
+    every state of a TGBA by its obligations, and keeps few of those names)."""
+    if not parts:
+        return SPOT.true
+    members = set(parts)
+    if len(members) < len(parts) or any(p.op is Op.AND for p in parts):
+        from ltlkit.ltl.formula import And
+
+        return to_spot(And(*parts))  # repeated or nested operands: And() sorts them out
+    if any(p.op is Op.NOT and p.args[0] in members for p in parts) or FALSE in members:
+        return SPOT.false
+    kept = [p for p in parts if p is not TRUE]
+    if len(kept) <= 1:
+        return to_spot(kept[0]) if kept else SPOT.true
+    return _join(Op.AND, sorted(kept, key=sort_key), SPOT)
 
 
 def _spin_operators(f: Formula) -> Formula:

@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 
 from ltlkit.automata.alphabet import Alphabet, Label, bits, label_of_formula
 from ltlkit.ltl.eventual import is_suspendable
-from ltlkit.ltl.formula import TRUE, And, Formula, Op
+from ltlkit.ltl.formula import TRUE, Formula, Op
 from ltlkit.ltl.implication import Implication
-from ltlkit.ltl.printer import to_spot
+from ltlkit.ltl.printer import conjunction_text
 from ltlkit.ltl.simplify import is_gf
 
 __all__ = ["Alternating", "Trans", "MAX_CROSSED_GF", "product_of", "one_at_a_time", "minimal",
@@ -150,9 +150,8 @@ class Alternating:
         return self.eventualities & (~targets | fulfilled)
 
     def name(self, targets: int) -> str:
-        if not targets:
-            return "true"
-        return to_spot(And(*(self.states[i] for i in bits(targets))))
+        """The conjunction of the obligations ``targets``, as Spot prints it."""
+        return conjunction_text([self.states[i] for i in bits(targets)])
 
 
 def closure(strong: int, masks: list[tuple[int, int]]) -> int:
