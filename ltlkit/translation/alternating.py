@@ -39,6 +39,9 @@ class Alternating:
     states: list[Formula] = field(default_factory=list)
     index: dict[Formula, int] = field(default_factory=dict)
     eventualities: int = 0  # bitset of states that are U / F / M / GF obligations
+    gf_states: int = 0  # bitset of the G F p states (p Boolean)
+    suspendable_f: int = 0  # bitset of the suspendable F states
+    boolean_f: int = 0  # bitset of the F p states (p Boolean)
     memo: dict[Formula, tuple[Trans, ...]] = field(default_factory=dict)
     implication: Implication | None = None
     # For each state bit g: (bitset of the states checked, bitset of those f with f -> g).
@@ -72,13 +75,21 @@ class Alternating:
             i = len(self.states)
             self.index[f] = i
             self.states.append(f)
-            if f.op in (Op.U, Op.F, Op.M) or is_gf(f):
+            gf = is_gf(f)
+            if f.op in (Op.U, Op.F, Op.M) or gf:
                 self.eventualities |= 1 << i
+            if gf:
+                self.gf_states |= 1 << i
+            if f.op is Op.F:
+                if f.args[0].is_boolean:
+                    self.boolean_f |= 1 << i
+                elif is_suspendable(f):
+                    self.suspendable_f |= 1 << i
         return 1 << i
 
     def is_gf_state(self, i: int) -> bool:
         """Is state ``i`` a ``G F p`` obligation (``p`` Boolean)?"""
-        return is_gf(self.states[i])
+        return bool(self.gf_states >> i & 1)
 
     def bar(self, f: Formula) -> list[int]:
         """``f`` as a disjunction of conjunctions of states (target sets)."""
@@ -250,13 +261,11 @@ def postponed(builder: Alternating, members: list[int]) -> set[int]:
     it holds at any later one, and those ``F p`` leave the state for good once
     fulfilled (an accepting run fulfils them), so committing later loses no word
     (Babiak et al., TACAS 2012, suspension)."""
-    states = builder.states
-    waiting = {i for i in members if states[i].op is Op.F and is_suspendable(states[i])}
-    rest = [i for i in members if i not in waiting]
-    if not waiting or not rest:
+    state = 0
+    for i in members:
+        state |= 1 << i
+    waiting = state & builder.suspendable_f
+    rest = state & ~waiting
+    if not waiting or not rest or rest & ~builder.boolean_f:
         return set()
-    if all(states[i].op is Op.F and states[i].args[0].is_boolean for i in rest):
-        return waiting
-    return set()
-
-
+    return set(bits(waiting))
