@@ -18,13 +18,14 @@ True
 
 from __future__ import annotations
 
-import enum
 import weakref
 from collections.abc import Iterable, Iterator
 from operator import is_
+from typing import ClassVar
 
 __all__ = [
     "Op",
+    "OPERATORS",
     "Formula",
     "TRUE",
     "FALSE",
@@ -47,39 +48,78 @@ __all__ = [
 ]
 
 
-class Op(enum.Enum):
-    """The operators of LTL; the value is the Spot-syntax spelling."""
+class Op:
+    """An operator of LTL: ``Op.AND``, ``Op.U``, ...; ``value`` is its Spot spelling.
 
-    # Members are singletons: the identity hash (a C slot) in place of Enum's Python
-    # one, which every lookup in the table of formulas would call.
-    __hash__ = object.__hash__
+    Each operator is one object (compared with ``is``, hashed by identity).  A plain
+    class of constants rather than an :class:`enum.Enum`: in Python 3.11 reading a
+    member of an Enum class (``Op.AND``) takes ten times longer than reading a plain
+    class attribute (the Enum metaclass's ``__getattr__`` turns off the fast lookup),
+    and the rewriting rules and the translator read them on every step (6 % of the
+    translator's instructions; docs/translator.md).
+    """
 
-    TRUE = "true"
-    FALSE = "false"
-    AP = "ap"
-    NOT = "!"
-    AND = "&"
-    OR = "|"
-    XOR = "xor"
-    IMPLIES = "->"
-    EQUIV = "<->"
-    X = "X"
-    F = "F"
-    G = "G"
-    U = "U"
-    R = "R"
-    W = "W"
-    M = "M"
+    __slots__ = ("name", "value")
+
+    TRUE: ClassVar[Op]
+    FALSE: ClassVar[Op]
+    AP: ClassVar[Op]
+    NOT: ClassVar[Op]
+    AND: ClassVar[Op]
+    OR: ClassVar[Op]
+    XOR: ClassVar[Op]
+    IMPLIES: ClassVar[Op]
+    EQUIV: ClassVar[Op]
+    X: ClassVar[Op]
+    F: ClassVar[Op]
+    G: ClassVar[Op]
+    U: ClassVar[Op]
+    R: ClassVar[Op]
+    W: ClassVar[Op]
+    M: ClassVar[Op]
+
+    def __init__(self, name: str, value: str) -> None:
+        self.name = name
+        self.value = value
+
+    def __repr__(self) -> str:
+        return f"<Op.{self.name}: {self.value!r}>"
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (getattr, (Op, self.name))  # the one object of that operator
+
+
+#: Every operator, in the order above.
+OPERATORS: tuple[Op, ...] = tuple(
+    Op(name, value)
+    for name, value in (
+        ("TRUE", "true"),
+        ("FALSE", "false"),
+        ("AP", "ap"),
+        ("NOT", "!"),
+        ("AND", "&"),
+        ("OR", "|"),
+        ("XOR", "xor"),
+        ("IMPLIES", "->"),
+        ("EQUIV", "<->"),
+        ("X", "X"),
+        ("F", "F"),
+        ("G", "G"),
+        ("U", "U"),
+        ("R", "R"),
+        ("W", "W"),
+        ("M", "M"),
+    )
+)
+for _op in OPERATORS:
+    setattr(Op, _op.name, _op)
+del _op
 
 
 UNARY_OPS = frozenset({Op.NOT, Op.X, Op.F, Op.G})
 BINARY_OPS = frozenset({Op.XOR, Op.IMPLIES, Op.EQUIV, Op.U, Op.R, Op.W, Op.M})
 NARY_OPS = frozenset({Op.AND, Op.OR})
 TEMPORAL_OPS = frozenset({Op.X, Op.F, Op.G, Op.U, Op.R, Op.W, Op.M})
-
-# Sort rank of operators inside & and |: atoms and Boolean parts first, as Spot does.
-_RANK = {op: i for i, op in enumerate(Op)}
-
 
 class Formula:
     """One node of an LTL formula.  Build formulas with the module's constructors.
