@@ -55,7 +55,7 @@ class Op:
     class of constants rather than an :class:`enum.Enum`: in Python 3.11 reading a
     member of an Enum class (``Op.AND``) takes ten times longer than reading a plain
     class attribute (the Enum metaclass's ``__getattr__`` turns off the fast lookup),
-    and the rewriting rules and the translator read them on every step (6 % of the
+    and the rewriting rules and the translator read them on every step (7 % of the
     translator's instructions; docs/translator.md).
     """
 
