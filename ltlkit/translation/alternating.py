@@ -221,6 +221,10 @@ def minimal(sets: Iterable[int]) -> list[int]:
     return out
 
 
+def _target_count(x: Trans) -> int:
+    return x[1].bit_count()
+
+
 def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
     """Merge transitions that differ only in label; drop dominated ones.
 
@@ -228,12 +232,15 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
     eventuality fulfilled by the first is fulfilled or not pending in the second
     (Gastin & Oddoux, §4 "simplification").
     """
-    implies = sigma.implies
+    if len(trans) < 2:
+        return list(trans)  # nothing to merge or dominate
+    implies, disj = sigma.implies, sigma.disj
     merged: dict[tuple[int, int], Label] = {}
     for c, t, f in trans:
         key = (t, f)
-        merged[key] = sigma.disj(merged[key], c) if key in merged else c
-    items = sorted(((c, t, f) for (t, f), c in merged.items()), key=lambda x: x[1].bit_count())
+        found = merged.get(key)
+        merged[key] = c if found is None else disj(found, c)
+    items = sorted(((c, t, f) for (t, f), c in merged.items()), key=_target_count)
     kept: list[Trans | None] = []  # None: dropped since
     with_targets: dict[int, list[int]] = {}  # the positions in kept of each target set
     for c, t, f in items:
