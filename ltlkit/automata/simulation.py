@@ -101,7 +101,8 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     sm = aut.state_marks
     width = aut.alphabet.num_letters
     stride = (1 << mark_width(aut)) * width  # the bits of one state's block
-    out: list[list[tuple[Label, int, tuple[int, ...]]]] = [[] for _ in range(n)]
+    # For each state, its edges (label, target) grouped by the sets they visit (as shifts).
+    out: list[dict[tuple[int, ...], list[tuple[Label, int]]]] = [{} for _ in range(n)]
     enabled = [0] * n
     req = [0] * n
     preds = [0] * n
@@ -111,7 +112,7 @@ def _signature_simulation(aut: Automaton) -> list[int]:
         shifts = shifts_of.get(m)
         if shifts is None:
             shifts = shifts_of[m] = _submask_shifts(m, width)
-        out[src].append((label, dst, shifts))
+        out[src].setdefault(shifts, []).append((label, dst))
         enabled[src] |= label
         req[src] |= label << (dst * stride + m * width)
         preds[dst] |= 1 << src
@@ -129,8 +130,10 @@ def _signature_simulation(aut: Automaton) -> list[int]:
     while True:
         for q in bits(dirty):
             s = 0
-            for label, d, shifts in out[q]:
-                block = label * spread[d]  # label copied into the block of each r
+            for shifts, edges in out[q].items():  # the edges visiting the same sets
+                block = 0
+                for label, d in edges:
+                    block |= label * spread[d]  # label copied into the block of each r
                 for shift in shifts:
                     s |= block << shift
             missing[q] = ~s
