@@ -11,7 +11,7 @@ from ltlkit.ltl.eventual import is_eventual, is_suspendable, is_universal
 from ltlkit.ltl.formula import F, Formula, G, Not, Op
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
-from ltlkit.ltl.simplify import nnf, simplify
+from ltlkit.ltl.simplify import negation_nnf, nnf, simplify
 from tests.formula_strategies import formulas, lassos
 
 SIGMA = Propositional(("a", "b", "c", "d"))
@@ -160,7 +160,7 @@ def test_the_kept_normal_forms_are_right(f: Formula, data: st.DataObject) -> Non
     g = nnf(f)
     assert nnf(g) is g and nnf(f) is g
     h = nnf(Not(f))
-    assert nnf(Not(f)) is h and nnf(h) is h
+    assert nnf(Not(f)) is h and nnf(h) is h and negation_nnf(f) is h
     _equivalent_on(Not(f), h, data)
 
 

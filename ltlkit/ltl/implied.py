@@ -43,9 +43,9 @@ def _implies(a: Formula, b: Formula, atoms: tuple[str, ...]) -> bool:
 
 
 def _negation(f: Formula) -> Formula:
-    from ltlkit.ltl.simplify import nnf
+    from ltlkit.ltl.simplify import negation_nnf
 
-    return nnf(Formula(Op.NOT, (f,)))
+    return negation_nnf(f)
 
 
 def _atoms(f: Formula) -> tuple[str, ...] | None:

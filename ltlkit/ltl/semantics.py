@@ -56,19 +56,21 @@ def satisfies(f: Formula, word: Lasso, alphabet: Alphabet) -> bool:
     least fixpoints, R and W greatest ones, computed by iterating backwards.
     """
     succ = [word.successor(i) for i in range(len(word))]
-    return _values(f, word, succ, alphabet, {})[0]
+    return _values(f, word.prefix + word.cycle, succ, alphabet, {})[0]
 
 
 def _values(
     f: Formula,
-    word: Lasso,
+    letters: tuple[int, ...],
     succ: list[int],
     alphabet: Alphabet,
     memo: dict[Formula, list[bool]],
 ) -> list[bool]:
+    """The truth of ``f`` at each position of the folded word (``letters[i]`` read at
+    position ``i``, then position ``succ[i]``)."""
     if f in memo:
         return memo[f]
-    n = len(word)
+    n = len(letters)
     op = f.op
     if op is Op.TRUE:
         out = [True] * n
@@ -76,9 +78,10 @@ def _values(
         out = [False] * n
     elif op is Op.AP:
         assert f.name is not None
-        out = [alphabet.holds(f.name, word.letter(i)) for i in range(n)]
+        name, holds = f.name, alphabet.holds
+        out = [holds(name, x) for x in letters]
     else:
-        args = [_values(a, word, succ, alphabet, memo) for a in f.args]
+        args = [_values(a, letters, succ, alphabet, memo) for a in f.args]
         if op is Op.NOT:
             out = [not v for v in args[0]]
         elif op is Op.AND:

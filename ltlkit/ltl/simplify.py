@@ -40,7 +40,7 @@ from ltlkit.ltl.formula import (
 )
 from ltlkit.ltl.implied import IMPLIED_RULES
 
-__all__ = ["nnf", "simplify", "RULES", "is_gf"]
+__all__ = ["nnf", "negation_nnf", "simplify", "RULES", "is_gf"]
 
 
 def nnf(f: Formula) -> Formula:
@@ -51,6 +51,11 @@ def nnf(f: Formula) -> Formula:
     '!a R !b'
     """
     return _nnf(f, False)
+
+
+def negation_nnf(f: Formula) -> Formula:
+    """``nnf(Not(f))``, without making ``!f`` (the form is kept with ``f``)."""
+    return _nnf(f, True)
 
 
 def _nnf(f: Formula, neg: bool) -> Formula:

@@ -24,7 +24,7 @@ from collections.abc import Callable
 from functools import lru_cache
 
 from ltlkit.automata.alphabet import Alphabet
-from ltlkit.ltl.formula import FALSE, TRUE, Formula, Not, Op, rebuild
+from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op, rebuild
 from ltlkit.ltl.implication import Implication
 from ltlkit.ltl.semantics import Lasso, satisfies
 
@@ -137,6 +137,6 @@ def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> For
 
 
 def _neg(f: Formula) -> Formula:
-    from ltlkit.ltl.simplify import nnf
+    from ltlkit.ltl.simplify import negation_nnf
 
-    return nnf(Not(f))
+    return negation_nnf(f)
