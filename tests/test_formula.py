@@ -84,3 +84,12 @@ def test_rebuild_gives_the_formula_back_over_its_own_operands(f: Formula, g: For
     if f.args:  # over other operands it is make
         other = (g, *f.args[1:])
         assert rebuild(f, other) is make(f.op, other)
+
+
+@settings(max_examples=200, deadline=None)
+@given(formulas(max_leaves=10))
+def test_atoms_are_those_of_a_walk_in_order_of_first_appearance(f: Formula) -> None:
+    walked = tuple(dict.fromkeys(n.name for n in f.walk() if n.op is Op.AP))
+    assert f.atoms() == walked
+    assert all(g.atoms() == tuple(dict.fromkeys(
+        n.name for n in g.walk() if n.op is Op.AP)) for g in f.walk())

@@ -219,15 +219,31 @@ class Formula:
     def atoms(self) -> tuple[str, ...]:
         """The atomic propositions, in order of first appearance (left to right)."""
         found = self.atom_names
-        if found is None:
-            seen: dict[str, None] = {}
-            for node in self.walk():
-                if node.op is Op.AP:
-                    assert node.name is not None
-                    seen.setdefault(node.name, None)
-            found = tuple(seen)
-            object.__setattr__(self, "atom_names", found)
-        return found
+        if found is not None:
+            return found
+        # Children first (an explicit stack, for deep formulas): each node's atoms are
+        # its operands' in order, so every subformula computes them once.
+        stack: list[tuple[Formula, bool]] = [(self, False)]
+        while stack:
+            node, ready = stack.pop()
+            if node.atom_names is not None:
+                continue
+            if not ready:
+                stack.append((node, True))
+                stack.extend((a, False) for a in reversed(node.args) if a.atom_names is None)
+                continue
+            if node.op is Op.AP:
+                assert node.name is not None
+                names: tuple[str, ...] = (node.name,)
+            elif len(node.args) == 1:
+                names = node.args[0].atom_names  # type: ignore[assignment]
+            else:
+                merged: dict[str, None] = {}
+                for a in node.args:
+                    merged.update(dict.fromkeys(a.atom_names))  # type: ignore[arg-type]
+                names = tuple(merged)
+            object.__setattr__(node, "atom_names", names)
+        return self.atom_names  # type: ignore[return-value]
 
     def walk(self) -> Iterator[Formula]:
         """Every node, pre-order, each distinct subformula once."""
