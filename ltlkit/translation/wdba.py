@@ -63,14 +63,17 @@ def powerset(aut: Automaton, max_states: int) -> tuple[list[frozenset[int]], _De
     """The complete subset construction of ``aut`` (state 0 is the initial set; the
     empty set, when reached, is a state), or ``None`` beyond ``max_states`` states."""
     sigma = aut.alphabet
-    start = frozenset(aut.initial)
+    start = 0  # the sets of states as bitsets, made frozensets at the end
+    for q in aut.initial:
+        start |= 1 << q
     number = {start: 0}
     order = [start]
     det: _Det = []
+    out = aut.out
     k = 0
     while k < len(order):
         here = order[k]
-        targets = _successor_sets(sigma, [e for q in here for e in aut.out[q]], max_states)
+        targets = _successor_sets(sigma, [e for q in bits(here) for e in out[q]], max_states)
         if targets is None:
             return None
         row = []
@@ -83,12 +86,10 @@ def powerset(aut: Automaton, max_states: int) -> tuple[list[frozenset[int]], _De
             row.append((label, number[t]))
         det.append(row)
         k += 1
-    return order, det
+    return [frozenset(bits(t)) for t in order], det
 
 
-def _successor_sets(
-    sigma: Alphabet, edges: list[Edge], limit: int
-) -> dict[frozenset[int], Label] | None:
+def _successor_sets(sigma: Alphabet, edges: list[Edge], limit: int) -> dict[int, Label] | None:
     """For each set of states reached on some letter by ``edges``, the letters that reach
     it (``None`` beyond ``limit`` sets): split by one edge at a time, so the parts are as
     many as the successor sets, never the atoms of the Boolean algebra of all labels
@@ -115,7 +116,7 @@ def _successor_sets(
         if len(split) > limit:
             return None
         targets = split
-    return {frozenset(bits(t)): label for t, label in targets.items()}
+    return targets
 
 
 def _scc_index(det: _Det) -> tuple[list[int], int]:
