@@ -233,26 +233,34 @@ def simulation_quotient(aut: Automaton) -> Automaton:
         for q in bits(sim[p]):
             above[c] |= 1 << cls[q]
     sigma = aut.alphabet
+    disj = sigma.disj
+    sm = aut.state_marks
     grouped: dict[tuple[int, int, int], Label] = {}
-    for e in aut.edges:
-        key = (cls[e.src], cls[e.dst], aut.visited_sets(e))
-        grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
+    for src, label, dst, marks in aut.edges:
+        key = (cls[src], cls[dst], marks | sm[src])
+        found = grouped.get(key)
+        grouped[key] = label if found is None else disj(found, label)
     by_src: list[list[tuple[Label, int, int]]] = [[] for _ in range(k)]
     for (s, d, m), label in grouped.items():
         by_src[s].append((label, d, m))
     edges: list[Edge] = []
     pruned = False
     for s in range(k):
-        for label, d, m in by_src[s]:
-            for label2, d2, m2 in by_src[s]:
-                if (d2, m2) == (d, m) or m & ~m2 or not above[d] >> d2 & 1:
+        row = by_src[s]
+        for label, d, m in row:
+            if len(row) == 1:
+                edges.append(new_edge((s, label, d, m & ~sm[reps[s]])))
+                continue
+            better = above[d]
+            for label2, d2, m2 in row:
+                if m & ~m2 or not better >> d2 & 1 or (d2 == d and m2 == m):
                     continue
                 # (d2, m2) dominates (d, m): d2 simulates d, and the pair differs.
                 if sigma.overlaps(label, label2):
                     label = sigma.diff(label, label2)
                     pruned = True
             if not sigma.is_false(label):
-                edges.append(new_edge((s, label, d, m & ~aut.state_marks[reps[s]])))
+                edges.append(new_edge((s, label, d, m & ~sm[reps[s]])))
     if k == n and not pruned and len(edges) == len(aut.edges):
         return aut  # nothing merged, nothing pruned
     return aut.derive(
