@@ -150,6 +150,9 @@ def _edges_of_state(
     items = [(c, t, m, f) for (t, m), (c, f) in by_key.items()]
     if len(items) > budget:
         raise _TooManyEdges
+    if len(items) == 1:  # no other edge to restrict it
+        ((c, t, _, f),) = items
+        return [(c, t, f)]
     # Restrict each edge to the letters where no better edge is kept: one towards
     # weaker obligations (implied by its own) that visits every set of an
     # eventuality the first one fulfils and the second still has pending.  Then,
