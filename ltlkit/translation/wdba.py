@@ -96,23 +96,23 @@ def _successor_sets(sigma: Alphabet, edges: list[Edge], limit: int) -> dict[int,
     (2**30 for 30 ``G F p``)."""
     conj, disj, diff, is_false = sigma.conj, sigma.disj, sigma.diff, sigma.is_false
     into: dict[int, Label] = {}  # each target, the letters of the edges towards it
-    for e in edges:
-        into[e.dst] = disj(into[e.dst], e.label) if e.dst in into else e.label
+    for _, label, dst, _ in edges:
+        found = into.get(dst)
+        into[dst] = label if found is None else disj(found, label)
     targets: dict[int, Label] = {0: sigma.true}  # successor sets as bitsets of states
     for dst, label in into.items():
+        # No set holds dst yet, so the parts below never meet under one key.
         bit = 1 << dst
         split: dict[int, Label] = {}
         for t, part in targets.items():
             inside = conj(part, label)
-            pieces: tuple[tuple[int, Label], ...]
             if is_false(inside):
-                pieces = ((t, part),)
+                split[t] = part
             elif inside == part:
-                pieces = ((t | bit, part),)
+                split[t | bit] = part
             else:
-                pieces = ((t | bit, inside), (t, diff(part, label)))
-            for key, x in pieces:
-                split[key] = disj(split[key], x) if key in split else x
+                split[t | bit] = inside
+                split[t] = diff(part, label)
         if len(split) > limit:
             return None
         targets = split
