@@ -185,11 +185,13 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
         if rep[c] < 0:
             rep[c] = q
     edges: dict[tuple[int, int, int], Any] = {}
-    for e in aut.edges:
-        if rep[cls[e.src]] != e.src:
+    disj = aut.alphabet.disj
+    for src, label, dst, marks in aut.edges:
+        if rep[cls[src]] != src:
             continue
-        key = (cls[e.src], cls[e.dst], e.marks)
-        edges[key] = aut.alphabet.disj(edges[key], e.label) if key in edges else e.label
+        key = (cls[src], cls[dst], marks)
+        found = edges.get(key)
+        edges[key] = label if found is None else disj(found, label)
     return aut.derive(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),

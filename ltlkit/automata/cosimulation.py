@@ -58,9 +58,11 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
         return aut
     sigma = aut.alphabet
     grouped: dict[tuple[int, int, int], Label] = {}
-    for e in aut.edges:
-        key = (cls[e.src], cls[e.dst], e.marks)
-        grouped[key] = sigma.disj(grouped[key], e.label) if key in grouped else e.label
+    disj = sigma.disj
+    for src, label, dst, marks in aut.edges:
+        key = (cls[src], cls[dst], marks)
+        found = grouped.get(key)
+        grouped[key] = label if found is None else disj(found, label)
     return aut.derive(
         num_states=len(reps),
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),

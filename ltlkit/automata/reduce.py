@@ -71,13 +71,17 @@ def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
     """One edge per (source, target, marks), its label the union of theirs."""
+    if not aut.edges:
+        return aut
+    srcs, _, dsts, marks = zip(*aut.edges, strict=True)
+    if len(set(zip(srcs, dsts, marks, strict=True))) == len(aut.edges):
+        return aut  # no two edges to join (the usual case, checked in C)
     disj = aut.alphabet.disj
     joined: dict[tuple[int, int, int], Label] = {}
-    for e in aut.edges:
-        key = (e.src, e.dst, e.marks)
-        joined[key] = disj(joined[key], e.label) if key in joined else e.label
-    if len(joined) == len(aut.edges):
-        return aut
+    for src, label, dst, m in aut.edges:
+        key = (src, dst, m)
+        found = joined.get(key)
+        joined[key] = label if found is None else disj(found, label)
     edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
     merged = aut.derive(edges=edges)
     # The same graph, and the same signature of each state: these facts still hold.
