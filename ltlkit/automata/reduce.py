@@ -46,18 +46,19 @@ def normalize_transient_marks(
     scc_of, accepting = scc_info(aut)
     full = (1 << aut.num_sets) - 1 if transient == "all" else 0
 
-    def marks(e: Edge) -> int:
-        c = scc_of[e.src]
-        if scc_of[e.dst] != c:
-            return full
-        return e.marks if accepting[c] else 0
-
-    edges = tuple(
-        e if marks(e) == e.marks else new_edge((e.src, e.label, e.dst, marks(e))) for e in aut.edges
-    )
-    if all(new is old for new, old in zip(edges, aut.edges, strict=True)):
+    edges = []
+    changed = False
+    for e in aut.edges:
+        src, label, dst, marks = e
+        c = scc_of[src]
+        normal = full if scc_of[dst] != c else marks if accepting[c] else 0
+        if normal != marks:
+            e = new_edge((src, label, dst, normal))
+            changed = True
+        edges.append(e)
+    if not changed:
         return aut
-    return _same_sccs(aut, aut.derive(edges=edges))
+    return _same_sccs(aut, aut.derive(edges=tuple(edges)))
 
 
 def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
