@@ -102,23 +102,26 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
     if aut.semantics != "omega" or aut.num_sets == 0 or any(aut.state_marks):
         return aut
     scc_of, _ = scc_info(aut)
-    cyclic = [i for i, e in enumerate(aut.edges) if scc_of[e.src] == scc_of[e.dst]]
-    members = []
-    for s in range(aut.num_sets):
-        bit = 1 << s
-        members.append(
-            frozenset(
-                i for i in cyclic if (aut.edges[i].marks | aut.state_marks[aut.edges[i].src]) & bit
-            )
-        )
-    all_cyclic = frozenset(cyclic)
+    # members[s]: the cyclic edges in set s, a bitset over the cyclic edges in order.
+    members = [0] * aut.num_sets
+    count = 0
+    for src, _, dst, marks in aut.edges:
+        if scc_of[src] == scc_of[dst]:
+            edge = 1 << count
+            count += 1
+            while marks:
+                low = marks & -marks
+                marks ^= low
+                members[low.bit_length() - 1] |= edge
+    all_cyclic = (1 << count) - 1
     keep: list[int] = []
     for s in range(aut.num_sets):
-        if members[s] == all_cyclic:
+        ms = members[s]
+        if ms == all_cyclic:
             continue
-        if any(members[s] >= members[j] for j in keep):
+        if any(ms & members[j] == members[j] for j in keep):  # ms holds a kept set
             continue
-        keep = [j for j in keep if not members[j] >= members[s]]
+        keep = [j for j in keep if members[j] & ms != ms]
         keep.append(s)
     keep.sort()
     if len(keep) == aut.num_sets:
