@@ -61,11 +61,12 @@ def _scc_info(aut: Automaton) -> tuple[list[int], list[bool]]:
     want = (1 << aut.num_sets) - 1
     got = [0] * len(comps)
     cyclic = [False] * len(comps)
-    for e in aut.edges:
-        c = scc_of[e.src]
-        if scc_of[e.dst] == c:
+    sm = aut.state_marks
+    for src, _, dst, marks in aut.edges:
+        c = scc_of[src]
+        if scc_of[dst] == c:
             cyclic[c] = True
-            got[c] |= aut.visited_sets(e)
+            got[c] |= marks | sm[src]  # the sets the edge visits
     if aut.semantics == "finite":
         accepting = [False] * len(comps)
         for q, m in enumerate(aut.state_marks):
@@ -82,10 +83,12 @@ def useful_states(aut: Automaton) -> list[bool]:
     One backward search from the accepting SCCs, O(n + m).
     """
     scc_of, accepting = scc_info(aut)
-    useful = [accepting[scc_of[q]] for q in range(aut.num_states)]
+    useful = [accepting[c] for c in scc_of]
+    if all(useful):
+        return useful
     preds: list[list[int]] = [[] for _ in range(aut.num_states)]
-    for e in aut.edges:
-        preds[e.dst].append(e.src)
+    for src, _, dst, _ in aut.edges:
+        preds[dst].append(src)
     stack = [q for q in range(aut.num_states) if useful[q]]
     while stack:
         for p in preds[stack.pop()]:
