@@ -140,13 +140,14 @@ def _edges_of_state(
         trans = prune_alternating(sigma, one_at_a_time(sigma, trans, fulfil))
     # Edges with the same target and marks are one; keep the union of what they fulfil.
     by_key: dict[tuple[int, int], tuple[Label, int]] = {}
+    ev = builder.eventualities
     for c, t, f in trans:
-        key = (t, builder.marks(t, f))
-        if key in by_key:
-            c0, f0 = by_key[key]
-            by_key[key] = (sigma.disj(c0, c), f0 | (f & builder.eventualities))
+        key = (t, ev & (~t | f))  # builder.marks(t, f)
+        found = by_key.get(key)
+        if found is None:
+            by_key[key] = (c, f & ev)
         else:
-            by_key[key] = (c, f & builder.eventualities)
+            by_key[key] = (sigma.disj(found[0], c), found[1] | (f & ev))
     items = [(c, t, m, f) for (t, m), (c, f) in by_key.items()]
     if len(items) > budget:
         raise _TooManyEdges
