@@ -61,13 +61,18 @@ def normalize_transient_marks(
     return _same_sccs(aut, aut.derive(edges=tuple(edges)))
 
 
-def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
-    """``changed`` (``aut`` with other marks, its SCCs and their acceptance the same)
-    with the facts of ``aut`` that still hold: its SCC information, and being trimmed."""
-    for fact in ("scc_info", TRIMMED):
+def _keeping(aut: Automaton, changed: Automaton, facts: tuple[str, ...]) -> Automaton:
+    """``changed`` with those of ``aut``'s memo ``facts`` that it has (they still hold)."""
+    for fact in facts:
         if fact in aut.memo:
             changed.memo[fact] = aut.memo[fact]
     return changed
+
+
+def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
+    """``changed`` (``aut`` with other marks, its SCCs and their acceptance the same)
+    with the facts of ``aut`` that still hold: its SCC information, and being trimmed."""
+    return _keeping(aut, changed, ("scc_info", TRIMMED))
 
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
@@ -84,12 +89,8 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
         found = joined.get(key)
         joined[key] = label if found is None else disj(found, label)
     edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
-    merged = aut.derive(edges=edges)
     # The same graph, and the same signature of each state: these facts still hold.
-    for fact in ("scc_info", REDUCED, TRIMMED):
-        if fact in aut.memo:
-            merged.memo[fact] = aut.memo[fact]
-    return merged
+    return _keeping(aut, aut.derive(edges=edges), ("scc_info", REDUCED, TRIMMED))
 
 
 def drop_redundant_sets(aut: Automaton) -> Automaton:

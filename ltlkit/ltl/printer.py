@@ -10,7 +10,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op, sort_key
+from ltlkit.ltl.formula import FALSE, TRUE, And, Formula, Op, sort_key
 
 __all__ = [
     "to_spot",
@@ -223,8 +223,6 @@ def conjunction_text(parts: Sequence[Formula]) -> str:
         return SPOT.true
     members = set(parts)
     if len(members) < len(parts) or any(p.op is Op.AND for p in parts):
-        from ltlkit.ltl.formula import And
-
         return to_spot(And(*parts))  # repeated or nested operands: And() sorts them out
     if any(p.op is Op.NOT and p.args[0] in members for p in parts) or FALSE in members:
         return SPOT.false
@@ -236,7 +234,7 @@ def conjunction_text(parts: Sequence[Formula]) -> str:
 
 def _spin_operators(f: Formula) -> Formula:
     """``f`` with W, M and xor rewritten into the operators Spin has."""
-    from ltlkit.ltl.formula import And, Equiv, Not, Or, R, U, make
+    from ltlkit.ltl.formula import Equiv, Not, Or, R, U, make
 
     args = [_spin_operators(a) for a in f.args]
     if f.op is Op.W:  # a W b = b R (a | b)

@@ -87,10 +87,6 @@ class Alternating:
                     self.suspendable_f |= 1 << i
         return 1 << i
 
-    def is_gf_state(self, i: int) -> bool:
-        """Is state ``i`` a ``G F p`` obligation (``p`` Boolean)?"""
-        return bool(self.gf_states >> i & 1)
-
     def bar(self, f: Formula) -> list[int]:
         """``f`` as a disjunction of conjunctions of states (target sets)."""
         if f is TRUE:
@@ -262,15 +258,13 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
     return [x for x in kept if x is not None]
 
 
-def postponed(builder: Alternating, members: list[int]) -> set[int]:
+def postponed(builder: Alternating, state: int) -> set[int]:
     """Suspendable ``F`` obligations that wait while the rest of the state is ``F p``
     obligations with Boolean ``p``: a suspendable formula holds at a position iff
     it holds at any later one, and those ``F p`` leave the state for good once
     fulfilled (an accepting run fulfils them), so committing later loses no word
-    (Babiak et al., TACAS 2012, suspension)."""
-    state = 0
-    for i in members:
-        state |= 1 << i
+    (Babiak et al., TACAS 2012, suspension).  ``state`` is a bitset of the builder's
+    states."""
     waiting = state & builder.suspendable_f
     rest = state & ~waiting
     if not waiting or not rest or rest & ~builder.boolean_f:

@@ -25,7 +25,7 @@ The formula is rewritten first (:mod:`ltlkit.ltl.simplify`,
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from typing import Literal
 
 from ltlkit.automata.alphabet import (
@@ -105,10 +105,9 @@ class _TooManyEdges(Exception):
     """A state's edges would pass the edge budget of :func:`translate_tgba`."""
 
 
-def _edges_of_state(
-    builder: Alternating, targets_of_state: Iterable[int], budget: int
-) -> list[tuple[Label, int, int]]:
-    """The TGBA edges ``(label, target set, fulfilled eventualities)`` of that state.
+def _edges_of_state(builder: Alternating, state: int, budget: int) -> list[tuple[Label, int, int]]:
+    """The TGBA edges ``(label, target set, fulfilled eventualities)`` of ``state`` (a
+    bitset of the builder's states).
 
     Raises :class:`_TooManyEdges` as soon as more than ``budget`` are in the making
     (the pruning below is quadratic in them).
@@ -121,9 +120,9 @@ def _edges_of_state(
     which are all known, so the partial view is exact there.)
     """
     sigma = builder.alphabet
-    members = list(targets_of_state)
-    waiting = postponed(builder, members)
-    gf = [i for i in members if builder.is_gf_state(i)]
+    members = list(bits(state))
+    waiting = postponed(builder, state)
+    gf = list(bits(state & builder.gf_states))
     if len(gf) <= MAX_CROSSED_GF:
         gf = []
     trans: list[Trans] = [(sigma.true, 0, 0)]
@@ -225,7 +224,7 @@ def translate_tgba(
         s = order[k]
         try:
             budget = min(per_state, max_edges - len(raw_edges))
-            edges_of_s = _edges_of_state(builder, bits(s), budget)
+            edges_of_s = _edges_of_state(builder, s, budget)
         except _TooManyEdges:
             raise LimitError(
                 f"the automaton of {to_spot(formula)} has more edges than the {max_states} "
