@@ -1,0 +1,134 @@
+"""One robot, one task over atoms: the least-cost lasso of the workspace.
+
+A plan is a lasso ``u · v^ω`` of regions from the robot's start; its cost is
+``cost(u up to v's first region) + β · cost(v)`` (``docs/planning.md``, "Cost").
+On the product with a Büchi automaton of the task (:mod:`ltlkit.planning.product`)
+the cycle must take an accepting step but may be entered anywhere, so the search
+minimises ``d(init, p) + β · (d(p, a) + d(a ⇒ p))`` over product states ``p`` and
+sources ``a`` of accepting steps (``a ⇒`` starting with an accepting step):
+
+1. one forward Dijkstra from the initial states gives ``d(init, ·)``;
+2. the sources ``a`` are taken in increasing ``d(init, a)``; each costs one bounded
+   backward and one bounded forward Dijkstra; ``min(1, β) · d(init, a)`` bounds every
+   lasso through ``a`` from below, so the loop stops once it passes the best cost;
+3. each source's best walks are re-cut to their canonical lasso
+   (:func:`~ltlkit.planning.lasso.recut`) and compared by the workspace lasso's cost.
+
+Dijkstra to an accepting state and then the cheapest cycle back (P_MAS_TG's method)
+would make the prefix walk on to the accepting state and pay that stretch twice.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ltlkit.automata.automaton import Automaton
+from ltlkit.planning.lasso import lasso_costs, recut
+from ltlkit.planning.product import Product, buchi_of
+from ltlkit.planning.search import backward, backward_path, forward, forward_path
+from ltlkit.planning.workspace import Workspace
+
+__all__ = ["Walk", "NoWalk", "optimal_walk", "MAX_STATES", "TOLERANCE"]
+
+#: Default bound on the product's states (``--max-states``).
+MAX_STATES = 2_000_000
+
+#: Costs closer than this (relative) are equal: sums of the same steps in another order.
+TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Walk:
+    """A lasso of region indices with its costs (``cost = prefix_cost + β · cycle_cost``)."""
+
+    prefix: tuple[int, ...]
+    cycle: tuple[int, ...]
+    prefix_cost: float
+    cycle_cost: float
+    cost: float
+    product_states: int
+
+
+@dataclass(frozen=True)
+class NoWalk:
+    """No lasso of the workspace satisfies the task: why, in sentences."""
+
+    reasons: tuple[str, ...]
+    product_states: int
+
+
+def _close(a: float, b: float) -> bool:
+    return abs(a - b) <= TOLERANCE * max(1.0, abs(a), abs(b))
+
+
+def optimal_walk(
+    workspace: Workspace,
+    automaton: Automaton,
+    start: int,
+    *,
+    beta: float = 1.0,
+    max_states: int = MAX_STATES,
+) -> Walk | NoWalk:
+    """The least-cost lasso from region ``start`` whose word ``automaton`` accepts.
+
+    ``automaton`` is an ω-automaton over the atoms (generalized Büchi automata are
+    degeneralised first); ``beta`` ≥ 0 weighs the cycle.  Raises
+    :class:`~ltlkit.errors.LimitError` when the product passes ``max_states``.
+    """
+    if beta < 0 or not math.isfinite(beta):
+        raise ValueError(f"the suffix weight must be a finite number >= 0, not {beta}")
+    product = Product(workspace, buchi_of(automaton), start)
+    d0, p0 = forward(product, [(x, 0.0, -1) for x in product.initial], limit=max_states)
+    size = len(d0)
+    sources = sorted((d, x) for x, d in d0.items() if product.has_accepting_step(x))
+    if not sources:
+        return NoWalk(("no accepting product state is reachable",), size)
+    low = min(1.0, beta)
+    best: Walk | None = None
+    for d_a, a in sources:
+        if best is not None and low * d_a >= best.cost and not _close(low * d_a, best.cost):
+            break
+        bound = math.inf
+        if best is not None and beta > 0:
+            bound = (best.cost - low * d_a) / beta * (1 + 1e-9) + 1e-12
+        back, to_a = backward(product, a, bound=bound)
+        seeds = [(y, c, -1) for y, c in product.accepting_steps(a)]
+        ahead, from_a = forward(product, seeds, bound=bound)
+        scored = [
+            (d0[p] + beta * (back[p] + ahead[p]), p) for p in ahead if p in back
+        ]
+        if not scored:
+            continue
+        least = min(scored)[0]
+        for cost, p in scored:
+            if not _close(cost, least):
+                continue
+            walk = _walk(workspace, product, p0, to_a, from_a, p, beta, size)
+            if best is None or walk.cost < best.cost and not _close(walk.cost, best.cost):
+                best = walk
+    if best is None:
+        return NoWalk(
+            ("accepting product states are reachable, but none lies on a cycle",), size
+        )
+    return best
+
+
+def _walk(
+    workspace: Workspace,
+    product: Product,
+    p0: dict[int, int],
+    to_a: dict[int, int],
+    from_a: dict[int, int],
+    p: int,
+    beta: float,
+    size: int,
+) -> Walk:
+    """The canonical lasso of init → p, then p → a ⇒ p."""
+    region = product.region
+    prefix = [region(x) for x in forward_path(p0, p)[:-1]]
+    cycle = [region(x) for x in backward_path(to_a, p)]
+    cycle += [region(x) for x in forward_path(from_a, p)[:-1]]
+    u, v = recut(prefix, cycle)
+    pre, suf = lasso_costs(workspace, u, v)
+    return Walk(u, v, pre, suf, pre + beta * suf, size)
