@@ -11,7 +11,7 @@ call, and by the CPU time this process spent in it (the one-core figure when oth
 work shares the machine; the targets are checked on it, and said for wall time too).
 The machine's CPU count and load average are printed before and after, so that a
 wall figure below the CPU figure can be read.  Then the runs of (b) go through
-``sim.parallel.run_many`` with 1 and with K local workers, to show what the pool
+``ltlkit.parallel.run_many`` with 1 and with K local workers, to show what the pool
 gains.  It prints tables; it never asserts.
 Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]``.
 """
@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 
 from ltlkit.spec import AllocationSpec, BoxSpec, Mission, RobotSpec, load_mission  # noqa: E402
 from sim.experiments import RunParams, run_one  # noqa: E402
-from sim.parallel import default_workers, run_many  # noqa: E402
+from ltlkit.parallel import default_workers, run_many  # noqa: E402
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 TARGET = 1000.0

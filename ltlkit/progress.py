@@ -3,7 +3,7 @@
 It draws only when enabled and its stream is a terminal, so piped or captured
 output (CI logs, tests, ``2> file``) stays clean.  No dependency: one carriage
 return and one line per redraw, redrawn at most every ``interval`` seconds.  The
-command line (``translate -F``) and the simulator's batches (:mod:`sim.parallel`)
+command line (``translate -F``) and the simulator's batches (:mod:`ltlkit.parallel`)
 both use it; see ``docs/cli.md``.  A stream that fails (closed, full) turns it off.
 """
 

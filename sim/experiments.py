@@ -2,7 +2,7 @@
 
 A comparison runs every method on the same seeds ``seed, seed + 1, …`` (common random
 numbers: run k of every method sees the same draws where the methods agree), through
-:func:`sim.parallel.run_many`, and summarises the completion times with
+:func:`ltlkit.parallel.run_many`, and summarises the completion times with
 :mod:`sim.stats` into the values of :mod:`sim.comparison`.  Each run is one
 :class:`RunParams` → :func:`run_one` → :class:`~sim.comparison.RunRecord`; the
 parameters carry the spec's *text*, so a worker (a local process or a Dask worker on
@@ -32,7 +32,7 @@ from ltlkit.errors import LtlkitError
 from ltlkit.spec import BoxSpec, Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from sim.comparison import Comparison, MethodRuns, RunRecord
-from sim.parallel import run_many
+from ltlkit.parallel import run_many
 from sim.variants import UNRELATED, unrelated_reliabilities
 
 if TYPE_CHECKING:

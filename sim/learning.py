@@ -14,7 +14,7 @@ the reallocations and Spearman's ρ between the learned ranking and the hidden
 reliabilities (:func:`reputation.ranking.spearman`): the beta method's expectation
 for ``beta``, the mean Γ standing (:func:`reputation.ranking.standing`) for every
 other method (the state is updated by the outcomes whatever the method allocates
-by).  Runs go through :func:`sim.parallel.run_many`, one job per run (its rounds are
+by).  Runs go through :func:`ltlkit.parallel.run_many`, one job per run (its rounds are
 sequential); statistics come from :mod:`sim.stats`.
 """
 
@@ -31,7 +31,7 @@ from ltlkit.errors import LtlkitError
 from ltlkit.spec import Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from reputation.params import DYNAMICS
-from sim.parallel import run_many
+from ltlkit.parallel import run_many
 from sim.stats import Interval, mean_ci
 
 __all__ = [

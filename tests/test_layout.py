@@ -15,6 +15,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "ltlkit"
 RANK = {
     "errors": 0,
     "progress": 0,
+    "parallel": 0,
     "grammars": 0,
     "ltl": 1,
     "spec": 1,
@@ -23,9 +24,10 @@ RANK = {
     "patterns": 3,
     "formats": 4,
     "decomposition": 5,
-    "cli": 6,
-    "__init__": 7,
-    "__main__": 7,
+    "planning": 6,
+    "cli": 7,
+    "__init__": 8,
+    "__main__": 8,
 }
 
 #: The one upward edge: syntactic implication decides Boolean implication with the label algebra.

@@ -296,7 +296,7 @@ def test_real_runs_agree_across_serial_pool_and_dask() -> None:
         pytest.skip("the simulator core (sim.simulate) is not installed")
     distributed = pytest.importorskip("dask.distributed")
     from sim.experiments import run_one
-    from sim.parallel import run_many
+    from ltlkit.parallel import run_many
 
     text = (SPECS / "three_robots_tasks.toml").read_text(encoding="utf-8")
     params = [

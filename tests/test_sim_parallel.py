@@ -1,4 +1,4 @@
-"""sim.parallel.run_many and ltlkit.progress.ProgressBar, with a small stand-in job."""
+"""ltlkit.parallel.run_many and ltlkit.progress.ProgressBar, with a small stand-in job."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 
 from ltlkit.errors import LtlkitError
 from ltlkit.progress import ProgressBar, format_duration
-from sim.parallel import default_workers, run_many
+from ltlkit.parallel import default_workers, run_many
 
 
 def seeded_job(seed: int) -> tuple[int, float]:

@@ -1,21 +1,27 @@
 """One robot, one task over atoms: the least-cost lasso of the workspace.
 
-A plan is a lasso ``u · v^ω`` of regions from the robot's start; its cost is
-``cost(u up to v's first region) + β · cost(v)`` (``docs/planning.md``, "Cost").
-On the product with a Büchi automaton of the task (:mod:`ltlkit.planning.product`)
-the cycle must take an accepting step but may be entered anywhere, so the search
-minimises ``d(init, p) + β · (d(p, a) + d(a ⇒ p))`` over product states ``p`` and
-sources ``a`` of accepting steps (``a ⇒`` starting with an accepting step):
+A plan is a lasso ``u · v^ω`` of regions from the robot's start (``u`` holds at least
+the start); its cost is ``cost(u up to v's first region) + β · cost(v)``
+(``docs/planning.md``, "Cost").  Two searches, the second only when the first found
+a plan:
 
-1. one forward Dijkstra from the initial states gives ``d(init, ·)``;
-2. the sources ``a`` are taken in increasing ``d(init, a)``; each costs one bounded
-   backward and one bounded forward Dijkstra; ``min(1, β) · d(init, a)`` bounds every
-   lasso through ``a`` from below, so the loop stops once it passes the best cost;
-3. each source's best walks are re-cut to their canonical lasso
-   (:func:`~ltlkit.planning.lasso.recut`) and compared by the workspace lasso's cost.
-
-Dijkstra to an accepting state and then the cheapest cycle back (P_MAS_TG's method)
-would make the prefix walk on to the accepting state and pay that stretch twice.
+1. **The product search.**  On the product with a Büchi automaton of the task
+   (:mod:`ltlkit.planning.product`) the cycle must take an accepting step but may be
+   entered anywhere: minimise ``d(init ⇒ p) + β · (d(p, a) + d(a ⇒ p))`` over product
+   states ``p`` and sources ``a`` of accepting steps.  One forward Dijkstra gives
+   ``d(init ⇒ ·)``; the sources are taken in increasing ``d(init ⇒ a)``, each with one
+   bounded backward and one bounded forward Dijkstra; ``min(1, β) · d(init ⇒ a)``
+   bounds every lasso through ``a`` from below, so the loop stops once it passes the
+   best cost.  Each source's best walks are re-cut to their canonical lasso
+   (:func:`~ltlkit.planning.lasso.recut`) and compared by the workspace's cost.
+   (Dijkstra to an accepting state and then the cheapest cycle back, P_MAS_TG's
+   method, would make the prefix walk on to the accepting state and pay that stretch
+   twice.)
+2. **The exact search** (:mod:`ltlkit.planning.profiles`), bounded by the first's
+   cost: workspace cycles with their automaton profiles, each cycle charged once
+   however many turns the automaton needs.  Within its budget it proves the plan
+   optimal over every lasso of the workspace (``Walk.exact``); past it, the product
+   search's plan is returned with ``exact`` false.
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ from dataclasses import dataclass
 from ltlkit.automata.automaton import Automaton
 from ltlkit.planning.lasso import lasso_costs, recut
 from ltlkit.planning.product import Product, buchi_of
+from ltlkit.planning.profiles import EXACT_BUDGET, BudgetExceeded, exact_cycle
 from ltlkit.planning.search import backward, backward_path, forward, forward_path
 from ltlkit.planning.workspace import Workspace
 
@@ -40,7 +47,8 @@ TOLERANCE = 1e-9
 
 @dataclass(frozen=True)
 class Walk:
-    """A lasso of region indices with its costs (``cost = prefix_cost + β · cycle_cost``)."""
+    """A lasso of region indices with its costs (``cost = prefix_cost + β · cycle_cost``);
+    ``exact``: proved least over every lasso of the workspace."""
 
     prefix: tuple[int, ...]
     cycle: tuple[int, ...]
@@ -48,6 +56,7 @@ class Walk:
     cycle_cost: float
     cost: float
     product_states: int
+    exact: bool = True
 
 
 @dataclass(frozen=True)
@@ -69,6 +78,7 @@ def optimal_walk(
     *,
     beta: float = 1.0,
     max_states: int = MAX_STATES,
+    exact_budget: int = EXACT_BUDGET,
 ) -> Walk | NoWalk:
     """The least-cost lasso from region ``start`` whose word ``automaton`` accepts.
 
@@ -79,8 +89,46 @@ def optimal_walk(
     if beta < 0 or not math.isfinite(beta):
         raise ValueError(f"the suffix weight must be a finite number >= 0, not {beta}")
     product = Product(workspace, buchi_of(automaton), start)
-    d0, p0 = forward(product, [(x, 0.0, -1) for x in product.initial], limit=max_states)
+    seeds = [(y, c, -1) for x in product.initial for y, c, _ in product.successors(x)]
+    d0, p0 = forward(product, seeds, limit=max_states)
     size = len(d0)
+    best = _product_search(product, d0, p0, beta, size)
+    if isinstance(best, NoWalk):
+        return best
+    try:
+        found = exact_cycle(
+            product, lambda x: d0.get(x, math.inf), beta=beta, bound=best.cost,
+            budget=exact_budget,
+        )
+    except BudgetExceeded:
+        return Walk(*_fields(best), size, exact=False)
+    if found is None or _close(found.cost, best.cost):
+        return best
+    prefix = _prefix(product, p0, found.anchor)
+    return _canonical(workspace, prefix, list(found.cycle), beta, size)
+
+
+def _fields(w: Walk) -> tuple[tuple[int, ...], tuple[int, ...], float, float, float]:
+    return w.prefix, w.cycle, w.prefix_cost, w.cycle_cost, w.cost
+
+
+def _prefix(product: Product, p0: dict[int, int], x: int) -> list[int]:
+    """The regions before ``x`` on its shortest path: the start, then the path."""
+    return [product.start] + [product.region(y) for y in forward_path(p0, x)[:-1]]
+
+
+def _canonical(
+    workspace: Workspace, prefix: list[int], cycle: list[int], beta: float, size: int
+) -> Walk:
+    u, v = recut(prefix, cycle)
+    pre, suf = lasso_costs(workspace, u, v)
+    return Walk(u, v, pre, suf, pre + beta * suf, size)
+
+
+def _product_search(
+    product: Product, d0: dict[int, float], p0: dict[int, int], beta: float, size: int
+) -> Walk | NoWalk:
+    """Step 1 of the module doc."""
     sources = sorted((d, x) for x, d in d0.items() if product.has_accepting_step(x))
     if not sources:
         return NoWalk(("no accepting product state is reachable",), size)
@@ -95,40 +143,19 @@ def optimal_walk(
         back, to_a = backward(product, a, bound=bound)
         seeds = [(y, c, -1) for y, c in product.accepting_steps(a)]
         ahead, from_a = forward(product, seeds, bound=bound)
-        scored = [
-            (d0[p] + beta * (back[p] + ahead[p]), p) for p in ahead if p in back
-        ]
+        scored = [(d0[p] + beta * (back[p] + ahead[p]), p) for p in ahead if p in back]
         if not scored:
             continue
         least = min(scored)[0]
+        region = product.region
         for cost, p in scored:
             if not _close(cost, least):
                 continue
-            walk = _walk(workspace, product, p0, to_a, from_a, p, beta, size)
+            cycle = [region(x) for x in backward_path(to_a, p)]
+            cycle += [region(x) for x in forward_path(from_a, p)[:-1]]
+            walk = _canonical(product.workspace, _prefix(product, p0, p), cycle, beta, size)
             if best is None or walk.cost < best.cost and not _close(walk.cost, best.cost):
                 best = walk
     if best is None:
-        return NoWalk(
-            ("accepting product states are reachable, but none lies on a cycle",), size
-        )
+        return NoWalk(("accepting product states are reachable, but none lies on a cycle",), size)
     return best
-
-
-def _walk(
-    workspace: Workspace,
-    product: Product,
-    p0: dict[int, int],
-    to_a: dict[int, int],
-    from_a: dict[int, int],
-    p: int,
-    beta: float,
-    size: int,
-) -> Walk:
-    """The canonical lasso of init → p, then p → a ⇒ p."""
-    region = product.region
-    prefix = [region(x) for x in forward_path(p0, p)[:-1]]
-    cycle = [region(x) for x in backward_path(to_a, p)]
-    cycle += [region(x) for x in forward_path(from_a, p)[:-1]]
-    u, v = recut(prefix, cycle)
-    pre, suf = lasso_costs(workspace, u, v)
-    return Walk(u, v, pre, suf, pre + beta * suf, size)

@@ -1,4 +1,5 @@
-"""Run a list of seeded jobs: on local worker processes, or on a Dask cluster.
+"""Run a list of pure jobs: on local worker processes, or on a Dask cluster (the
+simulator's seeded runs, the planner's robots).
 
 :func:`run_many` maps a job over its parameters and returns the results in input
 order.  Each job must be a pure function of its parameters (the seed among them),
