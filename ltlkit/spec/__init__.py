@@ -8,8 +8,9 @@ positions, so :class:`SourceMap` scans the text once and maps key paths to lines
 
 Tables whose contents belong to other stages are kept raw (deeply frozen):
 ``[reputation]`` is validated by ``reputation.params``, ``[simulation]`` by the
-simulator and the optional ``[task]`` table by the task-automaton loader; they
-report their own mistakes through :meth:`Mission.spec_error`, which adds the line.
+simulator, the optional ``[task]`` table by the task-automaton loader, and
+``[workspace]`` and ``[plan]`` by the planner (:mod:`ltlkit.planning`); they report
+their own mistakes through :meth:`Mission.spec_error`, which adds the line.
 The schema is documented in ``specs/README.md``.
 
 This package only re-exports: the values (:mod:`~ltlkit.spec.values`), the

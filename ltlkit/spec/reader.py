@@ -80,6 +80,8 @@ _TOP_KEYS = (
     "allocation",
     "simulation",
     "task",
+    "workspace",
+    "plan",
 )
 _ROBOT_KEYS = (
     "name",
@@ -90,6 +92,8 @@ _ROBOT_KEYS = (
     "group",
     "events",
     "position",
+    "start",
+    "task",
 )
 _BOX_KEYS = ("name", "need", "window", "position", "distance")
 _ALLOCATION_KEYS = ("method", "allocator", "interval", "window", "distance", "seed")
@@ -173,8 +177,10 @@ class _Reader:
         description = self.string(doc.get("description", ""), "description")
         if "robots" not in doc:
             raise self.error("the mission has no robots: add a [[robots]] table", "robots")
+        # thrust is what boxes need; a planning mission's robots may leave it out
+        needs_thrust = "boxes" in doc
         robots = tuple(
-            self.robot(item, f"robots[{i}]")
+            self.robot(item, f"robots[{i}]", needs_thrust=needs_thrust)
             for i, item in enumerate(self.array(doc["robots"], "robots"))
         )
         if not robots:
@@ -208,6 +214,8 @@ class _Reader:
         reputation = self.table(doc.get("reputation", {}), "reputation")
         simulation = self.table(doc.get("simulation", {}), "simulation")
         task = self.table(doc["task"], "task") if "task" in doc else None
+        workspace = self.table(doc["workspace"], "workspace") if "workspace" in doc else None
+        plan = self.table(doc.get("plan", {}), "plan")
         return Mission(
             name=name,
             description=description,
@@ -219,6 +227,8 @@ class _Reader:
             allocation=allocation,
             simulation=_freeze(simulation),
             task=_freeze(task) if task is not None else None,
+            workspace=_freeze(workspace) if workspace is not None else None,
+            plan=_freeze(plan),
             source=self.source,
         )
 
@@ -232,21 +242,23 @@ class _Reader:
                 )
             seen[name] = i
 
-    def robot(self, value: Any, path: str) -> RobotSpec:
+    def robot(self, value: Any, path: str, *, needs_thrust: bool) -> RobotSpec:
         t = self.table(value, path)
         self.keys(t, _ROBOT_KEYS, path)
         if "name" not in t:
             raise self.error(f"'{path}' has no 'name'", path)
-        if "thrust" not in t:
+        if needs_thrust and "thrust" not in t:
             raise self.error(f"'{path}' has no 'thrust' (N)", path)
         events = None
         if "events" in t:
             items = self.array(t["events"], f"{path}.events")
             events = tuple(self.name(e, f"{path}.events[{k}]") for k, e in enumerate(items))
         group = self.name(t["group"], f"{path}.group") if "group" in t else None
+        start = self.name(t["start"], f"{path}.start") if "start" in t else None
+        task = self.name(t["task"], f"{path}.task") if "task" in t else None
         return RobotSpec(
             name=self.name(t["name"], f"{path}.name"),
-            thrust=self.number(t["thrust"], f"{path}.thrust", low=0.0),
+            thrust=self.number(t.get("thrust", 0.0), f"{path}.thrust", low=0.0),
             speed=self.number(
                 t.get("speed", 1.0), f"{path}.speed", low=SPEED_RANGE[0], high=SPEED_RANGE[1]
             ),
@@ -259,6 +271,8 @@ class _Reader:
             group=group,
             events=events,
             position=self.pair(t["position"], f"{path}.position") if "position" in t else None,
+            start=start,
+            task=task,
         )
 
     def box(self, value: Any, path: str) -> BoxSpec:

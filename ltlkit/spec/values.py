@@ -38,16 +38,19 @@ MAX_DISTANCE = 1000.0
 class RobotSpec:
     """One robot: thrust in N, speed in m/s, reliability = probability that an attempt
     succeeds (hidden from the allocators), initial individual reputation Ω (eq. 17),
-    group (``None``: belongs to no group), local events E_i (eq. 14) and start position."""
+    group (``None``: belongs to no group), local events E_i (eq. 14) and start position;
+    for planning, its start region and its own task (LTL text over the regions' atoms)."""
 
     name: str
-    thrust: float
+    thrust: float = 0.0
     speed: float = 1.0
     reliability: float = 1.0
     reputation: float = 0.5
     group: str | None = None
     events: tuple[str, ...] | None = None
     position: tuple[float, float] | None = None
+    start: str | None = None
+    task: str | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,8 +82,9 @@ class AllocationSpec:
 @dataclass(frozen=True, kw_only=True)
 class Mission:
     """A loaded mission spec.  ``drm`` rows/columns and ``bids`` rows follow ``robots``;
-    ``bids`` columns follow ``boxes``.  ``reputation``, ``simulation`` and ``task`` are
-    raw, deeply frozen mappings validated by the stages that own them."""
+    ``bids`` columns follow ``boxes``.  ``reputation``, ``simulation``, ``task``,
+    ``workspace`` (``None``: the mission has none) and ``plan`` are raw, deeply frozen
+    mappings validated by the stages that own them."""
 
     name: str
     description: str = ""
@@ -92,6 +96,8 @@ class Mission:
     allocation: AllocationSpec = field(default_factory=AllocationSpec)
     simulation: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
     task: Mapping[str, Any] | None = None
+    workspace: Mapping[str, Any] | None = None
+    plan: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
     source: SourceMap = field(
         default_factory=lambda: SourceMap(None, MappingProxyType({})), compare=False, repr=False
     )
