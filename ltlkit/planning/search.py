@@ -36,8 +36,13 @@ def forward(
     *,
     bound: float = math.inf,
     limit: int | None = None,
+    target: int = -1,
+    slack: float = math.inf,
 ) -> Distances:
-    """Shortest distances from the seeds ``(state, distance, predecessor)`` along steps."""
+    """Shortest distances from the seeds ``(state, distance, predecessor)`` along steps.
+
+    Once ``target`` is settled at distance ``d``, the bound becomes at most ``d + slack``
+    (a search for a cycle back to its source needs nothing farther)."""
     dist: dict[int, float] = {}
     parent: dict[int, int] = {}
     best: dict[int, float] = {}
@@ -59,6 +64,8 @@ def forward(
         parent[x] = p
         if limit is not None and len(dist) > limit:
             raise _too_large(limit)
+        if x == target and d + slack < bound:
+            bound = d + slack
         s, q = divmod(x, w)
         moves = out[s]
         for q2, _acc in table[q][letter[s]]:

@@ -67,6 +67,11 @@ class NoWalk:
     product_states: int
 
 
+def _loose(bound: float) -> float:
+    """``bound`` widened by the tolerance, so that ties are kept."""
+    return bound * (1 + TOLERANCE) + TOLERANCE
+
+
 def _close(a: float, b: float) -> bool:
     return abs(a - b) <= TOLERANCE * max(1.0, abs(a), abs(b))
 
@@ -137,12 +142,26 @@ def _product_search(
     for d_a, a in sources:
         if best is not None and low * d_a >= best.cost and not _close(low * d_a, best.cost):
             break
-        bound = math.inf
-        if best is not None and beta > 0:
-            bound = (best.cost - low * d_a) / beta * (1 + 1e-9) + 1e-12
-        back, to_a = backward(product, a, bound=bound)
+        # cost(p) = d(init ⇒ p) + β·(d(p, a) + d(a ⇒ p)) >= min(1, β)·d(init ⇒ a) + β·d(a ⇒ p)
+        # and >= β·d(p, a): p farther than that cannot beat the best; once the cycle
+        # a ⇒ a of cost c is found, the best is at most d(init ⇒ a) + β·c.
+        best_cost = math.inf if best is None else best.cost
+        ahead_bound = back_bound = math.inf
+        slack = math.inf
+        if beta > 0:
+            ahead_bound = (best_cost - low * d_a) / beta
+            slack = (d_a - low * d_a) / beta
         seeds = [(y, c, -1) for y, c in product.accepting_steps(a)]
-        ahead, from_a = forward(product, seeds, bound=bound)
+        ahead, from_a = forward(
+            product, seeds, bound=_loose(ahead_bound), target=a, slack=slack
+        )
+        if a in ahead:
+            best_cost = min(best_cost, d_a + beta * ahead[a])
+        if beta > 0:
+            back_bound = best_cost / beta
+            if beta > 1:
+                back_bound = min(back_bound, (best_cost - d_a) / (beta - 1))
+        back, to_a = backward(product, a, bound=_loose(back_bound))
         scored = [(d0[p] + beta * (back[p] + ahead[p]), p) for p in ahead if p in back]
         if not scored:
             continue
