@@ -22,6 +22,9 @@ if TYPE_CHECKING:
     from ltlkit.formats.hoa import to_hoa as to_hoa
     from ltlkit.ltl.formula import Formula as Formula
     from ltlkit.ltl.parser import parse as parse
+    from ltlkit.planning.mission import plan as plan
+    from ltlkit.planning.values import Plan as Plan
+    from ltlkit.planning.workspace import Workspace as Workspace
     from ltlkit.spec import Mission as Mission
     from ltlkit.spec import load_mission as load_mission
     from ltlkit.translation.tableau import translate as translate
@@ -45,6 +48,9 @@ _EXPORTS = {
     "load_mission": "ltlkit.spec",
     "TaskAutomaton": "ltlkit.translation.task",
     "task_automaton": "ltlkit.translation.task",
+    "plan": "ltlkit.planning.mission",
+    "Plan": "ltlkit.planning.values",
+    "Workspace": "ltlkit.planning.workspace",
     "DecompositionReport": "ltlkit.decomposition",
     "check": "ltlkit.decomposition",
     "decompose": "ltlkit.decomposition",

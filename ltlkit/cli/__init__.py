@@ -31,6 +31,7 @@ VERB_MODULES: tuple[str, ...] = (
     "ltlkit.cli.draw",
     "ltlkit.cli.patterns",
     "ltlkit.cli.check",
+    "ltlkit.cli.plan",
     "ltlkit.cli.allocate",
     "ltlkit.cli.reputation",
     "ltlkit.cli.simulate",

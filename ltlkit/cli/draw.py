@@ -89,6 +89,34 @@ def _draw_task(path: str, args: argparse.Namespace) -> None:
     print(f"{path}: {verdict}  -> {', '.join(written)}")
 
 
+def _draw_plan(path: str, args: argparse.Namespace) -> bool:
+    """A planning mission's workspace with each robot's plan; False if SPEC has no
+    workspace (then it is a task file)."""
+    if not path.endswith(".toml"):
+        return False
+    from ltlkit.spec import load_mission
+
+    mission = load_mission(path)
+    if mission.workspace is None:
+        return False
+    from ltlkit.planning.drawing import draw_plan
+    from ltlkit.planning.mission import plan
+    from ltlkit.planning.workspace_read import workspace_from_mission
+
+    result = plan(mission)
+    workspace = workspace_from_mission(mission)
+    assert workspace is not None
+    out_dir = Path(args.output)
+    name = f"{_slug(Path(path).stem)}-plan.png"
+    from ltlkit.cli._atomic import replacing
+
+    with replacing(str(out_dir / name), "the picture", default_suffix=".png") as temp:
+        draw_plan(workspace, result, temp, title=f"{mission.name}: plans")
+    planned = sum(p.ok for p in result.robots.values())
+    print(f"{path}: {planned} of {len(result.robots)} robots planned  -> {name}")
+    return True
+
+
 def _run(args: argparse.Namespace) -> int:
     formula_files = [p for p in args.inputs if Path(p).suffix in _FORMULA_FILES]
     bad = 0
@@ -96,7 +124,8 @@ def _run(args: argparse.Namespace) -> int:
         if path in formula_files:
             continue
         try:
-            _draw_task(path, args)
+            if not _draw_plan(path, args):
+                _draw_task(path, args)
         except LtlkitError as exc:
             if exc.file is None:
                 exc.file = path
@@ -116,7 +145,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "draw",
         help="draw automata as Graphviz diagrams",
         description="For formula files, translate each formula and write one DOT diagram per "
-        "formula; for task files (mission specs, JSON, HOA), write A_S, each robot's subtask "
+        "formula; for planning missions (a spec with a [workspace]), plan them and draw the "
+        "workspace with each robot's plan (prefix solid, suffix dashed), SPEC-plan.png; for "
+        "task files (mission specs, JSON, HOA), write A_S, each robot's subtask "
         "P_i and their composition, with a failing decomposition witness in red.  SVG too "
         "when Graphviz's 'dot' is installed.",
         epilog=EXIT_STATUS_HELP,

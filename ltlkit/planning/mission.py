@@ -144,7 +144,7 @@ def _atom_reasons(job: RobotJob) -> tuple[str, ...]:
 
 
 def plan(
-    mission: Mission,
+    mission: Mission | str,
     *,
     workers: int | None = None,
     scheduler: str | None = None,
@@ -154,9 +154,16 @@ def plan(
 ) -> Plan:
     """Every robot's plan (see the module doc); ``max_states`` and ``suffix_weight``
     override the spec's ``[plan]`` table.  Raises :class:`SpecError` for a mission
-    that is not a planning mission or has bad planning keys."""
+    that is not a planning mission or has bad planning keys.
+
+    ``mission`` is a loaded :class:`~ltlkit.spec.Mission` or the path of its spec.
+    """
     from ltlkit.planning.workspace_read import start_of, workspace_from_mission
 
+    if isinstance(mission, str):
+        from ltlkit.spec import load_mission
+
+        mission = load_mission(mission)
     settings = plan_settings(mission)
     beta = settings.suffix_weight if suffix_weight is None else suffix_weight
     bound = settings.max_states if max_states is None else max_states
@@ -183,9 +190,11 @@ def plan(
         formula = _task_formula(mission, i)
         for atom in formula.atoms():
             if atom not in workspace.atoms:
+                key = f"robots[{i}].task"
+                line = mission.source.line_of(key)
                 warnings.append(
-                    f"robots[{i}].task: no region carries the atom '{atom}' "
-                    "(the task may still hold, e.g. where it only forbids it)"
+                    f"{key}{f' (line {line})' if line else ''}: no region carries the atom "
+                    f"'{atom}' (the task may still hold, e.g. where it only forbids it)"
                 )
         jobs.append(
             RobotJob(
