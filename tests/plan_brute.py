@@ -47,8 +47,8 @@ def least_lasso(
                 continue
             into = step[u[-1]][v[0]]
             assert into is not None
-            pre = sum(step[a][b] for a, b in zip(u, u[1:])) + into  # type: ignore[misc]
-            suf = sum(step[a][b] for a, b in zip(v, v[1:])) + back  # type: ignore[misc]
+            pre = sum(step[a][b] for a, b in zip(u, u[1:], strict=False)) + into  # type: ignore[misc]
+            suf = sum(step[a][b] for a, b in zip(v, v[1:], strict=False)) + back  # type: ignore[misc]
             total = pre + beta * suf
             if total < best[0] - 1e-9:
                 word = Lasso(tuple(letter[i] for i in u), tuple(letter[i] for i in v))

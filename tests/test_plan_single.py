@@ -11,6 +11,7 @@ over all lassos up to the plan's length (tests/plan_brute.py).
 from __future__ import annotations
 
 import math
+import os
 
 import pytest
 from hypothesis import HealthCheck, example, given, settings
@@ -31,7 +32,9 @@ from tests.formula_strategies import formulas
 from tests.plan_brute import least_lasso
 
 SETTINGS = settings(
-    max_examples=int(__import__("os").environ.get("PLAN_EXAMPLES", "60")), deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    max_examples=int(os.environ.get("PLAN_EXAMPLES", "60")),  # more for a longer hunt
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
 )
 
 ATOMS = ("a", "b", "c")

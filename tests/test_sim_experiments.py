@@ -295,8 +295,8 @@ def test_real_runs_agree_across_serial_pool_and_dask() -> None:
     if not hasattr(sim, "simulate"):
         pytest.skip("the simulator core (sim.simulate) is not installed")
     distributed = pytest.importorskip("dask.distributed")
-    from sim.experiments import run_one
     from ltlkit.parallel import run_many
+    from sim.experiments import run_one
 
     text = (SPECS / "three_robots_tasks.toml").read_text(encoding="utf-8")
     params = [

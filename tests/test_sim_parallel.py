@@ -9,8 +9,8 @@ import random
 import pytest
 
 from ltlkit.errors import LtlkitError
-from ltlkit.progress import ProgressBar, format_duration
 from ltlkit.parallel import default_workers, run_many
+from ltlkit.progress import ProgressBar, format_duration
 
 
 def seeded_job(seed: int) -> tuple[int, float]:

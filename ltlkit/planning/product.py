@@ -11,10 +11,11 @@ input.  See ``docs/planning.md``, "The product".
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property
 
+from ltlkit.automata.alphabet import Propositional
 from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import LimitError
 from ltlkit.planning.workspace import Workspace
@@ -52,6 +53,8 @@ class Product:
     def letters(self) -> tuple[int, ...]:
         """The automaton's letter of each region (its atoms that the automaton names)."""
         sigma = self.automaton.alphabet
+        if not isinstance(sigma, Propositional):
+            raise LimitError("planning over atoms needs an automaton over propositions")
         names = set(sigma.names)
         return tuple(sigma.letter_of(r.atoms & names) for r in self.workspace.regions)
 
@@ -67,7 +70,7 @@ class Product:
 
     @cached_property
     def forward(self) -> tuple[tuple[tuple[tuple[int, bool], ...], ...], ...]:
-        """``forward[q][l]``: the ``(q', accepting)`` of the edges of ``q`` that read letter ``l``."""
+        """``forward[q][l]``: ``(q', accepting)`` for the edges of ``q`` reading letter ``l``."""
         aut = self.automaton
         sigma = aut.alphabet
         every = aut.num_sets == 0
@@ -86,16 +89,14 @@ class Product:
         return tuple(table)
 
     @cached_property
-    def backward(self) -> tuple[tuple[tuple[int, ...], ...], ...]:
-        """``backward[q'][l]``: the states ``q`` with an edge ``q -> q'`` reading letter ``l``."""
-        n = self.automaton.num_states
-        k = len(self._letter_ids[1])
-        rows: list[list[list[int]]] = [[[] for _ in range(k)] for _ in range(n)]
-        for q, row in enumerate(self.forward):
-            for letter, succ in enumerate(row):
-                for q2, _ in succ:
-                    rows[q2][letter].append(q)
-        return tuple(tuple(tuple(cell) for cell in r) for r in rows)
+    def successor_states(self) -> tuple[tuple[tuple[int, ...], ...], ...]:
+        """``successor_states[q][l]``: the states ``q'`` of :attr:`forward`, without the flags."""
+        return tuple(tuple(tuple(q2 for q2, _ in cell) for cell in row) for row in self.forward)
+
+    @cached_property
+    def accepting_letters(self) -> tuple[tuple[bool, ...], ...]:
+        """``accepting_letters[q][l]``: ``q`` has an accepting edge reading letter ``l``."""
+        return tuple(tuple(any(a for _, a in cell) for cell in row) for row in self.forward)
 
     @property
     def initial(self) -> tuple[int, ...]:
@@ -124,8 +125,10 @@ class Product:
                 for s2, c in moves:
                     yield s2 * w + q2, c
 
-    def has_accepting_step(self, x: int) -> bool:
-        s, q = divmod(x, self.width)
-        return bool(self.workspace.out[s]) and any(
-            acc for _, acc in self.forward[q][self.region_letter[s]]
-        )
+    def accepting_sources(self, states: Iterable[int]) -> list[int]:
+        """The states among ``states`` with an accepting step out."""
+        w = self.width
+        table = self.accepting_letters
+        letter = self.region_letter
+        out = self.workspace.out
+        return [x for x in states if table[x % w][letter[x // w]] and out[x // w]]

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from ltlkit.planning.product import Product
@@ -30,7 +30,7 @@ from ltlkit.planning.product import Product
 __all__ = ["ExactCycle", "exact_cycle", "BudgetExceeded", "EXACT_BUDGET"]
 
 #: Settled (region, profile) states, over all anchors, before the exact search gives up.
-EXACT_BUDGET = 200_000
+EXACT_BUDGET = 100_000
 
 Profile = tuple[int, ...]  # reach bitsets of the |Q| states, then their accepting bitsets
 
@@ -132,12 +132,14 @@ def exact_cycle(
     beta: float,
     bound: float,
     budget: int = EXACT_BUDGET,
+    anchors: Sequence[int] | None = None,
 ) -> ExactCycle | None:
     """The least ``prefix_cost((r, q0)) + β · cost(v)`` over anchor regions ``r``, cycles
     ``v`` of ``r`` and states ``q0`` from which ``v^ω`` is accepted, if below ``bound``.
 
-    ``prefix_cost`` gives ``d(init ⇒ x)`` (``inf`` if unreachable).  Returns None when
-    nothing beats ``bound``; raises :class:`BudgetExceeded` past ``budget`` states.
+    ``prefix_cost`` gives ``d(init ⇒ x)`` (``inf`` if unreachable); ``anchors`` are the
+    regions to try (default: all).  Returns None when nothing beats ``bound``; raises
+    :class:`BudgetExceeded` past ``budget`` states.
     """
     tables = _Tables(product)
     n = product.width
@@ -145,7 +147,7 @@ def exact_cycle(
     out = workspace.out
     letter_of = product.region_letter
     entries = []
-    for r in range(len(workspace)):
+    for r in range(len(workspace)) if anchors is None else anchors:
         costs = [prefix_cost(r * n + q) for q in range(n)]
         least = min(costs)
         if math.isfinite(least):

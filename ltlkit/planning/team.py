@@ -25,7 +25,6 @@ planned in other processes.
 
 from __future__ import annotations
 
-import importlib
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -53,6 +52,7 @@ from ltlkit.planning.team_plans import (
 from ltlkit.planning.team_product import TEAM_PRODUCT_ROBOTS, team_route
 from ltlkit.planning.values import NoPlan, Plan, RobotPlan
 from ltlkit.planning.workspace import Workspace
+from ltlkit.planning.workspace_read import start_of, workspace_from_mission
 
 if TYPE_CHECKING:
     from ltlkit.spec import Mission
@@ -70,6 +70,8 @@ class GroupPlan:
     plans: tuple[RobotPlan | NoPlan, ...]
     notes: tuple[str, ...] = ()
     rechecked: bool = False
+    #: The joint trace ``(time, event)`` in firing order (co-safe groups).
+    trace: tuple[tuple[float, str], ...] = ()
 
 
 def _refuse(group: TaskGroup, reasons: Sequence[str]) -> GroupPlan:
@@ -106,13 +108,17 @@ def _refusal_reasons(
         f"the task of {group.label} does not decompose, and its {len(group.robots)} robots "
         f"are more than the team product's bound of {TEAM_PRODUCT_ROBOTS}"
     ]
-    reasons += [c.text() for c in (*report.conditions, report.marking) if c.holds is False]
+    reasons += [
+        c.text() for c in (*report.conditions, report.marking)
+        if c.holds is False and not (c.name == "DC4" and projection == "observer")
+    ]
     repair = propose_repair(report.task, sets, agents=group.robots, projection=projection,
                             time_budget=20.0)
     if repair is None:
         reasons.append("no repair (events to share) was found within 3 additions")
     else:
-        reasons.append(repair.text().strip() + ": bind those events to those robots too")
+        reasons.append(repair.text().strip() + " (those robots would have to observe those "
+                       "events: by communication, or bound to them too)")
     return reasons
 
 
@@ -134,7 +140,7 @@ def _team(
     note = (f"{group.label} does not decompose: planned on the team product "
             f"({team.product_states:,} states, at most {TEAM_PRODUCT_ROBOTS} robots), least "
             f"total cost {team.cost:g}")
-    return GroupPlan(plans, (note,), True)
+    return GroupPlan(plans, (note,), True, sched.trace)
 
 
 def _resolve(
@@ -149,6 +155,7 @@ def _resolve(
     orders = [time_order(routes, shared, workspace, speeds, group.events)]
     if word is not None:
         orders.append(tuple(e for e in word if e in shared))
+    best: tuple[float, dict[str, Route], Schedule] | None = None
     for order in dict.fromkeys(orders):
         again = dict(routes)
         for r in group.robots:
@@ -162,9 +169,12 @@ def _resolve(
         else:
             sched = schedule({r: (x.regions, x.events) for r, x in again.items()}, speeds,
                              partners, workspace)
-            if isinstance(sched, Schedule):
-                return again, sched
-    return f"{deadlock.text()}; no common order of the shared events could be planned"
+            total = sum(x.cost for x in again.values())
+            if isinstance(sched, Schedule) and (best is None or total < best[0]):
+                best = (total, again, sched)
+    if best is None:
+        return f"{deadlock.text()}; no common order of the shared events could be planned"
+    return best[1], best[2]
 
 
 def plan_group(
@@ -238,7 +248,7 @@ def plan_group(
                      "planned again under one common order",)
         _recheck(group, timed)
         plans = _timed_plans(group, routes, timed, workspace, speeds, exact=exact)
-        return GroupPlan(plans, notes, True)
+        return GroupPlan(plans, notes, True, timed.trace)
     except LimitError as exc:
         return _refuse(group, [exc.message])
 
@@ -246,12 +256,8 @@ def plan_group(
 def _starts(
     mission: Mission, workspace: Workspace, given: Mapping[str, int | str] | None
 ) -> dict[str, int]:
-    """Each robot's start region: ``given``, else the spec's ``start`` (read by
-    :mod:`ltlkit.planning.workspace_read`), else the region nearest its position."""
-    try:
-        start_of = importlib.import_module("ltlkit.planning.workspace_read").start_of
-    except (ImportError, AttributeError):
-        start_of = None
+    """Each robot's start region: ``given``, else the spec's ``start``, else the region
+    nearest its ``position``."""
     out: dict[str, int] = {}
     for k, robot in enumerate(mission.robots):
         if given is not None and robot.name in given:
@@ -260,16 +266,14 @@ def _starts(
             if not isinstance(index, int) or not 0 <= index < len(workspace):
                 raise SpecError(f"the start of {robot.name} is no region: {value!r}")
             out[robot.name] = index
-        elif start_of is not None:
-            out[robot.name] = start_of(mission, workspace, k)
-        elif robot.position is not None:
+        elif robot.start is None and robot.position is not None:
             x, y = robot.position
             out[robot.name] = min(
                 range(len(workspace)),
                 key=lambda i: math.dist(workspace.regions[i].position, (x, y)),
             )
         else:
-            raise mission.spec_error(f"robot {robot.name} has no start region", f"robots[{k}]")
+            out[robot.name] = start_of(mission, workspace, k)
     return out
 
 
@@ -311,14 +315,15 @@ def _task(mission: Mission, workspace: Workspace) -> tuple[Bindings, tuple[TaskG
 
 def plan_global(
     mission: Mission,
-    workspace: Workspace,
+    workspace: Workspace | None = None,
     *,
     starts: Mapping[str, int | str] | None = None,
     max_states: int = MAX_STATES,
     suffix_weight: float = 1.0,
     projection: Projection = "observer",
 ) -> Plan:
-    """Plan the mission's global ``[task]`` over ``workspace`` for every robot.
+    """Plan the mission's global ``[task]`` over ``workspace`` (default: the
+    mission's ``[workspace]``) for every robot.
 
     ``starts`` maps robots to start regions (index or name); robots it leaves out
     start where the spec says.  ``max_states`` bounds each product searched.
@@ -326,6 +331,10 @@ def plan_global(
     """
     if suffix_weight < 0 or not math.isfinite(suffix_weight):
         raise ValueError(f"the suffix weight must be a finite number >= 0, not {suffix_weight}")
+    if workspace is None:
+        workspace = workspace_from_mission(mission)
+        if workspace is None:
+            raise mission.spec_error("the mission has no [workspace] to plan in", "workspace")
     bindings, groups, notes = _task(mission, workspace)
     where = _starts(mission, workspace, starts)
     speeds = {r.name: r.speed for r in mission.robots}
@@ -333,6 +342,7 @@ def plan_global(
     plans: dict[str, RobotPlan | NoPlan] = {}
     extra_notes: list[str] = []
     planned = 0
+    trace: list[tuple[float, str]] = []
     for group in groups:
         result = plan_group(group, workspace, bindings, where, speeds, max_states=max_states,
                             suffix_weight=suffix_weight, projection=projection,
@@ -340,6 +350,7 @@ def plan_global(
         plans.update(zip(group.robots, result.plans, strict=True))
         extra_notes += result.notes
         planned += result.rechecked
+        trace += result.trace
     for robot in mission.robots:
         if robot.name not in plans:
             plans[robot.name] = staying_plan(robot.name, workspace.names[where[robot.name]],
@@ -357,5 +368,8 @@ def plan_global(
         kind="global",
         notes=(*notes, *extra_notes),
         warnings=warnings,
-        extra=MappingProxyType({"groups": tuple(g.robots for g in groups)}),
+        extra=MappingProxyType({
+            "groups": tuple(g.robots for g in groups),
+            "trace": tuple(sorted(trace, key=lambda item: item[0])),
+        }),
     )

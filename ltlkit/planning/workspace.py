@@ -14,23 +14,36 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 from ltlkit.errors import SpecError
+from ltlkit.planning.gc_pause import paused_gc
 
 __all__ = ["Region", "Move", "Workspace"]
 
 
-@dataclass(frozen=True)
-class Region:
-    """A region: its name, the position of its centre (m) and the atoms true there."""
+def _cheapest(moves: list[tuple[int, float]]) -> tuple[tuple[int, float], ...]:
+    """``moves`` with only the cheapest of parallel moves to one target, in first order."""
+    if len({t for t, _ in moves}) == len(moves):
+        return tuple(moves)
+    best: dict[int, float] = {}
+    for t, c in moves:
+        if c < best.get(t, math.inf):
+            best[t] = c
+    return tuple(best.items())
+
+
+class Region(NamedTuple):
+    """A region: its name, the position of its centre (m) and the atoms true there.
+
+    A named tuple rather than a dataclass: grids make hundreds of thousands of them."""
 
     name: str
     position: tuple[float, float]
     atoms: frozenset[str] = frozenset()
 
 
-@dataclass(frozen=True)
-class Move:
+class Move(NamedTuple):
     """A move from region ``src`` to region ``dst`` (indices) at ``cost``; both ways
     unless ``directed``."""
 
@@ -93,7 +106,8 @@ class Workspace:
     @cached_property
     def out(self) -> tuple[tuple[tuple[int, float], ...], ...]:
         """Each region's moves ``(target, cost)``: its stay (cost 0) first when stays are
-        allowed, then its moves in their order; the cheapest of parallel moves is kept."""
+        allowed, then its moves in their order; of parallel moves the cheapest is kept
+        (a stay beside a move from a region to itself included)."""
         return self._adjacency(forward=True)
 
     @cached_property
@@ -102,17 +116,20 @@ class Workspace:
         return self._adjacency(forward=False)
 
     def _adjacency(self, *, forward: bool) -> tuple[tuple[tuple[int, float], ...], ...]:
-        best: list[dict[int, float]] = [{} for _ in self.regions]
-        if self.stay:
-            for i in range(len(self.regions)):
-                best[i][i] = 0.0
-        for m in self.moves:
-            pairs = [(m.src, m.dst)] if m.directed else [(m.src, m.dst), (m.dst, m.src)]
-            for a, b in pairs:
-                src, dst = (a, b) if forward else (b, a)
-                if m.cost < best[src].get(dst, math.inf):
-                    best[src][dst] = m.cost
-        return tuple(tuple(d.items()) for d in best)
+        with paused_gc():
+            return self._lists(forward)
+
+    def _lists(self, forward: bool) -> tuple[tuple[tuple[int, float], ...], ...]:
+        n = len(self.regions)
+        lists: list[list[tuple[int, float]]] = (
+            [[(i, 0.0)] for i in range(n)] if self.stay else [[] for _ in range(n)]
+        )
+        for src, dst, cost, directed in self.moves:
+            a, b = (src, dst) if forward else (dst, src)
+            lists[a].append((b, cost))
+            if not directed:
+                lists[b].append((a, cost))
+        return tuple(_cheapest(x) for x in lists)
 
     def cost(self, src: int, dst: int) -> float:
         """The cost of one step ``src -> dst`` (a stay or the cheapest move); a step that
