@@ -1,21 +1,24 @@
 """A global task split into independent groups (``docs/planning-team.md``, "Splitting").
 
+A joint plan does finitely many events of the task, with time passing between
+them, and then nothing more.  So a group's A_S is built over its events and one
+more event τ ("no task event": idle time, or events of other groups), and the
+plan's word is its events followed by τ forever.  When τ loops on every state,
+idle steps and foreign events never matter, and τ is simply dropped.  Otherwise a
+co-safe A_S keeps the events' edges, a state marked when τ alone leads it to a
+marked state (the formula reads the sequence of the task's events; ``"R1 at a"``
+alone means "the first of them is R1 at a"); a recurrence task is built over its
+events alone.
+
 A_S of a conjunction over many robots cannot be built as one automaton (the
 product of a hundred 4-state parts has 4^100 states).  So the task's top-level
 conjunction is split: two conjuncts are joined when they share an event or a
 robot (a robot that an event of each is bound to), and each connected group gets
-its own A_S over its own events, its own decomposition check, plan and re-check.
-
-The split is exact only when each group's formula ignores the events of the
-others.  That is checked, not assumed: the group's A_S is built over its events
-and one more event τ standing for every foreign event, and τ must loop on every
-state.  For a co-safe group (a minimal DFA) this holds exactly when inserting
-or deleting foreign events never changes whether a word is a good prefix, so the
-joint word is a good prefix of the conjunction iff its projection onto each
-group's events is one of the group's (a deterministic Büchi group: the same,
-for words with infinitely many of the group's events).  ``"R1 at a"`` as a
-first-event requirement, or ``X``, fails the check; then the whole task is
-one group.
+its own A_S, decomposition check, plan and re-check.  The split is exact when τ
+loops on every state of each group's A_S: then a word is a good prefix of the
+conjunction iff its projection onto each group's events is one of the group's
+(for recurrence groups: for words with infinitely many of each group's events).
+When some group fails that check the whole task is one group.
 """
 
 from __future__ import annotations
@@ -29,7 +32,15 @@ from ltlkit.ltl.formula import And, Formula, Op
 from ltlkit.planning.bindings import Bindings
 from ltlkit.translation.task import TaskKind, task_automaton
 
-__all__ = ["TaskGroup", "conjuncts", "connected_groups", "task_groups", "strip_event"]
+__all__ = [
+    "TaskGroup",
+    "conjuncts",
+    "connected_groups",
+    "task_groups",
+    "group_automaton",
+    "strip_event",
+    "idle_closure",
+]
 
 
 @dataclass(frozen=True)
@@ -91,8 +102,28 @@ def strip_event(aut: Automaton, event: str) -> Automaton | None:
     return aut.replace(alphabet=Events(names[:k]), edges=edges)
 
 
+def idle_closure(aut: Automaton, event: str) -> Automaton:
+    """``aut`` (finite words) without ``event`` (the last of its alphabet), a state
+    marked when ``event`` repeated leads it to a marked state: a word is accepted
+    when it is accepted followed by nothing but ``event``."""
+    names = aut.alphabet.names
+    k = names.index(event)
+    bit = 1 << k
+    idle = {e.src: e.dst for e in aut.edges if e.label & bit}
+    marks = []
+    for q in range(aut.num_states):
+        seen: set[int] = set()
+        x: int | None = q
+        while x is not None and x not in seen and not aut.state_marks[x] & 1:
+            seen.add(x)
+            x = idle.get(x)
+        marks.append(int(x is not None and bool(aut.state_marks[x] & 1)))
+    edges = tuple(e._replace(label=e.label & ~bit) for e in aut.edges if e.label & ~bit)
+    return aut.replace(alphabet=Events(names[:k]), edges=edges, state_marks=tuple(marks))
+
+
 def _fresh(events: Sequence[str]) -> str:
-    name = "τ (other events)"
+    name = "τ (no task event)"
     while name in events:
         name += "'"
     return name
@@ -103,43 +134,59 @@ def _robots(events: Sequence[str], bindings: Bindings, order: Sequence[str]) -> 
     return tuple(r for r in order if r in found)
 
 
+def group_automaton(formula: Formula, events: Sequence[str]) -> tuple[Automaton, TaskKind, bool]:
+    """A_S of ``formula`` over ``events`` read with "then nothing happens" after the
+    last event, and whether it ignores idle steps (τ loops on every state)."""
+    other = _fresh(events)
+    built = task_automaton(formula, [*events, other])
+    stripped = strip_event(built.automaton, other)
+    if stripped is not None:
+        return stripped, built.kind, True
+    if built.kind == "co-safe":
+        return idle_closure(built.automaton, other), built.kind, False
+    plain = task_automaton(formula, events)
+    return plain.automaton, plain.kind, False
+
+
 def task_groups(
-    formula: Formula, bindings: Bindings, robots: Sequence[str], *, split: bool = True
+    formula: Formula, bindings: Bindings, robots: Sequence[str]
 ) -> tuple[tuple[TaskGroup, ...], tuple[str, ...]]:
     """The groups of ``formula`` (see the module doc) and notes on the split.
 
-    ``robots`` gives the mission's order.  With ``split`` false, or when a group's
-    formula reads foreign events, the whole formula is one group.
+    ``robots`` gives the mission's order.  When a group's formula reads idle steps
+    (so also the others' events), the whole formula is one group.
     """
     parts = conjuncts(formula)
-    indices = connected_groups(parts, bindings) if split else [tuple(range(len(parts)))]
+    indices = connected_groups(parts, bindings)
     if len(indices) > 1:
         groups: list[TaskGroup] = []
         for idx in indices:
             f = And(*(parts[i] for i in idx))
             events = f.atoms()
-            other = _fresh(events)
-            built = task_automaton(f, [*events, other])
-            aut = strip_event(built.automaton, other)
-            if aut is None:
-                whole = task_groups(formula, bindings, robots, split=False)[0]
+            aut, kind, exact = group_automaton(f, events)
+            if not exact:
+                whole = task_groups_whole(formula, bindings, robots)
                 return whole, (
-                    f"the conjunct {f} depends on events outside it (they change whether it "
-                    "holds), so the task was not split",
+                    f"the conjunct {f} depends on when other events happen, so the task "
+                    "was not split",
                 )
-            groups.append(TaskGroup(f, events, _robots(events, bindings, robots), aut,
-                                    built.kind))
+            groups.append(TaskGroup(f, events, _robots(events, bindings, robots), aut, kind))
         note = (
             f"the task's conjunction was split into {len(groups)} groups over disjoint "
             "events and robots; each group's formula was checked to ignore the others' "
             "events, so each group's A_S is exact for it"
         )
         return tuple(groups), (note,)
+    return task_groups_whole(formula, bindings, robots), ()
+
+
+def task_groups_whole(
+    formula: Formula, bindings: Bindings, robots: Sequence[str]
+) -> tuple[TaskGroup, ...]:
+    """The whole formula as one group."""
     events = formula.atoms()
-    built = task_automaton(formula, events)
-    group = TaskGroup(formula, events, _robots(events, bindings, robots), built.automaton,
-                      built.kind)
-    return (group,), ()
+    aut, kind, _ = group_automaton(formula, events)
+    return (TaskGroup(formula, events, _robots(events, bindings, robots), aut, kind),)
 
 
 def automaton_group(aut: Automaton, bindings: Bindings, robots: Sequence[str]) -> TaskGroup:
