@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import pickle
 import time
 from pathlib import Path
 
@@ -16,10 +17,10 @@ from ltlkit.decomposition.checker import decompose
 from ltlkit.errors import SpecError
 from ltlkit.ltl.parser import parse
 from ltlkit.planning.schedule import accepts
-from ltlkit.planning.team import RECHECKED, plan_global
+from ltlkit.planning.team import RECHECKED, global_task, plan_global, plan_group, robot_starts
 from ltlkit.planning.values import NoPlan, Plan, RobotPlan
 from ltlkit.planning.workspace import Move, Region, Workspace
-from ltlkit.planning.workspace_read import grid_workspace
+from ltlkit.planning.workspace_read import grid_workspace, workspace_from_mission
 from ltlkit.spec import load_mission, parse_mission
 from ltlkit.translation.task import task_automaton
 
@@ -98,7 +99,7 @@ def check_plan(plan: Plan, ws: Workspace, text: str, *, subtasks: bool = True) -
     if a_s is not None:
         assert accepts(a_s, word)
     # each robot's events are the trace's events bound to it, at the same times
-    for name, evs in events_of.items():
+    for evs in events_of.values():
         mine = {e for _, e, _ in evs}
         assert [(t, e) for t, e in trace if e in mine] == [(t, e) for t, e, _ in evs]
     # a rendezvous: every partner takes it at the same times and region
@@ -124,7 +125,8 @@ def check_plan(plan: Plan, ws: Workspace, text: str, *, subtasks: bool = True) -
 def test_rendezvous_partner_waits() -> None:
     ws = line(5)
     text = mission([("R1", 1.0), ("R2", 0.5), ("R3", 1.0)],
-                   'F("R1 at p4" & F meet) & F("R2 at p0" & F meet)', meet("meet", ["R1", "R2"], "p2"))
+                   'F("R1 at p4" & F meet) & F("R2 at p0" & F meet)',
+                   meet("meet", ["R1", "R2"], "p2"))
     plan = plan_global(parse_mission(text, file="x.toml"), ws,
                        starts={"R1": "p0", "R2": "p4", "R3": 1})
     assert plan.ok and plan.kind == "global"
@@ -174,7 +176,8 @@ def test_four_robot_group_that_does_not_decompose_is_refused() -> None:
     ws = line(4)
     formula = sequence([f"R{i} at p{i - 1}" for i in range(1, 5)])
     text = mission([(f"R{i}", 1.0) for i in range(1, 5)], formula)
-    plan = plan_global(parse_mission(text, file="x.toml"), ws, starts={f"R{i}": 0 for i in range(1, 5)})
+    starts = {f"R{i}": 0 for i in range(1, 5)}
+    plan = plan_global(parse_mission(text, file="x.toml"), ws, starts=starts)
     assert not plan.ok
     for p in plan.robots.values():
         assert isinstance(p, NoPlan)
@@ -350,25 +353,36 @@ def test_single_robot_cost_is_least(ws: Workspace, data: st.DataObject) -> None:
 # --------------------------------------------------------------------------- scale, bundle
 
 
-def test_many_robots_on_a_large_grid() -> None:
-    ws = grid_workspace(20, 25)
+def test_hundred_robots_on_a_thousand_regions() -> None:
+    ws = grid_workspace(25, 40)
     names = ws.names
-    k = 40
+    k = 100
     conj, events = [], ""
     for i in range(k):
-        a, b, c = names[(37 * i) % len(names)], names[(91 * i + 5) % len(names)], \
-            names[(13 * i + 200) % len(names)]
+        a, b, c = (names[(37 * i + d) % len(names)] for d in (0, 401, 777))
         conj.append(sequence([f"R{i} at {a}", f"R{i} at {b}", f"R{i} at {c}"]))
-    for j in range(4):
+    for j in range(10):
         conj.append(f'F "meet{j}"')
         events += meet(f"meet{j}", [f"R{2 * j}", f"R{2 * j + 1}"], names[(53 * j) % len(names)])
     text = mission([(f"R{i}", 1.0) for i in range(k)], " & ".join(conj), events)
     began = time.perf_counter()
     plan = plan_global(parse_mission(text, file="x.toml"), ws,
                        starts={f"R{i}": (7 * i) % len(names) for i in range(k)})
-    assert time.perf_counter() - began < 20
-    assert plan.ok and len(plan.extra["groups"]) == k - 4
+    assert time.perf_counter() - began < 60
+    assert plan.ok and len(plan.extra["groups"]) == k - 10
     assert any(RECHECKED in n for n in plan.notes)
+
+
+def test_groups_plan_from_pickled_inputs() -> None:
+    m = load_mission(SPECS / "warehouse.toml")
+    ws = workspace_from_mission(m)
+    assert ws is not None
+    bindings, groups, _ = global_task(m, ws)
+    starts = robot_starts(m, ws, None)
+    speeds = {r.name: r.speed for r in m.robots}
+    for g in groups:
+        args = pickle.loads(pickle.dumps((g, ws, bindings, starts, speeds)))
+        assert plan_group(*args) == plan_group(g, ws, bindings, starts, speeds)
 
 
 def test_warehouse_spec() -> None:

@@ -20,7 +20,9 @@ with :func:`plan_group`:
    and raises.
 
 :func:`plan_group` is a pure function of picklable values, so groups can be
-planned in other processes.
+planned in other processes (:func:`global_task` and :func:`robot_starts` give its
+inputs).  ``Plan.extra`` holds ``"groups"`` (each group's robots) and ``"trace"``
+(the merged ``(time, event)`` trace of the co-safe groups).
 """
 
 from __future__ import annotations
@@ -57,7 +59,15 @@ from ltlkit.planning.workspace_read import start_of, workspace_from_mission
 if TYPE_CHECKING:
     from ltlkit.spec import Mission
 
-__all__ = ["plan_global", "plan_group", "GroupPlan", "RECHECKED", "TEAM_PRODUCT_ROBOTS"]
+__all__ = [
+    "plan_global",
+    "plan_group",
+    "global_task",
+    "robot_starts",
+    "GroupPlan",
+    "RECHECKED",
+    "TEAM_PRODUCT_ROBOTS",
+]
 
 #: The note of a joint plan whose every group's trace its A_S accepted.
 RECHECKED = "joint plan re-checked against A_S: accepted"
@@ -253,7 +263,7 @@ def plan_group(
         return _refuse(group, [exc.message])
 
 
-def _starts(
+def robot_starts(
     mission: Mission, workspace: Workspace, given: Mapping[str, int | str] | None
 ) -> dict[str, int]:
     """Each robot's start region: ``given``, else the spec's ``start``, else the region
@@ -277,8 +287,10 @@ def _starts(
     return out
 
 
-def _task(mission: Mission, workspace: Workspace) -> tuple[Bindings, tuple[TaskGroup, ...],
-                                                           tuple[str, ...]]:
+def global_task(
+    mission: Mission, workspace: Workspace
+) -> tuple[Bindings, tuple[TaskGroup, ...], tuple[str, ...]]:
+    """The mission's task: its events' bindings, its groups and notes on the split."""
     task = mission.task
     if task is None:
         raise SpecError(f"mission '{mission.name}' has no [task] to plan", file=mission.file,
@@ -335,8 +347,8 @@ def plan_global(
         workspace = workspace_from_mission(mission)
         if workspace is None:
             raise mission.spec_error("the mission has no [workspace] to plan in", "workspace")
-    bindings, groups, notes = _task(mission, workspace)
-    where = _starts(mission, workspace, starts)
+    bindings, groups, notes = global_task(mission, workspace)
+    where = robot_starts(mission, workspace, starts)
     speeds = {r.name: r.speed for r in mission.robots}
     checker = (mission.task or {}).get("max_states") or CHECKER_STATES
     plans: dict[str, RobotPlan | NoPlan] = {}
