@@ -393,3 +393,19 @@ def test_warehouse_spec() -> None:
     assert any(RECHECKED in n for n in plan.notes)
     waits = [e.wait for p in plan.robots.values() if isinstance(p, RobotPlan) for e in p.events]
     assert all(w >= 0 for w in waits)
+
+
+def test_task_given_as_an_automaton_and_warnings() -> None:
+    text = (
+        'name = "m"\n[[robots]]\nname = "R1"\ntask = "F a"\n[[robots]]\nname = "R2"\n'
+        "[task.automaton]\ninitial = \"q0\"\n"
+        'transitions = [["q0", "R1 at p2", "q1"], ["q1", "meet", "q2"]]\nmarked = ["q2"]\n'
+        + meet("meet", ["R1", "R2"], "p0") + meet("spare", ["R2"], "p1")
+    )
+    ws = line(3)
+    plan = plan_global(parse_mission(text, file="x.toml"), ws, starts={"R1": 0, "R2": 2})
+    assert plan.ok and [e for _, e in plan.extra["trace"]] == ["R1 at p2", "meet"]
+    r2 = plan.robots["R2"]
+    assert isinstance(r2, RobotPlan) and r2.events[0].wait == 2.0
+    assert any("'spare'" in w for w in plan.warnings)
+    assert any("R1's own task" in w for w in plan.warnings)

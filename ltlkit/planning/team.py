@@ -372,7 +372,9 @@ def plan_global(
             f" (each of the {planned} groups planned, of {len(groups)}, against its own A_S)")
         extra_notes.insert(0, RECHECKED + scope)
     warnings = tuple(f"event '{e}' is bound in [[task.events]] but the task does not name it"
-                     for e in bindings.unused)
+                     for e in bindings.unused) + tuple(
+        f"robot {r.name}'s own task is not planned with a global [task]"
+        for r in mission.robots if r.task is not None)
     return Plan(
         mission=mission.name,
         robots=MappingProxyType({r: plans[r] for r in mission.robot_names()}),
