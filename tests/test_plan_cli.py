@@ -321,3 +321,11 @@ def test_a_missing_atom_is_a_warning_on_stderr(
     assert code == 0 and "stairs" not in out
     assert err.startswith(f"ltlkit plan: warning: {spec}: robots[0].task (line 4): ")
     assert "no region carries the atom 'stairs'" in err
+
+
+@pytest.mark.xfail(strict=True, reason="--suffix-weight inf passes the CLI check, then exit 3")
+def test_an_infinite_suffix_weight_is_bad_input(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = run(
+        capsys, "plan", str(PLANS / "warehouse_patrol.toml"), "--suffix-weight", "inf"
+    )
+    assert code == 2 and "--suffix-weight" in err
