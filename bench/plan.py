@@ -212,9 +212,8 @@ def section_quality(quick: bool) -> None:
         why = unavailable_reason()
     except ImportError as exc:  # pragma: no cover
         why = str(exc)
-    from tests.plan_brute import least_lasso
-
     from ltlkit.ltl.parser import parse
+    from tests.plan_brute import least_lasso
 
     rng = random.Random(20261223)
     stats = {t: {"cases": 0, "usual dearer": 0, "usual worst": 1.0, "pmas dearer": 0,
@@ -272,8 +271,8 @@ def section_quality(quick: bool) -> None:
 
 def section_many(quick: bool) -> None:
     from ltlkit.ltl.parser import parse
-    from ltlkit.planning.mission import RobotJob, plan_robot
     from ltlkit.parallel import default_workers, run_many
+    from ltlkit.planning.mission import RobotJob, plan_robot
 
     print("## many robots, each its own task, on a 25 x 40 grid\n")
     rng = random.Random(5)

@@ -29,10 +29,10 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 from ltlkit.errors import LtlkitError
+from ltlkit.parallel import run_many
 from ltlkit.spec import BoxSpec, Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from sim.comparison import Comparison, MethodRuns, RunRecord
-from ltlkit.parallel import run_many
 from sim.variants import UNRELATED, unrelated_reliabilities
 
 if TYPE_CHECKING:

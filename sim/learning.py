@@ -28,10 +28,10 @@ from pathlib import Path
 import numpy as np
 
 from ltlkit.errors import LtlkitError
+from ltlkit.parallel import run_many
 from ltlkit.spec import Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from reputation.params import DYNAMICS
-from ltlkit.parallel import run_many
 from sim.stats import Interval, mean_ci
 
 __all__ = [

@@ -303,7 +303,8 @@ def test_too_small_a_state_bound_is_bad_input(capsys: pytest.CaptureFixture[str]
     spec = PLANS / "office_coverage.toml"
     code, out, err = run(capsys, "plan", str(spec), "--max-states", "1")
     assert code == 2 and out == "" and "Traceback" not in err
-    assert err.startswith(f"ltlkit plan: error: {spec}") and "states" in err
+    # The bound came from the command line, so the message blames it, and names the robot.
+    assert err.startswith("ltlkit plan: error: command line: R1: ") and "--max-states" in err
     assert len(err.strip().splitlines()) == 1
     code, _, err = run(capsys, "plan", str(spec), "--max-states", "0")
     assert code == 2 and "--max-states" in err
@@ -323,7 +324,6 @@ def test_a_missing_atom_is_a_warning_on_stderr(
     assert "no region carries the atom 'stairs'" in err
 
 
-@pytest.mark.xfail(strict=True, reason="--suffix-weight inf passes the CLI check, then exit 3")
 def test_an_infinite_suffix_weight_is_bad_input(capsys: pytest.CaptureFixture[str]) -> None:
     code, _, err = run(
         capsys, "plan", str(PLANS / "warehouse_patrol.toml"), "--suffix-weight", "inf"

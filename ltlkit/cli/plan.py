@@ -7,6 +7,7 @@ Parses its options, calls :func:`ltlkit.planning.mission.plan` and prints the pl
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from ltlkit.cli import EXIT_STATUS_HELP
@@ -75,8 +76,13 @@ def run(args: argparse.Namespace) -> int:
 
     if args.max_states is not None and args.max_states < 1:
         raise LtlkitError("--max-states must be at least 1", file="command line")
-    if args.suffix_weight is not None and not args.suffix_weight >= 0:
-        raise LtlkitError("--suffix-weight must be a number >= 0", file="command line")
+    if args.suffix_weight is not None and not (
+        math.isfinite(args.suffix_weight) and args.suffix_weight >= 0
+    ):
+        raise LtlkitError(
+            f"--suffix-weight must be a finite number >= 0, not {args.suffix_weight:g}",
+            file="command line",
+        )
     mission = load_mission(args.spec)
     result = plan(
         mission,

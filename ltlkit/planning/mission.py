@@ -10,12 +10,14 @@ returned: its word satisfies the task on lasso semantics.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from ltlkit.errors import LtlkitError, LtlSyntaxError, SpecError
+from ltlkit.errors import LimitError, LtlkitError, LtlSyntaxError, SpecError
 from ltlkit.ltl.formula import Formula
+from ltlkit.planning.lasso import lasso_costs, recut
 from ltlkit.planning.single import MAX_STATES, NoWalk, Walk, optimal_walk
 from ltlkit.planning.values import NoPlan, Plan, RobotPlan
 from ltlkit.planning.workspace import Workspace
@@ -72,10 +74,14 @@ def plan_robot(job: RobotJob) -> RobotPlan | NoPlan:
     from ltlkit.translation.tableau import translate
 
     ws = job.workspace
-    automaton = translate(job.task, max_states=job.max_states)
-    found = optimal_walk(
-        ws, automaton, job.start, beta=job.suffix_weight, max_states=job.max_states
-    )
+    try:
+        automaton = translate(job.task)
+        found = optimal_walk(
+            ws, automaton, job.start, beta=job.suffix_weight, max_states=job.max_states
+        )
+    except LimitError as exc:
+        exc.message = f"{job.robot}: {exc.message}"
+        raise
     if isinstance(found, NoWalk):
         return NoPlan(
             robot=job.robot,
@@ -83,11 +89,11 @@ def plan_robot(job: RobotJob) -> RobotPlan | NoPlan:
             product_states=found.product_states,
         )
     _certify(job, found)
-    return _robot_plan(job, found)
+    return _robot_plan(job, _without_stays(job, found))
 
 
-def _certify(job: RobotJob, walk: Walk) -> None:
-    """The plan's word satisfies the task on lasso semantics, or this is a bug."""
+def _holds(job: RobotJob, prefix: tuple[int, ...], cycle: tuple[int, ...]) -> bool:
+    """Does the walk ``prefix · cycle^ω`` satisfy the task (lasso semantics)?"""
     from ltlkit.automata.alphabet import Propositional
     from ltlkit.ltl.semantics import Lasso, satisfies
 
@@ -98,8 +104,44 @@ def _certify(job: RobotJob, walk: Walk) -> None:
     def letters(path: tuple[int, ...]) -> tuple[int, ...]:
         return tuple(sigma.letter_of(regions[i].atoms & names) for i in path)
 
-    if not satisfies(job.task, Lasso(letters(walk.prefix), letters(walk.cycle)), sigma):
+    return satisfies(job.task, Lasso(letters(prefix), letters(cycle)), sigma)
+
+
+def _certify(job: RobotJob, walk: Walk) -> None:
+    """The plan's word satisfies the task on lasso semantics, or this is a bug."""
+    if not _holds(job, walk.prefix, walk.cycle):
         raise AssertionError(f"the plan of {job.robot} does not satisfy its task {job.task}")
+
+
+def _without_stays(job: RobotJob, walk: Walk) -> Walk:
+    """``walk`` without the free stays it can do without: a search may wait a step where
+    waiting costs nothing; the plan reads better without, at the same cost."""
+    ws = job.workspace
+    prefix, cycle = walk.prefix, walk.cycle
+    changed = True
+    while changed:
+        changed = False
+        ring = [*prefix, *cycle, cycle[0]]
+        for i in range(len(ring) - 1):
+            if ring[i] != ring[i + 1] or ws.cost(ring[i], ring[i]) != 0:
+                continue
+            if i < len(prefix):  # a stay inside the prefix, or into the cycle's first region
+                u, v = prefix[:i] + prefix[i + 1 :], cycle
+            elif len(cycle) > 1:
+                k = i - len(prefix)
+                v = cycle[:k] + cycle[k + 1 :] if k + 1 < len(cycle) else cycle[:-1]
+                u = prefix
+            else:
+                continue
+            if u and _holds(job, u, v):
+                u, v = recut(u, v)
+                prefix, cycle, changed = u, v, True
+                break
+    if (prefix, cycle) == (walk.prefix, walk.cycle):
+        return walk
+    pre, suf = lasso_costs(ws, prefix, cycle)
+    assert abs(pre + job.suffix_weight * suf - walk.cost) <= 1e-9 * max(1.0, walk.cost)
+    return Walk(prefix, cycle, pre, suf, walk.cost, walk.product_states, walk.exact)
 
 
 def _robot_plan(job: RobotJob, walk: Walk) -> RobotPlan:
@@ -158,15 +200,40 @@ def plan(
 
     ``mission`` is a loaded :class:`~ltlkit.spec.Mission` or the path of its spec.
     """
-    from ltlkit.planning.workspace_read import start_of, workspace_from_mission
-
     if isinstance(mission, str):
         from ltlkit.spec import load_mission
 
         mission = load_mission(mission)
     settings = plan_settings(mission)
+    if suffix_weight is not None and not (math.isfinite(suffix_weight) and suffix_weight >= 0):
+        raise LtlkitError(f"the suffix weight must be a finite number >= 0, not {suffix_weight}")
     beta = settings.suffix_weight if suffix_weight is None else suffix_weight
     bound = settings.max_states if max_states is None else max_states
+    try:
+        return _plan(mission, beta, bound, workers, scheduler, progress)
+    except LimitError as exc:
+        if exc.key == "plan.max_states":  # say where the bound that was passed came from
+            if max_states is not None:
+                exc.message += " (the bound given: --max-states)"
+                exc.file, exc.key = "command line", None
+            elif "max_states" in mission.plan:
+                exc.file, exc.line = mission.file, mission.source.line_of("plan.max_states")
+            else:
+                exc.message += f" (the default bound, {MAX_STATES:,}; set [plan] max_states)"
+                exc.key = None
+        raise
+
+
+def _plan(
+    mission: Mission,
+    beta: float,
+    bound: int,
+    workers: int | None,
+    scheduler: str | None,
+    progress: bool,
+) -> Plan:
+    from ltlkit.planning.workspace_read import start_of, workspace_from_mission
+
     workspace = workspace_from_mission(mission)
     if workspace is None:
         raise mission.spec_error(

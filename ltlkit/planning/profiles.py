@@ -10,7 +10,8 @@ reachable by reading ``v``'s letters from ``q``, and those reachable along a pat
 takes an accepting step.  ``v^ω`` is accepted from ``q0`` iff the profile graph has,
 reachable from ``q0``, a cycle through an accepting pair.  For every anchor region
 ``r``, a Dijkstra over ``(region, profile)`` from ``(r, identity)`` finds, for each
-profile, the cheapest cycle of ``r`` with that profile; the prefix side is the
+profile, the cheapest cycle of ``r`` with that profile (a state whose way back to ``r``
+would pass the bound is never pushed); the prefix side is the
 product's distance ``d(init ⇒ (r, q0))`` (at least one step, so the prefix holds the
 start).  The least ``d(init ⇒ (r, q0)) + β · cost(v)`` over anchors, profiles and good
 ``q0`` is the workspace optimum.  The number of profiles grows fast with the
@@ -26,11 +27,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from ltlkit.planning.product import Product
+from ltlkit.planning.workspace import Workspace
 
 __all__ = ["ExactCycle", "exact_cycle", "BudgetExceeded", "EXACT_BUDGET"]
 
 #: Settled (region, profile) states, over all anchors, before the exact search gives up.
-EXACT_BUDGET = 100_000
+EXACT_BUDGET = 50_000
 
 Profile = tuple[int, ...]  # reach bitsets of the |Q| states, then their accepting bitsets
 
@@ -153,6 +155,10 @@ def exact_cycle(
         if math.isfinite(least):
             entries.append((least, r, costs))
     entries.sort()
+    # A cycle whose profile is good takes an accepting step, at a region where one exists.
+    accepting = _accepting_regions(product)
+    to_acc = _multi_source(workspace.into, accepting)  # d(s, A)
+    from_acc = _multi_source(workspace.out, accepting)  # d(A, r)
     best: ExactCycle | None = None
     best_cost = bound
     settled_total = 0
@@ -161,13 +167,17 @@ def exact_cycle(
         if least >= best_cost:
             break
         limit = math.inf if beta == 0 else (best_cost - least) / beta
+        via = from_acc.get(r, math.inf)  # the way back from an accepting region
+        if to_acc.get(r, math.inf) + via > limit:
+            continue
+        home = _distances_to(workspace, r, limit)  # a cycle through s costs >= d(s, r) more
         start = tables.identity()
         heap: list[tuple[float, int, int, Profile]] = []
         done: dict[tuple[int, Profile], tuple[float, tuple[int, Profile] | None]] = {}
         order = 0
         first = tables.step(start, letter_of[r])
         for s2, c in out[r]:
-            if c <= limit:
+            if c + home.get(s2, math.inf) <= limit:
                 heap.append((c, order, s2, first))
                 order += 1
         heapq.heapify(heap)
@@ -193,13 +203,64 @@ def exact_cycle(
                             best = ExactCycle(r * n + q0, _cycle(done, key, r), d, total)
                             limit = math.inf if beta == 0 else (best_cost - least) / beta
             nxt = tables.step(profile, letter_of[s])
+            # What the rest of the cycle costs at least: back home, through an accepting
+            # region unless this walk already took an accepting step.
+            taken = any(nxt[n:])
             for s2, c in out[s]:
                 nd = d + c
-                if nd <= limit and (s2, nxt) not in done:
+                rest = home.get(s2, math.inf)
+                if not taken:
+                    rest = max(rest, to_acc.get(s2, math.inf) + via)
+                if nd + rest <= limit and (s2, nxt) not in done:
                     parents[order] = key
                     heapq.heappush(heap, (nd, order, s2, nxt))
                     order += 1
     return best
+
+
+def _accepting_regions(product: Product) -> list[int]:
+    """The regions where some automaton state has an accepting step."""
+    table = product.accepting_letters
+    letter = product.region_letter
+    out = product.workspace.out
+    return [
+        s for s in range(len(product.workspace)) if out[s] and any(row[letter[s]] for row in table)
+    ]
+
+
+def _multi_source(
+    adjacency: Sequence[Sequence[tuple[int, float]]], sources: Sequence[int]
+) -> dict[int, float]:
+    """Distances from the nearest of ``sources`` along ``adjacency``."""
+    dist: dict[int, float] = {}
+    heap = [(0.0, s) for s in sources]
+    heapq.heapify(heap)
+    while heap:
+        d, s = heapq.heappop(heap)
+        if s in dist:
+            continue
+        dist[s] = d
+        for t, c in adjacency[s]:
+            if t not in dist:
+                heapq.heappush(heap, (d + c, t))
+    return dist
+
+
+def _distances_to(workspace: Workspace, r: int, limit: float) -> dict[int, float]:
+    """The workspace distance from each region to ``r``, up to ``limit``."""
+    dist: dict[int, float] = {}
+    heap = [(0.0, r)]
+    into = workspace.into
+    while heap:
+        d, s = heapq.heappop(heap)
+        if s in dist:
+            continue
+        dist[s] = d
+        for s0, c in into[s]:
+            nd = d + c
+            if nd <= limit and s0 not in dist:
+                heapq.heappush(heap, (nd, s0))
+    return dist
 
 
 class BudgetExceeded(Exception):

@@ -28,7 +28,7 @@ Distances = tuple[dict[int, float], dict[int, int]]
 def _too_large(limit: int) -> LimitError:
     return LimitError(
         f"the product of the workspace and the task's automaton passed {limit:,} states; "
-        "raise --max-states or simplify the task",
+        "raise the bound or simplify the task",
         key="plan.max_states",
     )
 
