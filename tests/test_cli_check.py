@@ -98,3 +98,16 @@ def test_draw_a_task_highlights_the_witness(tmp_path: Path, capsys) -> None:  # 
     assert "red" in (tmp_path / "exclusive_push-task.dot").read_text(encoding="utf-8")
     assert "red" in (tmp_path / "exclusive_push-composition.dot").read_text(encoding="utf-8")
     assert len(list(tmp_path.glob("*.svg"))) == (4 if shutil.which("dot") else 0)
+
+
+def test_a_global_planning_task_is_checked_group_by_group(capsys) -> None:  # type: ignore[no-untyped-def]
+    # The warehouse binds its events to places; its task splits into three groups, the
+    # rendezvous group of two robots among them, and each group is checked on its own.
+    assert main(["check", str(SPECS / "warehouse.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "(R3, R4): decomposable into 2 subtasks" in out
+    assert "(R1): decomposable into 1 subtask" in out
+    assert main(["check", str(SPECS / "warehouse.toml"), "--format", "json"]) == 0
+    docs = json.loads(capsys.readouterr().out)
+    assert {d["group"] for d in docs} == {"(R1)", "(R2)", "(R3, R4)"}
+    assert all(d["decomposable"] for d in docs)

@@ -66,26 +66,62 @@ def limits(args: argparse.Namespace, item: TaskInput | None = None) -> dict[str,
     return {"max_states": args.max_states}
 
 
+def _inputs(path: str, args: argparse.Namespace) -> list[tuple[str | None, TaskInput]]:
+    """The tasks of one file: one, or for a planning mission whose global task binds its
+    events to places (docs/planning-team.md), one per group of the split task."""
+    if path.endswith(".toml") and not args.local:
+        from ltlkit.spec import load_mission
+
+        mission = load_mission(path)
+        if mission.workspace is not None and mission.task is not None and any(
+            r.events is None for r in mission.robots
+        ):
+            from ltlkit.formats.taskfile import TaskInput
+            from ltlkit.planning.team import global_task
+            from ltlkit.planning.workspace_read import workspace_from_mission
+
+            workspace = workspace_from_mission(mission)
+            assert workspace is not None
+            bindings, groups, notes = global_task(mission, workspace)
+            return [
+                (
+                    g.label if len(groups) > 1 else None,
+                    TaskInput(
+                        g.automaton,
+                        tuple(bindings.local[r] for r in g.robots),
+                        g.robots,
+                        path,
+                        notes if k == 0 else (),
+                    ),
+                )
+                for k, g in enumerate(groups)
+            ]
+    return [(None, load_input(path, args))]
+
+
 def _check_one(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    """Each task of the file (see :func:`_inputs`) with its report and repair."""
     from ltlkit.decomposition import decompose
 
-    item = load_input(path, args)
-    result = decompose(
-        item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
-        **limits(args, item),
-    )
-    repair = None
-    if args.repair and not result.decomposable:
-        from ltlkit.decomposition import propose_repair
-
-        repair = propose_repair(
-            item.task,
-            item.local_event_sets,
-            agents=item.agents,
-            max_additions=args.max_additions,
-            projection=args.projection,
+    out = []
+    for label, item in _inputs(path, args):
+        result = decompose(
+            item.task, item.local_event_sets, agents=item.agents, projection=args.projection,
+            **limits(args, item),
         )
-    return item, result, repair
+        repair = None
+        if args.repair and not result.decomposable:
+            from ltlkit.decomposition import propose_repair
+
+            repair = propose_repair(
+                item.task,
+                item.local_event_sets,
+                agents=item.agents,
+                max_additions=args.max_additions,
+                projection=args.projection,
+            )
+        out.append((label, item, result, repair))
+    return out
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -94,38 +130,43 @@ def _run(args: argparse.Namespace) -> int:
     documents = []
     for path in args.inputs:
         try:
-            item, result, repair = _check_one(path, args)
+            checked = _check_one(path, args)
         except LtlkitError as exc:
             if exc.file is None:
                 exc.file = path
             report(exc, "check")
             bad += 1
             continue
-        failed += not result.decomposable
-        if args.format == "json":
-            doc = {"file": path, **result.to_json()}
-            if repair is not None or args.repair:
-                doc["repair"] = repair.to_json() if repair is not None else None
-            documents.append(doc)
-            continue
-        if many and not args.verbose:
-            verdict = (
-                f"decomposable into {len(result.subtasks)} subtasks"
-                if result.decomposable
-                else "NOT decomposable: "
-                + "; ".join(c.text() for c in (*result.conditions, result.marking) if not c.holds)
-            )
-            print(f"{path}: {verdict}")
-        else:
-            print(result.text())
+        failed += any(not result.decomposable for _, _, result, _ in checked)
+        for label, item, result, repair in checked:
+            name = path if label is None else f"{path} {label}"
+            if args.format == "json":
+                doc = {"file": path, **({"group": label} if label else {}), **result.to_json()}
+                if repair is not None or args.repair:
+                    doc["repair"] = repair.to_json() if repair is not None else None
+                documents.append(doc)
+                continue
+            if (many or len(checked) > 1) and not args.verbose:
+                verdict = (
+                    f"decomposable into {len(result.subtasks)} "
+                    f"subtask{'' if len(result.subtasks) == 1 else 's'}"
+                    if result.decomposable
+                    else "NOT decomposable: "
+                    + "; ".join(
+                        c.text() for c in (*result.conditions, result.marking) if not c.holds
+                    )
+                )
+                print(f"{name}: {verdict}")
+            else:
+                print(result.text())
             for note in item.notes:
                 print(f"  note: {note}")
-        if args.repair and not result.decomposable:
-            print(repair.text() if repair is not None else "  repair: none found")
+            if args.repair and not result.decomposable:
+                print(repair.text() if repair is not None else "  repair: none found")
     if args.format == "json":
         print(
             json.dumps(
-                documents if many else (documents[0] if documents else None),
+                documents if many or len(documents) > 1 else (documents[0] if documents else None),
                 indent=2,
                 ensure_ascii=False,
             )
