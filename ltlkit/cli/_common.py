@@ -19,6 +19,7 @@ __all__ = [
     "FormulaInput",
     "METHODS_TEXT",
     "add_method_option",
+    "add_parallel_options",
     "add_output_option",
     "read_text",
     "add_formula_options",
@@ -43,6 +44,25 @@ def add_output_option(parser: argparse.ArgumentParser) -> None:
         "-o", "--output", metavar="FILE", default=None, help="write the output to FILE"
     )
     parser.set_defaults(capture_output=True)
+
+
+def add_parallel_options(parser: argparse.ArgumentParser, *, workers_default: str) -> None:
+    """``--workers/-j K`` and ``--scheduler ADDRESS``: where many independent jobs run
+    (:func:`ltlkit.parallel.run_many`); ``workers_default`` says what no ``-j`` means."""
+    parser.add_argument(
+        "--workers",
+        "-j",
+        metavar="K",
+        type=int,
+        default=None,
+        help=f"local worker processes (default: {workers_default}; 1 runs in this process)",
+    )
+    parser.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=None,
+        help="run on the Dask distributed scheduler at ADDRESS (tcp://host:port)",
+    )
 
 
 def method_name(text: str) -> str:

@@ -16,7 +16,13 @@ import json
 
 from ltlkit.cli import EXIT_STATUS_HELP
 from ltlkit.cli._atomic import replacing
-from ltlkit.cli._common import METHODS_TEXT, iter_nonempty, method_names, write_output
+from ltlkit.cli._common import (
+    METHODS_TEXT,
+    add_parallel_options,
+    iter_nonempty,
+    method_names,
+    write_output,
+)
 from ltlkit.errors import LtlkitError
 
 __all__ = ["register", "run"]
@@ -107,20 +113,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "paper's §4.2 trimmed mean (drop the max and the min)",
     )
     p.add_argument("--seed", metavar="S", type=int, default=0, help="first seed (default 0)")
-    p.add_argument(
-        "--workers",
-        "-j",
-        metavar="K",
-        type=int,
-        default=None,
-        help="local worker processes (default: the CPUs; 1 runs in this process)",
-    )
-    p.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        default=None,
-        help="run on the Dask distributed scheduler at ADDRESS (tcp://host:port)",
-    )
+    add_parallel_options(p, workers_default="the CPUs")
     p.add_argument("--plot", metavar="FILE", default=None, help="write the bar chart (.png, .svg)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
     p.add_argument("-o", "--output", metavar="FILE", default=None, help="write the report to FILE")

@@ -11,7 +11,7 @@ import math
 import sys
 
 from ltlkit.cli import EXIT_STATUS_HELP
-from ltlkit.cli._common import add_output_option
+from ltlkit.cli._common import add_output_option, add_parallel_options
 
 __all__ = ["register"]
 
@@ -48,21 +48,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="β, the weight of the suffix's cost (default: the spec's [plan] suffix_weight, "
         "else 1)",
     )
-    p.add_argument(
-        "--workers",
-        "-j",
-        metavar="K",
-        type=int,
-        default=None,
-        help="local worker processes for many robots (default: the CPUs from 8 robots on; "
-        "1 plans in this process)",
-    )
-    p.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        default=None,
-        help="plan the robots on the Dask distributed scheduler at ADDRESS (tcp://host:port)",
-    )
+    add_parallel_options(p, workers_default="the CPUs from 8 robots on")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
     add_output_option(p)
     p.set_defaults(func=run)

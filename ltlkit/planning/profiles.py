@@ -27,7 +27,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from ltlkit.planning.product import Product
-from ltlkit.planning.workspace import Workspace
 
 __all__ = ["ExactCycle", "exact_cycle", "BudgetExceeded", "EXACT_BUDGET"]
 
@@ -170,7 +169,7 @@ def exact_cycle(
         via = from_acc.get(r, math.inf)  # the way back from an accepting region
         if to_acc.get(r, math.inf) + via > limit:
             continue
-        home = _distances_to(workspace, r, limit)  # a cycle through s costs >= d(s, r) more
+        home = _multi_source(workspace.into, [r], limit)  # the rest costs >= d(s, r)
         start = tables.identity()
         heap: list[tuple[float, int, int, Profile]] = []
         done: dict[tuple[int, Profile], tuple[float, tuple[int, Profile] | None]] = {}
@@ -229,9 +228,11 @@ def _accepting_regions(product: Product) -> list[int]:
 
 
 def _multi_source(
-    adjacency: Sequence[Sequence[tuple[int, float]]], sources: Sequence[int]
+    adjacency: Sequence[Sequence[tuple[int, float]]],
+    sources: Sequence[int],
+    limit: float = math.inf,
 ) -> dict[int, float]:
-    """Distances from the nearest of ``sources`` along ``adjacency``."""
+    """Distances from the nearest of ``sources`` along ``adjacency``, up to ``limit``."""
     dist: dict[int, float] = {}
     heap = [(0.0, s) for s in sources]
     heapq.heapify(heap)
@@ -241,25 +242,8 @@ def _multi_source(
             continue
         dist[s] = d
         for t, c in adjacency[s]:
-            if t not in dist:
+            if t not in dist and d + c <= limit:
                 heapq.heappush(heap, (d + c, t))
-    return dist
-
-
-def _distances_to(workspace: Workspace, r: int, limit: float) -> dict[int, float]:
-    """The workspace distance from each region to ``r``, up to ``limit``."""
-    dist: dict[int, float] = {}
-    heap = [(0.0, r)]
-    into = workspace.into
-    while heap:
-        d, s = heapq.heappop(heap)
-        if s in dist:
-            continue
-        dist[s] = d
-        for s0, c in into[s]:
-            nd = d + c
-            if nd <= limit and s0 not in dist:
-                heapq.heappush(heap, (nd, s0))
     return dist
 
 
