@@ -30,7 +30,7 @@ a plan:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ltlkit.automata.automaton import Automaton
 from ltlkit.planning.gc_pause import paused_gc
@@ -120,7 +120,7 @@ def _optimal_walk(
     w = product.width
     anchors = {x // w for x, d in d0.dist.items() if d < best.cost}
     if 8 * len(anchors) * w > exact_budget:
-        return Walk(*_fields(best), best.product_states, exact=False)
+        return replace(best, exact=False)
     dist = d0.dist
     try:
         found = exact_cycle(
@@ -128,15 +128,11 @@ def _optimal_walk(
             budget=exact_budget, anchors=sorted(anchors),
         )
     except BudgetExceeded:
-        return Walk(*_fields(best), best.product_states, exact=False)
+        return replace(best, exact=False)
     if found is None or _close(found.cost, best.cost):
         return best
     prefix = _prefix(product, d0.parents(), found.anchor)
     return _canonical(workspace, prefix, list(found.cycle), beta, best.product_states)
-
-
-def _fields(w: Walk) -> tuple[tuple[int, ...], tuple[int, ...], float, float, float]:
-    return w.prefix, w.cycle, w.prefix_cost, w.cycle_cost, w.cost
 
 
 def _prefix(product: Product, p0: dict[int, int], x: int) -> list[int]:
@@ -207,4 +203,4 @@ def _product_search(product: Product, d0: Frontier, beta: float) -> Walk | NoWal
         if not d0.sources:
             return NoWalk(("no accepting product state is reachable",), size)
         return NoWalk(("accepting product states are reachable, but none lies on a cycle",), size)
-    return Walk(*_fields(best), size)
+    return replace(best, product_states=size)
