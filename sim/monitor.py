@@ -9,6 +9,11 @@ the rejection names the event, its time, the state and the events the state allo
 At the end a trace is accepted when it was never rejected and ends in a marked state
 (the task is done); otherwise it is reported as incomplete in its last state.
 
+The alphabet: an event the task does not name (not in A_S's alphabet: e.g. ``h1``,
+``FWD`` or ``r`` when no robot's E_i holds them) is no task event.  A_S leaves it out,
+as each P_i leaves out the events outside E_i, and the verdict lists the events left
+out.  A task that names them (``specs/box_pushing.toml``) has them checked.
+
 :func:`task_monitor` builds the monitors of a mission with a ``[task]`` table: A_S
 from the formula or the explicit automaton, the local event sets from the robots'
 ``events``, the subtasks from the decomposition checker.
@@ -84,6 +89,8 @@ class MonitorVerdict:
 
     task: TraceVerdict
     robots: tuple[TraceVerdict, ...]
+    #: the events of the trace that the task does not name (left out), first seen first
+    left_out: tuple[str, ...] = ()
 
     @property
     def accepted(self) -> bool:
@@ -103,15 +110,22 @@ class MonitorVerdict:
         assert v.rejection is not None
         return v.name, v.rejection
 
+    def left_out_text(self) -> str | None:
+        """``left out (not task events): h1, r``, or None when nothing was left out."""
+        return "left out (not task events): " + ", ".join(self.left_out) if self.left_out else None
+
     def text(self) -> str:
-        return "\n".join(v.text() for v in (self.task, *self.robots))
+        lines = [v.text() for v in (self.task, *self.robots)]
+        extra = self.left_out_text()
+        return "\n".join(lines if extra is None else [*lines, extra])
 
 
 class TraceMonitor:
     """Reads events into a deterministic finite-word automaton, one at a time.
 
     ``events``: the events this automaton watches (a robot's E_i); others are skipped.
-    ``None``: it watches every event, and one outside its alphabet rejects.
+    ``None``: it watches its alphabet; other events are skipped and listed in
+    ``left_out``.
     """
 
     def __init__(self, automaton: Automaton, name: str, events: Iterable[str] | None = None):
@@ -120,7 +134,9 @@ class TraceMonitor:
         index = automaton.alphabet.index
         self.name = name
         self.automaton = automaton
-        self.watch = None if events is None else frozenset(events)
+        self.watch = frozenset(automaton.alphabet.names if events is None else events)
+        #: events outside ``watch`` seen in the trace, first seen first
+        self.left_out: dict[str, None] = {}
         self.delta: dict[tuple[int, str], int] = {}
         names = automaton.alphabet.names
         for e in automaton.edges:
@@ -140,7 +156,10 @@ class TraceMonitor:
 
     def feed(self, time: float, event: str) -> Rejection | None:
         """Take one event; returns the rejection if this event is the offending one."""
-        if self.rejection is not None or (self.watch is not None and event not in self.watch):
+        if event not in self.watch:
+            self.left_out[event] = None
+            return None
+        if self.rejection is not None:
             return None
         nxt = self.delta.get((self.state, event))
         if nxt is None:
@@ -184,7 +203,11 @@ class TaskMonitor:
             m.feed(time, event)
 
     def verdict(self) -> MonitorVerdict:
-        return MonitorVerdict(self.task.verdict(), tuple(m.verdict() for m in self.robots))
+        return MonitorVerdict(
+            self.task.verdict(),
+            tuple(m.verdict() for m in self.robots),
+            tuple(self.task.left_out),
+        )
 
 
 def task_of(mission: Mission) -> tuple[Automaton, tuple[tuple[str, ...], ...]] | None:

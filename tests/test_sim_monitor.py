@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from ltlkit.errors import LtlkitError
-from ltlkit.spec import load_mission
+from ltlkit.spec import load_mission, parse_mission
 from sim.monitor import TaskMonitor, check_trace, task_monitor, task_of
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
@@ -22,6 +22,30 @@ STORY = (
     "R3 to D3", "R3 on D3", "D3 to 3",
     "r",
 )  # fmt: skip
+
+
+TWO_ROBOTS = """
+name = "two-robots"
+[[robots]]
+name = "R1"
+thrust = 5.0
+events = ["R1 to D1", "R1 on D1", "D1 to 3", "R1 to D2", "R1 on D2", "D2 to 3"]
+[[robots]]
+name = "R2"
+thrust = 5.0
+events = ["R2 to D3", "R2 on D3", "D3 to 3"]
+[[boxes]]
+name = "D1"
+need = 1.0
+[[boxes]]
+name = "D2"
+need = 1.0
+[[boxes]]
+name = "D3"
+need = 1.0
+[task]
+formula = 'F("D1 to 3" & F"D2 to 3") & F "D3 to 3"'
+"""
 
 
 @pytest.fixture(scope="module")
@@ -67,14 +91,31 @@ def test_an_event_out_of_order_is_rejected_with_the_event_and_the_state(mission)
     assert "REJECTED" in verdict.text() and "'R1 on D1'" in verdict.text()
 
 
-def test_an_event_outside_the_task_is_rejected(mission) -> None:
+def test_an_event_outside_the_task_is_left_out_and_named(mission) -> None:
+    """An event the task does not name is no task event: A_S leaves it out (as each
+    P_i leaves out the events outside E_i) and the verdict says so."""
     trace = (*STORY[:10], "R3 broke down", *STORY[10:])
     verdict = check_trace(fresh(mission), timed(trace))
-    r = verdict.task.rejection
-    assert r is not None and r.event == "R3 broke down" and r.index == 10
-    assert r.state == "q4.4.4"
-    # no robot watches the foreign event: their projections stay fine
-    assert all(v.accepted for v in verdict.robots)
+    assert verdict.accepted and verdict.task.rejection is None
+    assert verdict.task.steps == len(STORY)
+    assert verdict.left_out == ("R3 broke down",)
+    assert "left out (not task events): R3 broke down" in verdict.text()
+
+
+def test_the_paper_mission_checks_h_fwd_and_r_because_its_task_names_them(mission) -> None:
+    trace = (*STORY[:-1], "h2", "r")  # a second h2: A_S names it, so it is checked
+    verdict = check_trace(fresh(mission), timed(trace))
+    assert verdict.task.rejection is not None and verdict.task.rejection.event == "h2"
+    assert verdict.left_out == ()
+
+
+def test_a_formula_task_leaves_out_the_simulator_s_own_events() -> None:
+    mission = parse_mission(TWO_ROBOTS)
+    trace = ("h1", "h2", "R1 to D1", "D1 to 3", "FWD", "D2 to 3", "D3 to 3", "r")
+    verdict = check_trace(fresh(mission), timed(trace))
+    assert verdict.accepted, verdict.text()
+    assert verdict.left_out == ("h1", "h2", "FWD", "r")
+    assert "left out (not task events): h1, h2, FWD, r" in verdict.text()
 
 
 def test_a_second_forward_is_rejected(mission) -> None:
