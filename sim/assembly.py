@@ -21,7 +21,8 @@ def assemble(ex: Executor, finished: bool) -> SimulationResult:
         ex.box_names[k] for k, s in enumerate(ex.box_state) if s is not BoxState.DELIVERED
     )
     delivered = [t for t in ex.delivered_at if t is not None]
-    completion = ex.t if finished and not undone else math.inf
+    reason = _reason(ex, finished, undone)
+    completion = ex.t if reason is None else math.inf
     return SimulationResult(
         mission=ex.mission.name,
         method=ex.method,
@@ -67,4 +68,23 @@ def assemble(ex: Executor, finished: bool) -> SimulationResult:
         frames=tuple(ex.frames),
         thrusts=tuple(r.thrust for r in ex.mission.robots),
         needs=tuple(b.need for b in ex.mission.boxes),
+        reason=reason,
     )
+
+
+def _reason(ex: Executor, finished: bool, undone: tuple[str, ...]) -> str | None:
+    """Why the run did not complete, or None when it did."""
+    if ex.stopped is not None:
+        return ex.stopped
+    given_up = [f"{ex.box_names[k]} ({why})" for k, why in ex.given_up.items()]
+    if given_up:
+        return "given up: " + ", ".join(given_up)
+    if not finished:
+        return f"the time limit ({ex.max_time:.0f} s) was reached" + (
+            f" with {', '.join(undone)} undone" if undone else ""
+        )
+    if undone:  # not reached: a settled run has every box delivered or given up
+        return "undone: " + ", ".join(undone)
+    if ex.gate is not None:
+        return ex.gate.unfinished()
+    return None

@@ -33,6 +33,8 @@ __all__ = ["DOCK_LIMIT", "join", "go_home", "stand_by", "advance", "end", "suspe
 
 #: s a team may spend docking before the attempt counts as stalled.
 DOCK_LIMIT = 20.0
+#: m, besides the way a push needs to stop, by which a held push stops short of x3.
+HOLD_MARGIN = 0.05
 
 
 def join(ex: Executor, robot: RobotState, job: Job) -> None:
@@ -228,11 +230,15 @@ def _start_push(ex: Executor, attempt: Attempt) -> None:
             fails, where = robot.rng.random(), robot.rng.random()
             if fails >= robot.reliability:
                 attempt.breaks[i] = where * remaining
-    speed = min(ex.robots[i].speed for i in job.team)
+    _push(ex, attempt, min(ex.robots[i].speed for i in job.team))
+
+
+def _push(ex: Executor, attempt: Attempt, speed: float) -> None:
+    job = attempt.job
     for i in job.team:
-        ex.robots[i].follow(
-            Push(ex.layout, k, attempt.offsets[i], speed, ex.dt / ex.settings.accel_time)
-        )
+        push = Push(ex.layout, job.box, attempt.offsets[i], speed, ex.dt / ex.settings.accel_time)
+        push.dead = i in attempt.broken
+        ex.robots[i].follow(push)
 
 
 def advance(ex: Executor, attempt: Attempt) -> None:
@@ -278,7 +284,10 @@ def advance(ex: Executor, attempt: Attempt) -> None:
         if not arrived:
             _idle(ex, attempt)
         if arrived:
-            ex.emit(ev.reached(ex.team_label(job), ex.box_names[k]))
+            event = ev.reached(ex.team_label(job), ex.box_names[k])
+            if not _ready(ex, attempt, event):
+                return  # at the places, waiting for the automata to allow the event
+            ex.emit(event)
             attempt.phase = Phase.DOCK
             attempt.reached = t
             speed = min(ex.robots[i].speed for i in job.team)
@@ -286,13 +295,16 @@ def advance(ex: Executor, attempt: Attempt) -> None:
                 ex.robots[i].follow(Dock(ex.layout, k, attempt.offsets[i], speed))
     elif phase is Phase.DOCK:
         if all(_touching(ex.robots[i]) for i in job.team):
-            _start_push(ex, attempt)
+            if _ready(ex, attempt, ev.pushing(ex.team_label(job), ex.box_names[k])):
+                _start_push(ex, attempt)
         elif attempt.reached is not None and t - attempt.reached > DOCK_LIMIT:
             end(ex, attempt, "stalled")
     else:
         x, y = world.box_position(k)
         if x >= ex.layout.x3:
             _deliver(ex, attempt)
+            return
+        if ex.gate is not None and _hold_short(ex, attempt, x):
             return
         if attempt.breaks:
             progress = math.hypot(x - attempt.on_x, y - attempt.on_y)
@@ -309,6 +321,46 @@ def advance(ex: Executor, attempt: Attempt) -> None:
             end(ex, attempt, "broke down" if broken else "stalled")
             if broken:
                 ex.rate(attempt, {i: i not in attempt.broken for i in job.team})
+
+
+def _ready(ex: Executor, attempt: Attempt, event: str) -> bool:
+    """May ``event`` happen now (:meth:`sim.gating.Gate.ready`)?  If not, the attempt
+    is held: it waits where it is, and the dock limit does not run."""
+    gate = ex.gate
+    ready = gate is None or gate.ready(event)
+    attempt.held = not ready
+    if not ready:
+        assert gate is not None
+        gate.waiting = True
+    return ready
+
+
+def _hold_short(ex: Executor, attempt: Attempt, x: float) -> bool:
+    """A push whose delivery the automata do not allow yet stops short of x3 (the
+    members stand; a box pushed at speed v comes to rest within v × accel_time) and
+    goes on once they allow it.  True while it holds (no stall test then)."""
+    job = attempt.job
+    gate = ex.gate
+    assert gate is not None
+    event = ev.delivered(ex.box_names[job.box])
+    if not gate.owns(event):
+        return False
+    speed = min(ex.robots[i].speed for i in job.team)
+    if not attempt.held and x < ex.layout.x3 - speed * ex.settings.accel_time - HOLD_MARGIN:
+        return False
+    if gate.ready(event):
+        if attempt.held:  # lean in again, the stall clock from full force
+            attempt.held = False
+            attempt.ref_x, attempt.ref_y = ex.world.box_position(job.box)
+            attempt.ref_t = ex.t + ex.settings.accel_time
+            _push(ex, attempt, speed)
+        return False
+    if not attempt.held:
+        attempt.held = True
+        for i in job.team:
+            ex.robots[i].follow(Stand())
+    gate.waiting = True
+    return True
 
 
 def _idle(ex: Executor, attempt: Attempt) -> None:

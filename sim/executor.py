@@ -34,6 +34,7 @@ from reputation.state import ReputationState
 from sim import events as ev
 from sim.assembly import assemble
 from sim.forwarding import Forwarding
+from sim.gating import Gate
 from sim.housekeeping import housekeep
 from sim.jobs import Attempt, BoxState, Job, RobotState, Source
 from sim.layout import Layout
@@ -68,6 +69,7 @@ class Executor:
         max_time: float,
         ledger: Ledger | None = None,
         monitor: TaskMonitor | None = None,
+        gate: Gate | None = None,
         frame_interval: float | None = None,
     ) -> None:
         self.mission = mission
@@ -84,6 +86,12 @@ class Executor:
         self.max_time = max_time
         self.ledger = ledger
         self.monitor = monitor
+        #: the robots' automata (sim.gating): None when the mission is not gated
+        self.gate = gate
+        #: why the run stopped before it was settled (None: it did not stop early)
+        self.stopped: str | None = None
+        #: why each given-up task was given up
+        self.given_up: dict[int, str] = {}
         self.failures_on = settings.failures
         self.names = mission.robot_names()
         self.box_names = tuple(b.name for b in mission.boxes)
@@ -169,7 +177,7 @@ class Executor:
                 k, team, start, (1.0, start, float(order)), deadline, Source.PLAN, a, delegated
             )
         for name in plan.unassigned:
-            self.give_up(self.box_index[name])
+            self.give_up(self.box_index[name], "no robot or coalition of the plan can push it")
 
     def new_job(
         self,
@@ -206,7 +214,7 @@ class Executor:
         """A task whose attempt failed or was withdrawn: forward it, or give it up
         after ``max_attempts``."""
         if self.task_attempts[job.box] >= self.settings.max_attempts:
-            self.give_up(job.box)
+            self.give_up(job.box, f"{self.task_attempts[job.box]} attempts (max_attempts)")
         else:
             self.forwarding.queue(job)
 
@@ -217,6 +225,30 @@ class Executor:
         self.last_event = self.t
         if self.monitor is not None:
             self.monitor.feed(self.t, name)
+        gate = self.gate
+        if gate is not None and gate.advance(name) and gate.waiting:
+            self.dirty = True  # a robot waited for its automaton: look again
+
+    def job_events(self, job: Job, robot: RobotState) -> list[str]:
+        """The events ``job`` leads to when ``robot`` takes it up, in order: ``FWD``
+        (a delegated job's first pick-up), ``h<k>`` (a planned job's announcement),
+        ``<team> to <b>``, ``<team> on <b>``, ``<b> to 3``."""
+        out = []
+        if job.attempt is None and job.delegated_from is not None and not job.forwarded:
+            out.append(ev.FORWARD)
+        if job.source is Source.PLAN and robot.index not in job.announced:
+            out.append(ev.received(robot.index))
+        team, box = self.team_label(job), self.box_names[job.box]
+        out += [ev.reached(team, box), ev.pushing(team, box), ev.delivered(box)]
+        return out
+
+    def allowed(self, job: Job, robot: RobotState) -> bool:
+        """May ``robot`` take ``job`` up (sim.gating; always, for an ungated mission)?"""
+        gate = self.gate
+        if gate is None or gate.job_allowed(self.job_events(job, robot), job.team):
+            return True
+        gate.waiting = True
+        return False
 
     def team_label(self, job: Job) -> str:
         return ev.team_label([self.names[i] for i in job.team])
@@ -240,17 +272,25 @@ class Executor:
         closed = (BoxState.DELIVERED, BoxState.UNDONE)
         self.open_boxes += (self.box_state[k] in closed) - (state in closed)
         self.box_state[k] = state
+        if state in closed and self.gate is not None:
+            self.gate.close(k)
         lane = self.layout.lane_of[k]
         if state is BoxState.PRESENT:
             self.floor[lane] = k
         elif self.floor.get(lane) == k:
             del self.floor[lane]
 
-    def give_up(self, k: int) -> None:
-        """Task k stays undone; its box is taken out of the world (freeing its lane)."""
+    def give_up(self, k: int, reason: str) -> None:
+        """Task k stays undone (``reason``); its box is taken out of the world (freeing
+        its lane).  If a robot's automaton cannot be done without it, the run stops."""
+        self.given_up[k] = reason
         self.set_box(k, BoxState.UNDONE)
         self.world.remove_box(k)
         self.dirty = True
+        if self.gate is not None and self.stopped is None:
+            dead = self.gate.dead()
+            if dead is not None:
+                self.stopped = f"{self.box_names[k]} was given up ({reason}), so {dead}"
 
     # ------------------------------------------------------------------ the run
 
@@ -271,7 +311,13 @@ class Executor:
         while True:
             if self.frame_every and self.step_count % self.frame_every == 0:
                 self.frames.append(frame(self))
+            if self.stopped is not None:
+                break
             if self._settled():
+                gate = self.gate
+                if gate is not None and gate.owns(ev.RETURNED) and not gate.ready(ev.RETURNED):
+                    self.stopped = "every robot is home, but " + gate.blocked_by(ev.RETURNED)
+                    break
                 finished = True
                 self.emit(ev.RETURNED)
                 break

@@ -120,6 +120,10 @@ class Forwarding:
         if self._undecided() and ex.t < self.since + ex.settings.stall_time:
             ex.next_check = min(ex.next_check, self.since + ex.settings.stall_time)
             return
+        gate = ex.gate
+        if gate is not None and gate.owns(ev.FORWARD) and not gate.ready(ev.FORWARD):
+            gate.waiting = True  # FWD is shared: every robot that holds it must allow it
+            return
         jobs, self.pending = self.pending, []
         self.since = math.inf
         ex.forwards += 1
@@ -157,7 +161,7 @@ class Forwarding:
             if a.start - ex.t0 <= ex.t + ex.dt:
                 called.update(team)  # the allocator counted on them now: interrupt plan work
         for name in new.unassigned:
-            ex.give_up(ex.box_index[name])
+            ex.give_up(ex.box_index[name], "no robot or coalition left to push it")
         for i in sorted(called):
             attempt = ex.robots[i].attempt
             if attempt is not None and attempt.job.source is Source.PLAN:
@@ -215,9 +219,24 @@ class Forwarding:
         if ex.t - ex.last_event < ex.settings.wait_limit:
             ex.next_check = min(ex.next_check, ex.last_event + ex.settings.wait_limit)
             return
-        if any(a.phase is Phase.PUSH for a in ex.attempts):
+        if any(a.phase is Phase.PUSH and not a.held for a in ex.attempts):
             return
-        travelling = [a for a in ex.attempts if a.phase is Phase.TRAVEL]
+        travelling = [a for a in ex.attempts if a.phase is Phase.TRAVEL or a.held]
         if travelling:
             ex.last_event = ex.t
             withdraw(ex, min(travelling, key=lambda a: a.dispatched).job, "stuck")
+        elif ex.gate is not None and ex.gate.waiting:
+            ex.stopped = self._gate_deadlock()
+
+    def _gate_deadlock(self) -> str:
+        """Why nothing can go on: the work left waits for the robots' automata."""
+        ex = self.ex
+        gate = ex.gate
+        assert gate is not None
+        if self.pending and not gate.ready(ev.FORWARD):
+            why = gate.blocked_by(ev.FORWARD)
+        else:
+            jobs = {id(j): j for r in ex.robots for j in r.queue}.values()
+            names = sorted({ex.box_names[j.box] for j in jobs}) or ["-"]
+            why = f"no robot's automaton allows a job for {', '.join(names)}"
+        return f"no event for {ex.settings.wait_limit:g} s: {why}"

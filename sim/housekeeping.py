@@ -32,6 +32,8 @@ def housekeep(ex: Executor) -> None:
     place_boxes(ex)
     doze_idle_boxes(ex)
     forwarding.resolve_deadlocks()
+    if ex.gate is not None:  # what waits for the automata now (forward, dispatch, holds)
+        ex.gate.waiting = any(a.held for a in ex.attempts)
     forwarding.forward()
     dispatch(ex)
     for job in ex.jobs:
@@ -47,10 +49,11 @@ def housekeep(ex: Executor) -> None:
 
 
 def dispatch(ex: Executor) -> None:
-    """Every robot without an attempt takes the first job of its queue that is due
-    and whose box is in the world; a robot whose due jobs all wait for their lanes
-    stands by near the first one's lane, one with nothing due goes home.  So a
-    robot never waits on a box that a lane holds back (docs/simulation.md)."""
+    """Every robot without an attempt takes the first job of its queue that is due,
+    whose box is in the world and that its automaton allows (:mod:`sim.gating`); a
+    robot whose due jobs all wait for their lanes stands by near the first one's lane,
+    one with nothing due (or allowed) goes home.  So a robot never waits on a box that
+    a lane holds back (docs/simulation.md)."""
     present = ex.world.present
     for robot in ex.robots:
         if robot.attempt is not None:
@@ -62,6 +65,8 @@ def dispatch(ex: Executor) -> None:
                 ex.next_check = min(ex.next_check, job.start)
                 continue
             if present[job.box]:
+                if not ex.allowed(job, robot):
+                    continue  # its automaton does not allow it (yet): the next one
                 chosen = job
                 break
             if waiting is None:

@@ -108,6 +108,8 @@ class Attempt:
     #: step before which a look at this travelling attempt finds nothing new while
     #: its box sleeps (:func:`sim.attempts.advance`)
     idle_until: int = 0
+    #: waiting for the robots' automata (:mod:`sim.gating`) to allow its next event
+    held: bool = False
 
 
 @dataclass(eq=False)

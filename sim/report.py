@@ -21,8 +21,8 @@ def format_summary(result: SimulationResult) -> str:
     head = f"mission {result.mission}: method {result.method}, seed {result.seed}: " + (
         f"completed in {result.completion_time:.2f} s"
         if result.completed
-        else f"NOT completed (stopped at {result.end_time:.2f} s; undone: "
-        f"{', '.join(result.undone) or '-'})"
+        else f"DID NOT COMPLETE (stopped at {result.end_time:.2f} s; undone: "
+        f"{', '.join(result.undone) or '-'}): {result.reason or 'unknown'}"
     )
     counts = (
         f"{result.successes} delivered, {result.failures} failed attempts, "
@@ -58,7 +58,7 @@ def format_summary(result: SimulationResult) -> str:
     )
     parts = [head, counts, tasks, robots]
     if result.monitor is not None:
-        parts.append(format_verdict(result.monitor))
+        parts.append(format_verdict(result.monitor, completed=result.completed))
     return "\n\n".join(parts)
 
 
@@ -67,9 +67,18 @@ def format_trace(result: SimulationResult) -> str:
     return "\n".join(f"{t:10.2f}  {event}" for t, event in result.trace)
 
 
-def format_verdict(verdict: MonitorVerdict) -> str:
-    head = "monitor: trace ACCEPTED" if verdict.accepted else "monitor: trace NOT accepted"
-    return "\n".join([head, *("  " + v.text() for v in (verdict.task, *verdict.robots))])
+def format_verdict(verdict: MonitorVerdict, *, completed: bool = True) -> str:
+    """The monitor's verdict; the trace of a run that did not complete, and was never
+    rejected, is shown as incomplete (the run says why), not as not accepted."""
+    if verdict.accepted:
+        head = "monitor: trace ACCEPTED"
+    elif not completed and verdict.first_rejection is None:
+        head = "monitor: trace incomplete (the run did not complete)"
+    else:
+        head = "monitor: trace NOT accepted"
+    lines = [head, *("  " + v.text() for v in (verdict.task, *verdict.robots))]
+    extra = verdict.left_out_text()
+    return "\n".join(lines if extra is None else [*lines, "  " + extra])
 
 
 def _verdict_dict(v: TraceVerdict) -> dict[str, Any]:
@@ -106,6 +115,7 @@ def result_dict(result: SimulationResult) -> dict[str, Any]:
         "reallocations": result.reallocations,
         "forwards": result.forwards,
         "undone": list(result.undone),
+        **({} if result.reason is None else {"reason": result.reason}),
         "accepted": result.accepted,
         "trace": [[t, e] for t, e in result.trace],
         "attempts": [
@@ -127,5 +137,6 @@ def result_dict(result: SimulationResult) -> dict[str, Any]:
             "accepted": result.monitor.accepted,
             "task": _verdict_dict(result.monitor.task),
             "robots": [_verdict_dict(v) for v in result.monitor.robots],
+            **({"left_out": list(result.monitor.left_out)} if result.monitor.left_out else {}),
         },
     }

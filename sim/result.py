@@ -89,7 +89,8 @@ class SimulationResult:
     broke by reallocation (attempts ``circular wait`` and ``stuck``).
     ``state`` is the reputation state after the run's outcomes, ``plan`` the first
     plan, ``monitor`` the runtime monitor's verdict (None: the mission has no task
-    automaton, or monitoring was off).
+    automaton, or monitoring was off), ``reason`` why a run did not complete (a task
+    given up, the time limit, the robots' automata allowing nothing more).
     """
 
     mission: str
@@ -117,6 +118,8 @@ class SimulationResult:
     frames: tuple[Frame, ...] = ()
     thrusts: tuple[float, ...] = ()
     needs: tuple[float, ...] = ()
+    #: why the run did not complete (None when it did)
+    reason: str | None = None
 
     @property
     def completed(self) -> bool:

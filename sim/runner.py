@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from ltlkit.decomposition import DecompositionReport
+from ltlkit.decomposition import DecompositionReport, decompose
 from ltlkit.errors import LtlkitError
 from ltlkit.spec import Mission, load_mission
 from reputation.allocators import METHODS, Assignment, Plan, Problem, make_allocator
@@ -22,8 +22,9 @@ from reputation.fleet import params_from_mission, problem_from_mission, state_fr
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
 from sim.executor import Executor
+from sim.gating import Gate
 from sim.layout import Layout, make_layout
-from sim.monitor import task_monitor
+from sim.monitor import task_monitor, task_of
 from sim.result import SimulationResult
 from sim.settings import SimSettings, settings_from_mission
 
@@ -174,7 +175,9 @@ def prepare(
         :mod:`sim.render`); none by default.
     monitor:
         Check the trace against A_S and each P_i while running (missions with a
-        ``[task]``; a task that does not decompose is an error).
+        ``[task]``; a task that does not decompose is an error).  A mission whose
+        task decomposes is gated either way: each robot acts on its P_i
+        (:mod:`sim.gating`).
     settings:
         Override the spec's ``[simulation]`` table.
     plan:
@@ -226,7 +229,19 @@ def prepare(
     if plan is None:
         plan = (homologous_plan(mission, t0, problem) if homologous
                 else allocator.allocate(problem, state, seed=seed))
-    checker = task_monitor(mission, report=check) if monitor else None
+    checker = None
+    gate = None
+    if mission.task is not None:
+        found = None if check is not None else task_of(mission)
+        if check is None and found is not None:
+            check = decompose(found[0], found[1], agents=mission.robot_names())
+        checker = task_monitor(mission, report=check) if monitor else None
+        if check is not None and check.decomposable:
+            gate = Gate(
+                [(s.agent, s.automaton, s.events) for s in check.subtasks],
+                mission.robot_names(),
+                [b.name for b in mission.boxes],
+            )
     return Executor(
         mission,
         method=name,
@@ -242,6 +257,7 @@ def prepare(
         max_time=max_time_bound(layout, distances, [r.speed for r in mission.robots], config),
         ledger=ledger,
         monitor=checker,
+        gate=gate,
         frame_interval=frame_interval,
     )
 

@@ -33,10 +33,14 @@ def test_run_checks_allocates_simulates_and_accepts(box_pushing: Path, capsys) -
     assert not list(box_pushing.parent.glob("*.sqlite"))  # no ledger unless asked
 
 
-def test_a_breakdown_makes_the_monitor_reject_and_the_status_1(box_pushing: Path, capsys) -> None:
+def test_a_breakdown_the_task_has_no_room_for_does_not_complete(box_pushing: Path, capsys) -> None:
+    """The paper's A_S has one FWD; after a breakdown the robots' automata allow no
+    second one, so the run waits, stops and says why: never a rejected trace."""
     assert main(["simulate", str(box_pushing), "--failures", "--seed", "1"]) == 1
     out = capsys.readouterr().out
-    assert "monitor: trace NOT accepted" in out and "A_S: REJECTED: event" in out
+    assert "DID NOT COMPLETE" in out and "does not allow 'FWD'" in out
+    assert "monitor: trace incomplete (the run did not complete)" in out
+    assert "REJECTED" not in out and "NOT accepted" not in out
 
 
 def test_simulate_json_for_a_mission_without_a_task(capsys) -> None:

@@ -112,24 +112,22 @@ def test_the_run_is_deterministic_and_pickles(mission, run) -> None:
     assert copy.trace == run.trace and copy.accepted and copy.frames == run.frames
 
 
-def test_breakdowns_take_the_run_outside_A_S(mission) -> None:
+def test_breakdowns_the_story_has_no_room_for_stop_the_run_with_a_reason(mission) -> None:
     """With the robots' hidden reliabilities (0.5, 0.9, 0.7) drawn, a run whose
-    robots all hold tells the story; a run with a breakdown is rejected at the first
-    event the story does not have, named with A_S's state."""
+    robots all hold tells the story.  A_S has one FWD, so after a breakdown the
+    robots' automata allow no second one: the run waits, stops and says why; its
+    trace is incomplete, never rejected (the robots act on their P_i)."""
     kinds = set()
     for seed in range(8):
         r = simulate(mission, seed=seed, failures=True)
         broke = any(a.result == "broke down" for a in r.attempts)
         kinds.add(broke)
-        assert r.monitor is not None
+        assert r.monitor is not None and r.monitor.first_rejection is None, seed
         if not broke:
             assert r.accepted, (seed, r.monitor.text())
             continue
-        assert not r.accepted
-        rejection = r.monitor.task.rejection
-        assert rejection is not None, (seed, r.monitor.text())
-        assert r.trace[rejection.index] == (rejection.time, rejection.event)
-        assert rejection.state.startswith("q")
+        assert not r.completed and not r.accepted
+        assert r.reason is not None and "does not allow 'FWD'" in r.reason, (seed, r.reason)
     assert kinds == {True, False}
 
 
