@@ -48,6 +48,14 @@ def _common(p: argparse.ArgumentParser) -> None:
         default=300,
         help="at most N pictures, evenly spaced (default 300)",
     )
+    p.add_argument(
+        "--turns",
+        metavar="N",
+        type=int,
+        default=None,
+        help="planning missions (a spec with a [workspace]): turns of each robot's suffix "
+        "to drive (default: the spec's [simulation] turns, else 2)",
+    )
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -110,6 +118,10 @@ def _status(result) -> int:  # type: ignore[no-untyped-def]
 
 
 def _simulate(args: argparse.Namespace) -> int:
+    from sim.navigation.cli import run_planning_mission
+
+    if (status := run_planning_mission(args, "simulate")) is not None:
+        return status
     from ltlkit.spec import load_mission
     from reputation.ledger import Ledger
     from sim.pipeline import ledger_state
@@ -137,6 +149,10 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from sim.navigation.cli import run_planning_mission
+
+    if (status := run_planning_mission(args, "run")) is not None:
+        return status
     from reputation.report import format_plan
     from sim.pipeline import run_mission
     from sim.report import format_summary, format_trace, result_dict

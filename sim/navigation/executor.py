@@ -12,7 +12,6 @@ ends when every robot is done, when it cannot go on (the reason is kept), or at
 from __future__ import annotations
 
 import heapq
-import math
 import random
 import time
 from collections.abc import Mapping
@@ -187,7 +186,7 @@ def _result(st: RunState, plan: Plan, wall: float) -> NavigationResult:
         reason="" if done else (st.stop or "stopped"), end_time=st.clock.t,
         steps=st.clock.steps, robots=robots, events=tuple(st.log),
         contacts=st.world.contacts[0],
-        min_gap=st.min_gap if math.isfinite(st.min_gap) else 0.0,
+        min_gap=st.min_gap,
         radius=st.world.radius, region_radius=st.world.region_radius,
         frames=tuple(st.frames), wall_time=wall,
     )

@@ -70,7 +70,7 @@ def steer(
     # right when it is dead ahead): (rx, ry) turned by -90° or +90°
     side = -rx * uy + ry * ux
     tx, ty = (ry / gap, -rx / gap) if side > -1e-3 * radius else (-ry / gap, rx / gap)
-    w = min(1.0, max(0.0, (reach - gap) / max(safety, 1e-9)))
+    w = min(1.0, max(0.0, 2 * (reach - gap) / max(safety, 1e-9)))
     vx, vy = (1 - w) * ux + w * tx, (1 - w) * uy + w * ty
     norm = math.hypot(vx, vy) or 1.0
     return vx / norm * speed, vy / norm * speed, None
