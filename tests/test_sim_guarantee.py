@@ -1,0 +1,216 @@
+"""The robots act on their subtasks, so a verified mission is accepted by construction.
+
+Random decomposable box-pushing missions (2-5 robots, each owning some boxes; tasks
+of orders ``F(a & F b)``, choices ``F a | F b``, coverage ``F a & F b`` and a
+rendezvous, a box that needs a coalition of two robots whose events both hold), run
+with failures on: every completed run's trace is accepted by A_S and by every P_i,
+and nearly every run completes.  A run that cannot complete says why and is never
+reported as a rejected trace.  docs/simulation.md, "Gating".
+"""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+
+from ltlkit.cli import main
+from ltlkit.decomposition import decompose
+from ltlkit.spec import Mission, parse_mission
+from sim import simulate
+from sim.monitor import check_trace, task_monitor, task_of
+from sim.report import format_summary
+
+SPECS = Path(__file__).resolve().parents[1] / "specs"
+METHODS = ("reputation", "greedy", "sequence", "random")
+RUNS = 200
+
+
+def _q(event: str) -> str:
+    return f'"{event}"'
+
+
+def _formula(rng: random.Random, owned: dict[str, list[str]], rendezvous: str | None) -> str:
+    """One to three patterns over the boxes' deliveries, orders within one robot's
+    boxes (an order across robots does not decompose), and the rendezvous."""
+    parts = []
+    robots = [r for r, boxes in owned.items() if boxes]
+    for _ in range(rng.randint(1, 3)):
+        kind = rng.choice(("order", "choice", "coverage"))
+        robot = rng.choice(robots)
+        boxes = owned[robot]
+        if kind == "order" and len(boxes) >= 2:
+            a, b = rng.sample(boxes, 2)
+            parts.append(f"F({_q(a + ' to 3')} & F {_q(b + ' to 3')})")
+            continue
+        every = [b for r in robots for b in owned[r]]
+        a, b = rng.sample(every, 2) if len(every) >= 2 else (every[0], every[0])
+        op = " | " if kind == "choice" else " & "
+        parts.append(f"(F {_q(a + ' to 3')}{op}F {_q(b + ' to 3')})")
+    if rendezvous is not None:
+        parts.append(f"F {_q(rendezvous + ' to 3')}")
+    return " & ".join(parts)
+
+
+def random_mission(seed: int) -> Mission:
+    """A box-pushing mission of 2-5 robots (5 N, 0.5 m/s, reliability 0.6-0.95), each
+    owning one or two boxes (1-3 N), perhaps a rendezvous box of 7 N for two of them."""
+    rng = random.Random(f"guarantee:{seed}")
+    n = rng.randint(2, 5)
+    names = [f"R{i + 1}" for i in range(n)]
+    owned: dict[str, list[str]] = {r: [] for r in names}
+    events: dict[str, list[str]] = {r: [] for r in names}
+    boxes = []
+    for r in names:
+        for _ in range(rng.randint(1, 2)):
+            b = f"D{len(boxes) + 1}"
+            boxes.append((b, rng.choice((1.0, 2.0, 3.0))))
+            owned[r].append(b)
+            events[r] += [f"{r} to {b}", f"{r} on {b}", f"{b} to 3"]
+    rendezvous = None
+    if rng.random() < 0.5:
+        pair = sorted(rng.sample(range(n), 2))
+        team = "".join(names[i] for i in pair)
+        rendezvous = f"D{len(boxes) + 1}"
+        boxes.append((rendezvous, 7.0))
+        for i in pair:
+            events[names[i]] += [f"{team} to {rendezvous}", f"{team} on {rendezvous}",
+                                 f"{rendezvous} to 3"]  # fmt: skip
+    lines = [f'name = "guarantee-{seed}"', "[allocation]", "distance = 2.0", "window = 60.0"]
+    for r in names:
+        lines += [
+            "[[robots]]",
+            f'name = "{r}"',
+            "thrust = 5.0",
+            "speed = 0.5",
+            f"reliability = {rng.choice((0.6, 0.75, 0.9, 0.95))}",
+            f"reputation = {rng.choice((0.5, 0.6, 0.7, 0.8))}",
+            'group = "G"',
+            "events = [" + ", ".join(_q(e) for e in events[r]) + "]",
+        ]
+    for b, need in boxes:
+        lines += ["[[boxes]]", f'name = "{b}"', f"need = {need}"]
+    lines += ["[task]", f"formula = '{_formula(rng, owned, rendezvous)}'"]
+    return parse_mission("\n".join(lines) + "\n")
+
+
+def decomposable_missions(count: int) -> list[tuple[Mission, object]]:
+    out = []
+    seed = 0
+    while len(out) < count:
+        mission = random_mission(seed)
+        seed += 1
+        found = task_of(mission)
+        assert found is not None
+        report = decompose(found[0], found[1], agents=mission.robot_names())
+        if report.decomposable:
+            out.append((mission, report))
+    return out
+
+
+@pytest.fixture(scope="module")
+def runs():
+    missions = decomposable_missions(RUNS // 4)
+    out = []
+    for k in range(RUNS):
+        mission, report = missions[k // 4]
+        method = METHODS[k % 4]
+        result = simulate(mission, method=method, seed=k, failures=True, check=report)
+        out.append((mission, report, method, result))
+    return out
+
+
+def test_the_missions_are_varied(runs) -> None:
+    sizes = {len(m.robots) for m, *_ in runs}
+    assert sizes == {2, 3, 4, 5}
+    assert any(any(len(r.events or ()) > 6 for r in m.robots) for m, *_ in runs)  # rendezvous
+    assert any(a.result == "broke down" for *_, r in runs for a in r.attempts)
+
+
+def test_every_completed_run_is_accepted_by_A_S_and_every_P_i(runs) -> None:
+    for mission, report, method, result in runs:
+        if not result.completed:
+            continue
+        assert result.accepted, (mission.name, method, result.monitor.text())
+        again = check_trace(task_monitor(mission, report), result.trace)  # independently
+        assert again.accepted and all(v.accepted for v in again.robots)
+
+
+def test_nearly_every_run_completes(runs) -> None:
+    done = sum(r.completed for *_, r in runs)
+    assert done >= 0.99 * len(runs), [
+        (m.name, method, r.reason) for m, _, method, r in runs if not r.completed
+    ]
+
+
+def test_no_run_is_rejected(runs) -> None:
+    for mission, _, method, result in runs:
+        assert result.monitor is not None
+        assert result.monitor.first_rejection is None, (mission.name, method)
+        if not result.completed:
+            assert result.reason
+
+
+NO_WAY = """
+name = "no-way"
+[simulation]
+max_attempts = 3
+[[robots]]
+name = "R1"
+thrust = 5.0
+reliability = 0.0
+events = ["R1R2 to D1", "R1R2 on D1", "D1 to 3", "R1 to D2", "R1 on D2", "D2 to 3"]
+[[robots]]
+name = "R2"
+thrust = 5.0
+reliability = 0.0
+events = ["R1R2 to D1", "R1R2 on D1", "D1 to 3"]
+[[boxes]]
+name = "D1"
+need = 11.0
+[[boxes]]
+name = "D2"
+need = 1.0
+[task]
+formula = 'F "D1 to 3" & F "D2 to 3"'
+"""
+
+
+def test_a_run_that_cannot_complete_says_why_and_is_not_rejected(tmp_path: Path, capsys) -> None:
+    """D1 needs more than both robots give (5 + 5 N < 11 N): no team can push it, it is
+    given up, and R1's and R2's tasks cannot be done without it.  (Robots that break
+    down at every push still move a box part of the way each time, and finish it.)"""
+    result = simulate(parse_mission(NO_WAY), seed=0, failures=True)
+    assert not result.completed and "D1" in result.undone
+    assert result.reason is not None and "D1 was given up" in result.reason
+    assert result.monitor is not None and result.monitor.first_rejection is None
+    text = format_summary(result)
+    assert "DID NOT COMPLETE" in text and "D1 was given up (no robot or coalition" in text
+    assert "monitor: trace incomplete (the run did not complete)" in text
+    assert "REJECTED" not in text and "NOT accepted" not in text
+    spec = tmp_path / "no_way.toml"
+    spec.write_text(NO_WAY)
+    assert main(["simulate", str(spec), "--failures"]) == 1
+    out = capsys.readouterr().out
+    assert "DID NOT COMPLETE" in out and "REJECTED" not in out
+
+
+@pytest.mark.parametrize("spec", ["two_robots_order.toml", "two_robots_order_d1_first.toml"])
+def test_the_order_within_one_robot_is_kept_whatever_the_allocation_lists_first(spec) -> None:
+    mission = parse_mission((SPECS / spec).read_text())
+    result = simulate(mission, seed=0)
+    assert result.completed and result.accepted, result.monitor
+    events = result.events()
+    assert events.index("D1 to 3") < events.index("D2 to 3")
+    assert result.monitor is not None and "h1" in result.monitor.left_out
+
+
+@pytest.mark.parametrize("spec", ["two_robots_order.toml", "two_robots_order_d1_first.toml"])
+def test_the_order_holds_with_failures_over_many_seeds(spec) -> None:
+    text = (SPECS / spec).read_text().replace("speed = 0.5\n", "speed = 0.5\nreliability = 0.6\n")
+    mission = parse_mission(text)
+    for seed in range(12):
+        method = METHODS[seed % 4]
+        result = simulate(mission, seed=seed, failures=True, method=method)
+        assert result.completed and result.accepted, (seed, method, result.reason)
