@@ -5,20 +5,26 @@ arrays ``rows`` × ``cols`` (raters × ratees) and return a matrix, which is how
 allocators and :mod:`reputation.update` use them.  All values lie in [0, 1].
 
 - γ_ij(t), eq. 11 without an outcome, from the pair's reference time (its last
-  collaboration, or ``t0`` if none); the diagonal is 1.  ``calibrated`` dynamics:
-  the freshness k0 − k3·(1 − e^{−kΔ}), reset to 1 at each collaboration; ``paper``:
-  the stored γ_ij times that factor (it compounds).  See ``docs/reputation.md``.
+  collaboration, or ``t0`` if none).  The diagonal: ``paper`` 1; ``calibrated`` γ_ii,
+  the freshness since i's own latest outcome (``last[i, i]``, or ``t0`` if none).
+  ``calibrated`` dynamics: the freshness k0 − k3·(1 − e^{−kΔ}), reset to 1 at each
+  collaboration; ``paper``: the stored γ_ij times that factor (it compounds).
+  See ``docs/reputation.md``.
 - τ(l_i, l_j), eq. 13: 1 within a group; NULL group reputation → newcomer value.
   ``docs/reputation.md`` reads Characteristic 4 ("a robot [that] does not belong to a group or has
   no collaboration with any robot in the group"): the group reputation is NULL for
   the pair (i, j) when the ratee j has no recorded collaboration, in either
   direction, with any member of the rater's unit (a groupless rater is its own unit).
 - Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j), eq. 7.  For i = j the calibrated
-  dynamics uses Ω_i instead (so no robot prefers itself); the paper's is DRM[i][i] = 1.
+  dynamics scores i as an equal peer (same Ω, DRM entry Ω_i, same freshness):
+  Θ(i, i) = Ω_i · γ_ii(t) · τ_ii, τ_ii = 1 in a group with other members, else the τ
+  of eq. 13 between two units of reputation Ω_i (the newcomer value until i has an
+  outcome); so no robot prefers itself.  The paper's is DRM[i][i] = 1.
 - Ω_j, eq. 8: state, constant between rounds; see :mod:`reputation.update`.
 - Ψ(D_a, D_b, t) = Ψ(D_a, D_b, t_ab) · γ(t − t_ab), eq. 9, with γ(·) the decay factor
   of eq. 11 (γ(t_ab) = 1).  For a unit of one robot i with itself the calibrated
-  dynamics uses Ω_i (its own DRM entry replaced as in Θ(i, i)): no self-preference.
+  dynamics uses Ω_i reset at i's latest outcome, Ω_i · γ_ii(t) (its own DRM entry
+  replaced as in Θ(i, i), decayed as any Ψ): no self-preference.
 - Γ(i, j, t) = α·Θ(i, j, t) + β·Ω_j + θ·Ψ(D_i, D_j, t), eq. 6.
 """
 
@@ -46,6 +52,7 @@ __all__ = [
     "overall_matrix",
     "direct_matrix",
     "group_matrix",
+    "self_tau",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -69,7 +76,8 @@ def gamma_block(
         value = np.asarray(decay_factor(t - ref, state.params), dtype=float)
     else:  # eq. 11 as written: γ(t_ab) carried over
         value = np.asarray(time_calibration(state.gamma[r, c], t - ref, state.params))
-    return np.where(r == c, 1.0, value)
+        return np.where(r == c, 1.0, value)
+    return value  # γ_ii: the freshness since i's own latest outcome (last[i, i])
 
 
 def tau_block(
@@ -99,10 +107,23 @@ def direct_block(
 ) -> FloatArray:
     """Θ(i, j, t) = DRM[i][j] · γ_ij(t) · τ(l_i, l_j) (eq. 7); calibrated: Θ(i, i) = Ω_i."""
     r, c = _grid(state, rows, cols)
-    value = state.drm[r, c] * gamma_block(state, t, rows, cols) * tau_block(state, rows, cols)
+    g = gamma_block(state, t, rows, cols)
+    value = state.drm[r, c] * g * tau_block(state, rows, cols)
     if state.params.calibrated:  # departs from eq. 10's DRM[i][i] = 1: no self-preference
-        value = np.where(r == c, state.omega[c], value)
+        value = np.where(r == c, state.omega[c] * g * self_tau(state)[c], value)
     return np.asarray(value, dtype=float)
+
+
+def self_tau(state: ReputationState) -> FloatArray:
+    """τ_ii of the calibrated Θ(i, i), per robot: the τ (eq. 13) i gives an equal peer.
+
+    1 when i's group has other members (a peer of the same group); for a robot alone
+    in its unit, the τ between two units of reputation Ω_i, the newcomer value while
+    i has no outcome (a peer that never collaborated with i)."""
+    sizes = state.membership.sum(axis=1)[state.unit_of]
+    known = ~np.isnan(np.diag(state.last))
+    across = group_calibration(False, state.omega, state.omega, state.params, known=known)
+    return np.where(sizes > 1, 1.0, np.asarray(across, dtype=float))
 
 
 def group_block(
@@ -123,23 +144,26 @@ def _psi_at(
     Ψ is reset to the mean DRM over the member pairs of the two units.  A unit of one
     robot i (no group, or alone in its group) has, with itself, only the pair (i, i),
     whose DRM entry is 1 by eq. 10: the paper's Ψ(D_i, D_i) = 1, a term in which i
-    scores itself as perfect.  The calibrated dynamics replaces a robot's own entry by
-    Ω_i wherever it scores itself (``docs/reputation.md``: Θ(i, i) = Ω_i, so no robot
-    prefers itself) and the diagonal never decays (γ_ii = 1), so there Ψ(D_i, D_i) = Ω_i.
+    scores itself as perfect.  The calibrated dynamics scores i as an equal peer in
+    another unit (``docs/reputation.md``): the reset value is Ω_i (its own DRM entry
+    replaced as in Θ(i, i)), reset at i's latest outcome, so Ψ(D_i, D_i) = Ω_i · γ_ii(t).
     """
     value = np.asarray(state.psi[a, b] * decay_factor(t - state.psi_time[a, b], state.params))
     if state.params.calibrated:
-        own = _singleton_omega(state)  # Ω of the member of a one-robot unit, else NaN
+        own, fresh = _singleton_self(state, t)  # per unit; NaN unless a unit of one
         self_unit = (a == b) & ~np.isnan(own[a])
-        value = np.where(self_unit, own[a], value)
+        value = np.where(self_unit, own[a] * fresh[a], value)
     return np.asarray(value, dtype=float)
 
 
-def _singleton_omega(state: ReputationState) -> FloatArray:
-    """Per unit: Ω of its only member if it has exactly one, else NaN."""
+def _singleton_self(state: ReputationState, t: float) -> tuple[FloatArray, FloatArray]:
+    """Per unit: Ω of its only member and γ_ii(t) of it if it has one member, else NaN."""
     sizes = state.membership.sum(axis=1)
     member = np.argmax(state.membership, axis=1)
-    return np.where(sizes == 1, state.omega[member], np.nan)
+    own = np.diag(state.last)[member]
+    ref = np.where(np.isnan(own), state.t0, own)
+    fresh = np.asarray(decay_factor(t - ref, state.params), dtype=float)
+    return np.where(sizes == 1, state.omega[member], np.nan), fresh
 
 
 def overall_block(

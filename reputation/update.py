@@ -15,6 +15,8 @@ For each outcome (rater i, ratee j, S):
    ``drm_success`` / ``drm_failure``; ``calibrated``: by r⁺·k1·``drm_success`` /
    r⁻·k2·``drm_failure``, where eq. 11's reward and penalty act on the history
    (Characteristic 3; the same steps with the default k1 = k2 = r⁺ = r⁻ = 1).
+   ``calibrated`` also records t as the ratee's own latest outcome (``last[j, j]``),
+   from which its self term Θ(j, j) = Ω_j·γ_jj(t) is as fresh as a peer's.
 3. Ψ(D_i, D_j) is reset to the mean DRM over the member pairs of the two units and
    its time set to t (eq. 9).
 
@@ -120,6 +122,8 @@ def _pairs_and_groups(
             gamma[i, j] = time_calibration(gamma[i, j], t - ref, p, success)  # eq. 11
         drm[i, j] = min(1.0, max(0.0, drm[i, j] + (up if success else -down)))  # §4.1
         last[i, j] = t
+        if p.calibrated:
+            last[j, j] = t  # j's own latest outcome: the reference of γ_jj (queries)
     psi = state.psi.copy()
     psi_time = state.psi_time.copy()
     unit_of = state.unit_of

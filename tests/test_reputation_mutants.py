@@ -9,7 +9,7 @@ import math
 
 import pytest
 
-from reputation.calibration import correction, time_calibration
+from reputation.calibration import correction, decay_factor, time_calibration
 from reputation.params import ReputationParams
 from reputation.queries import direct, gamma, overall, tau
 from reputation.state import ReputationState
@@ -18,15 +18,26 @@ from reputation.update import Outcome, observe
 DYNAMICS = ("calibrated", "paper")
 
 
-@pytest.mark.parametrize("dynamics", DYNAMICS)
 @pytest.mark.parametrize("later", [0.0, 7.0, 60.0, 1e5])
-def test_a_robot_never_grows_stale_towards_itself(dynamics, later):
-    p = ReputationParams(dynamics=dynamics)
+def test_paper_a_robot_never_grows_stale_towards_itself(later):
+    p = ReputationParams(dynamics="paper")
     s = ReputationState.initial(["R1", "R2"], omega=[0.8, 0.6], params=p)
     s = observe(s, Outcome("R1", "R2", True), 3.0)
     assert gamma(s, "R1", "R1", 3.0 + later) == 1.0
-    self_direct = 0.8 if dynamics == "calibrated" else 1.0  # Ω_i, or DRM[i][i] = 1 (eq. 10)
-    assert direct(s, "R1", "R1", 3.0 + later) == pytest.approx(self_direct)
+    assert direct(s, "R1", "R1", 3.0 + later) == 1.0  # DRM[i][i] = 1 (eq. 10)
+
+
+@pytest.mark.parametrize("later", [0.0, 7.0, 60.0, 1e5])
+def test_calibrated_self_freshness_runs_from_the_own_latest_outcome(later):
+    """γ_ii is the freshness since i's own latest outcome, as a peer's since theirs."""
+    p = ReputationParams()
+    s = ReputationState.initial(["R1", "R2"], omega=[0.8, 0.6], groups=["G", "G"], params=p)
+    s = observe(s, Outcome("R1", "R2", True), 3.0)
+    fresh = decay_factor(later, p)
+    assert gamma(s, "R2", "R2", 3.0 + later) == pytest.approx(fresh)
+    assert gamma(s, "R1", "R1", 3.0 + later) == pytest.approx(decay_factor(3.0 + later, p))
+    omega = s.omega[1]
+    assert direct(s, "R2", "R2", 3.0 + later) == pytest.approx(omega * fresh)
 
 
 def test_eq_8_clamps_rho_plus_gamma_calibrated():

@@ -22,6 +22,7 @@ from reputation.queries import (
     overall,
     overall_matrix,
     overall_row,
+    self_tau,
     tau,
 )
 from reputation.state import ReputationState
@@ -126,8 +127,9 @@ def test_direct_is_eq_7(state, data):
     i, j = data.draw(st.sampled_from(state.robots)), data.draw(st.sampled_from(state.robots))
     t = state.clock + data.draw(st.floats(0.0, 100.0))
     d = state.drm[state.index(i), state.index(j)]
-    if i == j and state.params.calibrated:  # Θ(i, i) is replaced by Ω_i
-        assert direct(state, i, j, t) == individual(state, i)
+    if i == j and state.params.calibrated:  # Θ(i, i): i as an equal peer (DRM entry Ω_i)
+        own = individual(state, i) * gamma(state, i, i, t) * self_tau(state)[state.index(i)]
+        assert direct(state, i, j, t) == pytest.approx(own)
     else:
         assert direct(state, i, j, t) == pytest.approx(d * gamma(state, i, j, t) * tau(state, i, j))
 
@@ -332,8 +334,25 @@ def test_a_commander_in_its_coalition_is_rated_once_per_pair():
     assert after.drm[1, 2] == pytest.approx(s.drm[1, 2] - s.params.drm_failure)
 
 
-def test_a_solo_commander_is_rated_by_its_group_or_the_fleet():
-    s = ReputationState.initial(["R1", "R2", "R3", "R4", "R5"], groups=["G", "H", "G", "G", None])
+def test_a_solo_commander_is_rated_by_its_successor():
+    """calibrated: one rater, the robot of highest Ω among the others (ties: fleet order)."""
+    s = ReputationState.initial(
+        ["R1", "R2", "R3", "R4"], groups=["G", "G", "G", "H"], omega=[0.9, 0.5, 0.7, 0.7]
+    )
+    assert [(o.rater, o.ratee) for o in collaboration_outcomes(s, "R1", ("R1",), True)] == [
+        ("R3", "R1")
+    ]
+    assert [o.rater for o in collaboration_outcomes(s, "R3", ("R3",), False)] == ["R1"]
+    one = ReputationState.initial(["R1"])
+    assert collaboration_outcomes(one, "R1", ("R1",), True) == ()
+
+
+def test_paper_a_solo_commander_is_rated_by_its_group_or_the_fleet():
+    s = ReputationState.initial(
+        ["R1", "R2", "R3", "R4", "R5"],
+        groups=["G", "H", "G", "G", None],
+        params=ReputationParams(dynamics="paper"),
+    )
     out = collaboration_outcomes(s, "R1", ("R1",), False)
     assert [(o.rater, o.ratee, o.success) for o in out] == [
         ("R3", "R1", False),
