@@ -181,3 +181,24 @@ def test_replanning_after_a_blocked_lane_avoids_it_and_is_certified() -> None:
                             strict=False)
                 assert {a, b} not in [{u, v} for u, v in pairs]
     assert replanned > 0
+
+
+def test_a_result_pickles_and_the_command_line_runs(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import json
+    import pickle
+
+    from ltlkit.cli import main
+
+    _, result = run_mission(load_mission(SPECS / "warehouse.toml"), frame_interval=1.0)
+    assert pickle.loads(pickle.dumps(result)) == result
+    spec = str(SPECS / "plans" / "paper_yard.toml")
+    assert main(["simulate", spec, "--turns", "1", "--failures", "--seed", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "1 turns: completed" in out and "monitor: ACCEPTED" in out and "trace (s)" in out
+    assert main(["run", spec, "--format", "json", "--gif", str(tmp_path / "run.gif"),
+                 "--max-frames", "5"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["status"] == 0 and doc["run"]["monitor"]["accepted"] and doc["plan"]["robots"]
+    assert (tmp_path / "run.gif").stat().st_size > 0
+    assert main(["run", str(SPECS / "plans" / "impossible.toml")]) == 1
+    assert "DID NOT COMPLETE" in capsys.readouterr().out
