@@ -1,4 +1,4 @@
-"""Experiment ``learning``: the fair test of the seed paper's claim (issue 10, point 1).
+"""Experiment ``learning``: the fair test of the seed paper's claim.
 
 docs/simulation.md, "The learning experiment".  One *run* is ``rounds`` rounds of the
 same mission (``specs/learning.toml``: hidden reliabilities that differ, equal
@@ -9,13 +9,15 @@ numbers).  A method label is an allocation method (:data:`reputation.METHODS`),
 optionally with ``@paper`` or ``@calibrated`` for the reputation dynamics
 (``reputation@paper``: the ``reputation`` rule on the paper's literal eqs. 8 and 11).
 
-Per round the run records the success rate of the attempts, the completion time,
-the reallocations and Spearman's ρ between the learned ranking and the hidden
-reliabilities (:func:`reputation.ranking.spearman`): the beta method's expectation
-for ``beta``, the mean Γ standing (:func:`reputation.ranking.standing`) for every
-other method (the state is updated by the outcomes whatever the method allocates
-by).  Runs go through :func:`ltlkit.parallel.run_many`, one job per run (its rounds are
-sequential); statistics come from :mod:`sim.stats`.
+Per round the run records the success rate of the attempts, the failures, the
+completion time, the reallocations and Spearman's ρ between the hidden reliabilities
+and the ranking that allocation uses (:func:`reputation.ranking.spearman`): the
+posterior mean of the state's evidence (r + 1)/(r + s + 2) for the methods that
+allocate by it (``beta``, ``thompson``, ``tail``), Γ(c, ·) of the allocating robot c
+(the highest Ω; eq. 6) for every other method; beside it, ρ of the mean Γ over
+raters (:func:`reputation.ranking.standing`).  The state is updated by the outcomes
+whatever the method allocates by.  Runs go through :func:`ltlkit.parallel.run_many`,
+one job per run (its rounds are sequential); statistics come from :mod:`sim.stats`.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from ltlkit.parallel import run_many
 from ltlkit.spec import Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from reputation.params import DYNAMICS
+from reputation.state import ReputationState
 from sim.stats import Interval, mean_ci
 
 __all__ = [
@@ -51,6 +54,9 @@ __all__ = [
 
 #: The methods the experiment compares by default (labels, see the module docs).
 LEARNING_METHODS = (
+    "thompson",
+    "tail",
+    "clairvoyant",
     "reputation",
     "reputation@paper",
     "reputation-paper",
@@ -94,13 +100,16 @@ class LearningParams:
 
 @dataclass(frozen=True, kw_only=True)
 class RoundRecord:
-    """One round of one run: attempts' success rate, completion time (inf: the round
-    did not complete), reallocations and ρ(learned ranking, hidden reliability)."""
+    """One round of one run: attempts' success rate, failures, completion time (inf:
+    the round did not complete), reallocations, ρ(allocation's ranking, hidden
+    reliability) and ρ(mean Γ over raters, hidden reliability)."""
 
     success_rate: float
     completion_time: float
     reallocations: int
     rho: float
+    failures: int = 0
+    rho_raters: float = 0.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -110,17 +119,25 @@ class LearningRun:
     rounds: tuple[RoundRecord, ...]
 
 
-def _learned(label: str, state: object, t: float) -> np.ndarray:
-    from reputation.ranking import beta_expectation, standing
+#: Methods that allocate by the posterior mean of the state's evidence.
+EVIDENCE_METHODS = frozenset({"beta", "thompson", "tail"})
+
+
+def _learned(label: str, state: ReputationState, t: float) -> np.ndarray:
+    """The ranking allocation uses (module docs)."""
+    from reputation.queries import overall_row
+    from reputation.ranking import beta_expectation
 
     method, _ = parse_label(label)
-    return beta_expectation(state, t) if method == "beta" else standing(state, t)  # type: ignore[arg-type]
+    if method in EVIDENCE_METHODS:
+        return beta_expectation(state, t)
+    return overall_row(state, int(np.argmax(state.omega)), t)
 
 
 def run_learning_one(params: LearningParams) -> LearningRun:
     """Simulate the rounds of one run (the job :func:`run_learning` sends out)."""
     from reputation.fleet import params_from_mission, state_from_mission
-    from reputation.ranking import spearman
+    from reputation.ranking import spearman, standing
     from sim.runner import simulate
 
     mission = parse_mission(params.spec_text, file=params.spec_file)
@@ -141,12 +158,15 @@ def run_learning_one(params: LearningParams) -> LearningRun:
         attempts = result.successes + result.failures
         learned = _learned(params.label, state, state.clock)[order]
         rho = spearman(learned, hidden)
+        mean = spearman(standing(state, state.clock)[order], hidden)
         out.append(
             RoundRecord(
                 success_rate=result.successes / attempts if attempts else math.nan,
                 completion_time=float(result.completion_time),
                 reallocations=int(result.reallocations),
                 rho=0.0 if math.isnan(rho) else rho,  # a constant ranking: no information
+                failures=int(result.failures),
+                rho_raters=0.0 if math.isnan(mean) else mean,
             )
         )
     return LearningRun(label=params.label, seed=params.seed, rounds=tuple(out))

@@ -17,15 +17,26 @@ from reputation.report import format_table
 from sim.learning import LAST_ROUNDS, LearningResult, MethodCurve
 from sim.stats import Interval, mean_ci
 
-__all__ = ["MEASURES", "format_learning", "learning_dict", "plot_learning"]
+__all__ = [
+    "MEASURES",
+    "RATIOS",
+    "format_learning",
+    "learning_dict",
+    "plot_learning",
+    "recommendation",
+]
 
 #: (attribute, title, digits) of the per-round measures.
 MEASURES = (
-    ("success_rate", "success rate of attempts", 2),
     ("completion_time", "completion time, s", 0),
+    ("failures", "failures", 1),
+    ("success_rate", "success rate of attempts", 2),
     ("reallocations", "reallocations", 1),
-    ("rho", "Spearman ρ(learned, hidden reliability)", 2),
+    ("rho", "Spearman ρ(allocation's ranking, hidden reliability)", 2),
+    ("rho_raters", "Spearman ρ(mean Γ over raters, hidden reliability)", 2),
 )
+#: The baselines of the final table's paired ratios.
+RATIOS = ("greedy", "random", "clairvoyant", "oracle")
 
 
 def _cell(i: Interval | None, digits: int) -> str:
@@ -50,14 +61,17 @@ def _round_table(result: LearningResult, attribute: str, digits: int) -> str:
 
 def _final_table(result: LearningResult) -> str:
     last = min(LAST_ROUNDS, result.rounds)
+    present = {m.label for m in result.methods}
+    ratios = [b for b in RATIOS if b in present]
     header = [
         "method",
-        "success rate",
         "completion time, s",
+        "failures",
+        "success rate",
         "reallocations",
         "ρ",
-        "time / oracle",
-        "time / greedy",
+        "ρ raters",
+        *(f"time / {b}" for b in ratios),
         "incomplete",
     ]
     rows = []
@@ -65,18 +79,43 @@ def _final_table(result: LearningResult) -> str:
         rows.append(
             [
                 m.label,
-                _cell(_last_ci(m, "success_rate"), 3),
                 _cell(_last_ci(m, "completion_time"), 0),
+                _cell(_last_ci(m, "failures"), 1),
+                _cell(_last_ci(m, "success_rate"), 3),
                 _cell(_last_ci(m, "reallocations"), 1),
                 _cell(_last_ci(m, "rho"), 2),
-                _cell(result.ratio(m.label, "oracle"), 3),
-                _cell(result.ratio(m.label, "greedy"), 3),
+                _cell(_last_ci(m, "rho_raters"), 2),
+                *(_cell(result.ratio(m.label, b), 3) for b in ratios),
                 str(m.incomplete),
             ]
         )
-    return f"Last {last} rounds (per run the mean over them; 95 % interval over runs; " + (
-        "ratios paired by seed)\n" + format_table(header, rows)
+    return (
+        f"Last {last} rounds (per run the mean over them; 95 % interval over runs; "
+        "ratios paired by seed)\n" + format_table(header, rows) + "\n" + recommendation(result)
     )
+
+
+def recommendation(result: LearningResult) -> str:
+    """One sentence: the fastest method and the one with fewest failures over the
+    last rounds, with their intervals (and the fastest's paired ratio to the next)."""
+    timed: list[tuple[MethodCurve, Interval]] = []
+    failed: list[tuple[MethodCurve, Interval]] = []
+    for m in result.methods:
+        t, f = _last_ci(m, "completion_time"), _last_ci(m, "failures")
+        if t is not None and math.isfinite(t.value):
+            timed.append((m, t))
+        if f is not None:
+            failed.append((m, f))
+    if not timed or not failed:
+        return f"On {result.mission} no method completed its last rounds."
+    timed.sort(key=lambda x: x[1].value)
+    fast, fast_ci = timed[0]
+    text = f"On {result.mission} the fastest method is {fast.label} ({fast_ci.format(0)} s"
+    if len(timed) > 1:
+        second = timed[1][0].label
+        text += f"; time / {second} {_cell(result.ratio(fast.label, second), 3)}"
+    few, few_ci = min(failed, key=lambda x: x[1].value)
+    return text + f"), and {few.label} has the fewest failures ({few_ci.format(1)} per round)."
 
 
 def format_learning(result: LearningResult, *, per_round: bool = True) -> str:
@@ -112,6 +151,7 @@ def learning_dict(result: LearningResult) -> dict[str, Any]:
     return {
         "experiment": "learning",
         "mission": result.mission,
+        "recommendation": recommendation(result),
         "rounds": result.rounds,
         "seeds": list(result.seeds),
         "reliabilities": dict(result.reliabilities),
@@ -122,8 +162,7 @@ def learning_dict(result: LearningResult) -> dict[str, Any]:
                     a: [_interval_dict(i) for i in m.per_round(a)] for a, _, _ in MEASURES
                 },
                 "last_rounds": {a: _interval_dict(_last_ci(m, a)) for a, _, _ in MEASURES},
-                "time_over_oracle": _interval_dict(result.ratio(m.label, "oracle")),
-                "time_over_greedy": _interval_dict(result.ratio(m.label, "greedy")),
+                **{f"time_over_{b}": _interval_dict(result.ratio(m.label, b)) for b in RATIOS},
                 "incomplete_rounds": m.incomplete,
             }
             for m in result.methods
@@ -139,9 +178,9 @@ def plot_learning(result: LearningResult, path: str | Path) -> Path:
 
     if not result.methods:
         raise LtlkitError("nothing to plot: no method")
-    fig = Figure(figsize=(12.0, 8.0))
+    fig = Figure(figsize=(15.0, 8.5))
     FigureCanvasAgg(fig)
-    axes = fig.subplots(2, 2).ravel()
+    axes = fig.subplots(2, 3).ravel()
     rounds = list(range(1, result.rounds + 1))
     for ax, (attribute, title, _) in zip(axes, MEASURES, strict=True):
         for k, m in enumerate(result.methods):

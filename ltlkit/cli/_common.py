@@ -31,8 +31,8 @@ __all__ = [
 #: The allocation methods, for help texts (``reputation.METHODS`` is the source;
 #: spelt out here so that ``--help`` does not import the reputation stage).
 METHODS_TEXT = (
-    "reputation, reputation-paper, beta, oracle, greedy, sequence, simultaneous, random, auction, "
-    "optimal"
+    "reputation, reputation-paper, beta, oracle, thompson, tail, clairvoyant, greedy, sequence, "
+    "simultaneous, random, auction, optimal"
 )
 
 

@@ -23,6 +23,12 @@ from reputation.allocators.greedy import GreedyAllocator
 from reputation.allocators.optimal import OptimalAllocator
 from reputation.allocators.schedule import Schedule
 from reputation.allocators.sequence import SequenceAllocator, SimultaneousAllocator, sequence_robot
+from reputation.allocators.tail import (
+    ClairvoyantAllocator,
+    TailAllocator,
+    TailRuleAllocator,
+    ThompsonAllocator,
+)
 from reputation.allocators.uniform import RandomAllocator
 from reputation.state import ReputationState
 
@@ -39,6 +45,10 @@ __all__ = [
     "ExpectedCompletionAllocator",
     "BetaAllocator",
     "OracleAllocator",
+    "TailAllocator",
+    "TailRuleAllocator",
+    "ThompsonAllocator",
+    "ClairvoyantAllocator",
     "GreedyAllocator",
     "SequenceAllocator",
     "SimultaneousAllocator",
@@ -62,6 +72,11 @@ METHODS: Mapping[str, Callable[..., Allocator]] = MappingProxyType(
         "reputation-paper": lambda **_: PaperReputationAllocator(),
         "beta": lambda reallocation_delay=None, **_: BetaAllocator(reallocation_delay),
         "oracle": lambda reallocation_delay=None, **_: OracleAllocator(reallocation_delay),
+        "thompson": lambda reallocation_delay=None, **_: ThompsonAllocator(reallocation_delay),
+        "tail": lambda reallocation_delay=None, **_: TailRuleAllocator(reallocation_delay),
+        "clairvoyant": lambda reallocation_delay=None, **_: ClairvoyantAllocator(
+            reallocation_delay
+        ),
         "greedy": lambda **_: GreedyAllocator(),
         "sequence": lambda interval=30.0, **_: SequenceAllocator(interval=interval),
         "simultaneous": lambda **_: SimultaneousAllocator(),

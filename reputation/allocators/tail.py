@@ -1,0 +1,165 @@
+"""Allocation by the expected completion of the remaining work: ``tail``, ``thompson``
+and ``clairvoyant``.
+
+The expected-completion rule of :mod:`.expected` judges one task at a time: a robot
+of success chance p costs (1 − p)/p retries of its own, so it loads the few reliable
+robots and leaves the others idle, and the mission waits.  These methods judge the
+whole plan instead.  A failure costs the mission time only if it extends the
+mission: early in a plan another robot takes the task up while the rest of the work
+goes on; near the end it delays the last delivery.  So each task, in order, goes to
+the capable robot j of least
+
+    e_j + (1 − p_j) · max(0, e_j + R + d_j − M)
+
+e_j = wait_j + d_j its planned end (as greedy: the earliest end keeps every robot
+busy), d_j = way / speed_j, R the reallocation delay (:mod:`.expected`), and M the
+expected end of the remaining work, the fluid bound
+
+    M = t + (n_tasks + Σ_j r_j · (free_j − t)) / Σ_j r_j,   r_j = p_j / d̄_j,
+
+every robot working at its expected rate of successes r_j (d̄_j its mean duration
+over the tasks).  The failure term is 0 for a task that ends early enough for a
+retry (R + d) before M, and grows to (1 − p_j)·(R + d_j) in the tail, so the last
+tasks go to the reliable robots and the first ones to whoever ends them first.  A
+task no robot moves alone goes to a minimal coalition of the robots free earliest
+with the highest product of their p (the mean of log p, :mod:`.schedule`).
+
+The methods differ only in p:
+
+- ``tail``: p_j the posterior mean (r_j + 1)/(r_j + s_j + 2) of the state's success
+  and failure evidence (each task one piece of evidence, forgotten by λ per second,
+  ``params.forgetting``: what the reputation state counts of each robot);
+- ``thompson``: p_j drawn from that posterior, Beta(r_j + 1, s_j + 1), once per plan
+  (Thompson sampling: a robot with little evidence is sometimes drawn high and so
+  tried); the draw uses ``numpy.random.default_rng(seed)`` only;
+- ``clairvoyant``: p_j the hidden reliability (the same rule knowing what the others
+  learn: the bound the learning methods are measured against).
+
+Nothing here is tuned: R is the problem's window (Table 2's 30 s) as in
+:mod:`.expected`, M is the fluid bound, and the posterior's prior is uniform.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ltlkit.errors import LtlkitError
+from reputation.allocators.base import Plan, Problem
+from reputation.allocators.by_reputation import fleet_index
+from reputation.allocators.expected import DEFAULT_DELAY, P_FLOOR, oracle_success
+from reputation.allocators.schedule import Schedule
+from reputation.state import ReputationState
+
+__all__ = [
+    "TailAllocator",
+    "posterior",
+    "posterior_mean",
+    "thompson_draw",
+    "fluid_end",
+    "TailRuleAllocator",
+    "ThompsonAllocator",
+    "ClairvoyantAllocator",
+]
+
+FloatArray = NDArray[np.float64]
+Predict = Callable[[Problem, ReputationState | None, int | None], FloatArray]
+
+
+def posterior(problem: Problem, state: ReputationState | None) -> tuple[FloatArray, FloatArray]:
+    """Beta(a, b) per fleet robot: a = r + 1, b = s + 1, the state's evidence forgotten
+    to the plan's time (uniform prior; a robot never seen has Beta(1, 1))."""
+    if state is None:
+        raise LtlkitError("this method needs a reputation state (its evidence)")
+    ev = state.evidence[fleet_index(problem, state)]
+    ev = ev * state.params.forgetting ** max(0.0, problem.time - state.clock)
+    return ev[:, 0] + 1.0, ev[:, 1] + 1.0
+
+
+def posterior_mean(
+    problem: Problem, state: ReputationState | None, seed: int | None = None
+) -> FloatArray:
+    """p_j = (r + 1)/(r + s + 2), floored at :data:`~.expected.P_FLOOR`."""
+    a, b = posterior(problem, state)
+    return np.maximum(a / (a + b), P_FLOOR)
+
+
+def thompson_draw(
+    problem: Problem, state: ReputationState | None, seed: int | None = None
+) -> FloatArray:
+    """p_j ~ Beta(r + 1, s + 1) from ``numpy.random.default_rng(seed)`` (seed 0 if
+    none), floored at :data:`~.expected.P_FLOOR`."""
+    a, b = posterior(problem, state)
+    rng = np.random.default_rng(0 if seed is None else seed)
+    return np.maximum(rng.beta(a, b), P_FLOOR)
+
+
+def _clairvoyant(
+    problem: Problem, state: ReputationState | None, seed: int | None = None
+) -> FloatArray:
+    return oracle_success(problem, state)
+
+
+def fluid_end(problem: Problem, p: FloatArray, free: FloatArray) -> float:
+    """M: the expected end of the remaining work if every robot works at its expected
+    rate of successes p_j / d̄_j (module docs)."""
+    if not problem.tasks:
+        return problem.time
+    way = float(np.mean([t.way for t in problem.tasks]))
+    speed = np.array([r.speed for r in problem.robots], dtype=float)
+    rate = p * speed / max(way, 1e-9)
+    t = problem.time
+    return t + (len(problem.tasks) + float(np.sum(rate * (free - t)))) / float(np.sum(rate))
+
+
+@dataclass(frozen=True)
+class TailAllocator:
+    """Each task to the capable robot of least planned end plus expected tail cost
+    of a failure (module docs)."""
+
+    name: str
+    predict: Predict
+    reallocation_delay: float | None = None
+
+    def allocate(
+        self, problem: Problem, state: ReputationState | None = None, *, seed: int | None = None
+    ) -> Plan:
+        p = self.predict(problem, state, seed)
+        delay = self.reallocation_delay
+        if delay is None:
+            delay = problem.window if problem.window is not None else DEFAULT_DELAY
+        schedule = Schedule(problem)
+        thrust, speed, free = schedule.thrust, schedule.speed, schedule.free
+        end = fluid_end(problem, p, free)
+        log_p = np.log(p)
+        for k, task in enumerate(problem.tasks):
+            release = schedule.release(k)
+            capable = thrust > task.need
+            if not capable.any():
+                schedule.assign_team(k, log_p, release)
+                continue
+            start = np.maximum(free, release)
+            duration = task.way / speed
+            finish = start + duration
+            cost = finish + (1.0 - p) * np.maximum(0.0, finish + delay + duration - end)
+            j = int(np.argmin(np.where(capable, cost, np.inf)))
+            schedule.place(k, (j,), float(start[j]), float(p[j]))
+        return schedule.plan(self.name)
+
+
+def TailRuleAllocator(reallocation_delay: float | None = None) -> TailAllocator:  # noqa: N802
+    """``tail``: the remaining-work rule with the posterior mean."""
+    return TailAllocator("tail", posterior_mean, reallocation_delay)
+
+
+def ThompsonAllocator(reallocation_delay: float | None = None) -> TailAllocator:  # noqa: N802
+    """``thompson``: the remaining-work rule with p drawn from the posterior."""
+    return TailAllocator("thompson", thompson_draw, reallocation_delay)
+
+
+def ClairvoyantAllocator(reallocation_delay: float | None = None) -> TailAllocator:  # noqa: N802
+    """``clairvoyant``: the remaining-work rule with the hidden reliabilities."""
+    return TailAllocator("clairvoyant", _clairvoyant, reallocation_delay)
