@@ -314,7 +314,7 @@ class _Reader:
         if "window" in t:
             window = self.number(t["window"], "allocation.window", low=0.0, low_open=True)
         return AllocationSpec(
-            method=self.name(t.get("method", "reputation"), "allocation.method"),
+            method=self.name(t.get("method", "thompson"), "allocation.method"),
             allocator=allocator,
             interval=self.number(t.get("interval", 30.0), "allocation.interval", low=0.0),
             window=window,

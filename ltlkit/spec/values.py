@@ -71,7 +71,7 @@ class AllocationSpec:
     the interval of sequence allocation (30 s in §4.2), the default window length
     (Table 2: r_e = r_b + 30 s), the default moving distance and a default seed."""
 
-    method: str = "reputation"
+    method: str = "thompson"
     allocator: str | None = None
     interval: float = 30.0
     window: float | None = None

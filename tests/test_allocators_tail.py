@@ -1,0 +1,112 @@
+"""The remaining-work rule and its three methods: ``tail``, ``thompson``, ``clairvoyant``."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ltlkit.errors import LtlkitError
+from reputation.allocators import METHODS, Problem, Robot, Task, make_allocator
+from reputation.allocators.tail import fluid_end, posterior, posterior_mean, thompson_draw
+from reputation.state import ReputationState
+from reputation.update import Outcome, observe_round
+
+NEW = ("thompson", "tail", "clairvoyant")
+
+
+def _fleet(rel=(0.95, 0.35, 0.65), thrust=5.0):
+    return tuple(
+        Robot(name=f"R{k + 1}", thrust=thrust, speed=0.5, reliability=r) for k, r in enumerate(rel)
+    )
+
+
+def _state(names, wins, losses, t=100.0):
+    s = ReputationState.initial(names, groups=["G"] * len(names))
+    other = names[0]
+    for k, name in enumerate(names):
+        rater = names[1] if name == other else other
+        for w in range(wins[k] + losses[k]):
+            s = observe_round(s, [Outcome(rater, name, w < wins[k])], s.clock + 1.0)
+    return observe_round(s, (), t)
+
+
+def test_the_new_methods_are_listed():
+    for m in NEW:
+        assert m in METHODS
+
+
+def test_posterior_counts_each_task_once():
+    names = ["R1", "R2", "R3"]
+    s = _state(names, wins=[3, 0, 1], losses=[0, 2, 1])
+    problem = Problem(tasks=(), robots=_fleet(), time=s.clock)
+    a, b = posterior(problem, s)
+    assert np.all(a >= 1.0) and np.all(b >= 1.0)  # forgotten a little since: λ per second
+    assert a[0] == pytest.approx(1.0 + 3.0, rel=0.1) and b[1] == pytest.approx(3.0, rel=0.1)
+    mean = posterior_mean(problem, s)
+    assert mean[0] > mean[2] > mean[1]
+    with pytest.raises(LtlkitError):
+        posterior(problem, None)
+
+
+def test_thompson_is_seeded_and_draws_from_the_posterior():
+    names = ["R1", "R2", "R3"]
+    s = _state(names, wins=[8, 1, 4], losses=[0, 7, 4])
+    problem = Problem(tasks=(), robots=_fleet(), time=s.clock)
+    one = thompson_draw(problem, s, seed=7)
+    assert np.array_equal(one, thompson_draw(problem, s, seed=7))
+    draws = np.array([thompson_draw(problem, s, seed=k) for k in range(400)])
+    a, b = posterior(problem, s)
+    assert draws.mean(axis=0) == pytest.approx(a / (a + b), abs=0.03)
+
+
+def test_clairvoyant_reads_the_hidden_reliabilities_and_keeps_the_tail_reliable():
+    """Early tasks go to whoever ends them first (every robot works); in the tail,
+    where a failure would extend the mission, the reliable robot is preferred."""
+    tasks = tuple(Task(name=f"T{k}", need=2.0, distance=20.0) for k in range(10))
+    problem = Problem(tasks=tasks, robots=_fleet(), window=30.0)
+    plan = make_allocator("clairvoyant").allocate(problem)
+    counts = {r: 0 for r in ("R1", "R2", "R3")}
+    for a in plan.assignments:
+        counts[a.robots[0]] += 1
+    assert all(c >= 1 for c in counts.values())
+    assert counts["R1"] > counts["R2"]
+    assert plan.assignments[-1].robots == ("R1",)  # a tie on the end: the reliable one
+
+
+def test_coalitions_are_chosen_by_the_product_of_their_members():
+    tasks = (Task(name="heavy", need=7.0, distance=20.0),)
+    fleet = _fleet(rel=(0.9, 0.2, 0.8, 0.5))
+    plan = make_allocator("clairvoyant").allocate(Problem(tasks=tasks, robots=fleet))
+    assert plan.assignments[0].robots == ("R1", "R3")
+
+
+def test_fluid_end_is_the_bound():
+    tasks = tuple(Task(name=f"T{k}", need=1.0, distance=10.0) for k in range(4))
+    problem = Problem(tasks=tasks, robots=_fleet(rel=(1.0, 1.0)))
+    p = np.array([1.0, 1.0])
+    # two robots at 0.05 tasks/s each: four tasks take 40 s
+    assert fluid_end(problem, p, np.zeros(2)) == pytest.approx(40.0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    st.sampled_from(NEW),
+    st.lists(st.floats(0.05, 1.0), min_size=1, max_size=6),
+    st.lists(st.floats(0.0, 9.0), min_size=0, max_size=8),
+    st.integers(0, 2**31 - 1),
+)
+def test_every_capable_task_is_placed_once(method, rel, needs, seed):
+    fleet = _fleet(rel=tuple(rel), thrust=4.0)
+    names = [r.name for r in fleet]
+    tasks = tuple(Task(name=f"T{k}", need=n, distance=5.0) for k, n in enumerate(needs))
+    state = ReputationState.initial(names)
+    plan = make_allocator(method).allocate(Problem(tasks=tasks, robots=fleet), state, seed=seed)
+    placed = [a.task for a in plan.assignments]
+    assert sorted(placed + list(plan.unassigned)) == sorted(t.name for t in tasks)
+    assert len(set(placed)) == len(placed)
+    for a in plan.assignments:
+        assert sum(fleet[names.index(r)].thrust for r in a.robots) > tasks[int(a.task[1:])].need
+    again = make_allocator(method).allocate(Problem(tasks=tasks, robots=fleet), state, seed=seed)
+    assert again == plan
