@@ -25,6 +25,7 @@ from sim import events as ev
 from sim.behaviours import Dock, Push, Stand, Travel, offsets, place
 from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
 from sim.result import AttemptRecord
+from sim.routes import route
 
 if TYPE_CHECKING:
     from sim.executor import Executor
@@ -80,8 +81,7 @@ def _head_for(ex: Executor, robot: RobotState, job: Job) -> None:
         target = place(ex.world, ex.layout, k, job.attempt.offsets[robot.index])
     else:
         target = ex.layout.waiting_place(lane, robot.index)
-    start = ex.world.robot_position(robot.index)
-    points = ex.layout.route(start, target, lane=lane)
+    points = route(ex, robot.index, target, lane=lane)
     robot.follow(Travel(points, robot.speed, _brake(ex, robot)))
 
 
@@ -106,9 +106,8 @@ def _brake(ex: Executor, robot: RobotState) -> float:
 def go_home(ex: Executor, robot: RobotState) -> None:
     if robot.going_home or robot.at_home:
         return
-    start = ex.world.robot_position(robot.index)
     robot.follow(
-        Travel(ex.layout.route(start, robot.home, lane=None), robot.speed, _brake(ex, robot))
+        Travel(route(ex, robot.index, robot.home, lane=None), robot.speed, _brake(ex, robot))
     )
     robot.going_home = True
     robot.standby = None
@@ -118,9 +117,8 @@ def stand_by(ex: Executor, robot: RobotState, lane: int) -> None:
     """Wait, without taking a job up, at the robot's place in front of ``lane``."""
     if robot.standby == lane:
         return
-    start = ex.world.robot_position(robot.index)
     target = ex.layout.waiting_place(lane, robot.index)
-    robot.follow(Travel(ex.layout.route(start, target, lane=None), robot.speed, _brake(ex, robot)))
+    robot.follow(Travel(route(ex, robot.index, target, lane=None), robot.speed, _brake(ex, robot)))
     robot.standby = lane
     robot.going_home = False
     robot.at_home = False

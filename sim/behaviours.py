@@ -6,7 +6,8 @@ the physics caps the force at its thrust).  The executor (:mod:`sim.executor`)
 decides which behaviour each robot follows; behaviours only steer.
 
 The geometry of pushing: box b is pushed towards its goal beyond x3 in its lane
-(unit direction u from the box's centre; n is u turned left).  A team member with
+(unit direction u from the box's centre, at most 15° from straight ahead; n is u
+turned left).  A team member with
 lateral offset o has its *place* behind the box at
 ``centre - u·(extent + radius + STANDOFF) + n·o``; it reaches the place (``Travel``),
 closes in along u at a creeping speed until the solver holds a contact (``Dock``:
@@ -33,6 +34,7 @@ __all__ = [
     "Travel",
     "Dock",
     "Push",
+    "aim",
     "frame",
     "place",
     "offsets",
@@ -51,13 +53,28 @@ LATERAL_GAIN = 2.0
 #: m: a waypoint counts as passed within this distance; a place as reached.
 PASS = 0.05
 ARRIVE = 0.01
+#: tan of the steepest turn of a push from straight ahead (15°; chosen once: a seeded
+#: run whose box sat 19 cm off its lane 9 cm before x3 was pushed at 29° and stalled
+#: 50 times, docs/simulation.md "Attempts").
+MAX_TURN = math.tan(math.radians(15.0))
+
+
+def aim(bx: float, by: float, gx: float, gy: float) -> Point:
+    """The direction from a box at (bx, by) towards its goal (gx, gy), turned at most
+    :data:`MAX_TURN` from straight ahead (+x): a box that has drifted off its lane
+    close to x3 is pushed back towards it gently, not across its rear face (the team
+    slides off the face at a steep angle and the push stalls, again and again)."""
+    dx, dy = gx - bx, gy - by
+    if dx > 0.0 and abs(dy) > MAX_TURN * dx:
+        dy = math.copysign(MAX_TURN * dx, dy)
+    return dx, dy
 
 
 def frame(world: World, layout: Layout, box: int) -> tuple[float, float, float, float]:
     """The box's centre (x, y) and the unit direction (ux, uy) it is pushed in."""
     bx, by = world.box_position(box) if world.present[box] else layout.spots[box]
     gx, gy = layout.goal(box)
-    dx, dy = gx - bx, gy - by
+    dx, dy = aim(bx, by, gx, gy)
     d = math.hypot(dx, dy) or 1.0
     return bx, by, dx / d, dy / d
 
@@ -244,7 +261,7 @@ class Push:
         box = self.box
         bx, by = world.box_position(box) if world.present[box] else self.layout.spots[box]
         gx, gy = self._goal
-        dx, dy = gx - bx, gy - by
+        dx, dy = aim(bx, by, gx, gy)
         d = math.hypot(dx, dy) or 1.0
         ux, uy = dx / d, dy / d
         px, py = world.robot_position(i)

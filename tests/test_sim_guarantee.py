@@ -214,3 +214,77 @@ def test_the_order_holds_with_failures_over_many_seeds(spec) -> None:
         method = METHODS[seed % 4]
         result = simulate(mission, seed=seed, failures=True, method=method)
         assert result.completed and result.accepted, (seed, method, result.reason)
+
+
+# ---------------------------------------------------------------- the learning mission
+
+COALITION = SPECS / "learning_coalition.toml"
+
+
+def test_the_greedy_round_that_stalled_on_the_coalition_box_completes() -> None:
+    """Five robots in two groups, box 07 for a coalition: in greedy run 53 of the
+    learning experiment (round 0, seed 530000) 07 sat 19 cm off its lane 9 cm before
+    x3; pushed towards its lane at 29° the team slid off its rear face, R3 ended up in
+    front of the box and, going back through it, held it against every later push:
+    the round stopped at the time limit.  Pushes now turn at most 15° and a robot in
+    front of a box goes around it."""
+    from sim.learning import LearningParams, run_learning_one
+
+    result = simulate(COALITION, method="greedy", seed=530000)
+    assert result.completed, result.reason
+    assert result.tasks[6].team and len(result.tasks[6].team) == 2
+    run = run_learning_one(
+        LearningParams(spec_text=COALITION.read_text(), spec_file=str(COALITION),
+                       label="greedy", seed=53, rounds=1)  # fmt: skip
+    )
+    assert all(r.completion_time < float("inf") for r in run.rounds)
+
+
+def test_a_push_turns_at_most_15_degrees_towards_its_lane() -> None:
+    import math
+
+    from sim.behaviours import aim
+
+    dx, dy = aim(21.035, 0.939, 21.375, 1.125)  # the box of the round above
+    assert math.degrees(math.atan2(dy, dx)) == pytest.approx(15.0)
+    assert aim(1.0, 1.1, 21.375, 1.125) == (20.375, 1.125 - 1.1)  # far away: unchanged
+
+
+class _World:
+    present = [True]
+
+    def __init__(self, robot: tuple[float, float], box: tuple[float, float]) -> None:
+        self.robot, self.box = robot, box
+
+    def robot_position(self, i: int) -> tuple[float, float]:
+        return self.robot
+
+    def box_position(self, k: int) -> tuple[float, float]:
+        return self.box
+
+
+def test_a_robot_in_front_of_a_box_goes_around_it() -> None:
+    from types import SimpleNamespace
+
+    from sim.layout import make_layout
+    from sim.routes import route
+    from sim.settings import SimSettings
+
+    mission = parse_mission((SPECS / "two_robots_order.toml").read_text())
+    layout = make_layout(mission.robots, mission.boxes, [1.0, 1.0, 1.0], SimSettings())
+    bx, by = layout.x3 - 0.09, layout.lanes[0]
+    ex = SimpleNamespace(layout=layout, world=_World((bx + 0.175, by), (bx, by)))
+    points = route(ex, 0, layout.homes[0], lane=None)  # type: ignore[arg-type]
+    half = layout.box_size / 2 + layout.robot_radius
+    x, y = ex.world.robot
+    for px, py in points[:2]:  # sideways, then back past the rear face, clear of the box
+        assert abs(py - by) > half
+        for t in (0.25, 0.5, 0.75, 1.0):
+            qx, qy = x + t * (px - x), y + t * (py - y)
+            assert abs(qx - bx) >= half - 1e-9 or abs(qy - by) >= half - 1e-9
+        x, y = px, py
+    assert points[1][0] < bx - layout.box_size / 2
+    ex.world = _World((bx - 0.3, by), (bx, by))  # behind it: the layout's way
+    assert route(ex, 0, layout.homes[0], lane=None) == layout.route(  # type: ignore[arg-type]
+        (bx - 0.3, by), layout.homes[0], lane=None
+    )

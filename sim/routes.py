@@ -1,0 +1,50 @@
+"""A robot's way out from in front of a box: around it, not through it.
+
+:meth:`sim.layout.Layout.route` steps back from where a robot stands and leaves
+area 2 along a corridor.  That is right behind a box or between lanes, but a robot
+that has slid past a box's corner during a failed push stands *in front of* it
+(between the box and area 3), and its way back runs into the box: it presses the
+box (a robot gives less than most boxes need), never arrives, and holds the box
+against the next team that pushes it (every push of that box stalls).  A seeded
+``greedy`` run of ``specs/learning_coalition.toml`` (seed 530000) did not complete
+so.  :func:`route` goes around such a box first: sideways out of its band, back
+past its rear face, then the layout's way from there.  Everywhere else the way is
+the layout's.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from sim.executor import Executor
+
+__all__ = ["CLEARANCE", "route"]
+
+Point = tuple[float, float]
+
+#: m kept between a robot going around a box and the box.
+CLEARANCE = 0.03
+
+
+def route(ex: Executor, i: int, target: Point, *, lane: int | None) -> list[Point]:
+    """Waypoints for robot i to ``target`` (``lane``: as :meth:`Layout.route`), around
+    the box whose front the robot stands at, if any."""
+    layout = ex.layout
+    world = ex.world
+    start = world.robot_position(i)
+    x, y = start
+    half = layout.box_size / 2
+    reach = half + layout.robot_radius + CLEARANCE
+    for k, present in enumerate(world.present):
+        if not present:
+            continue
+        bx, by = world.box_position(k)
+        # in front of the box (its centre past the box's), within its band, close by
+        if not (bx < x < bx + half + 3 * layout.robot_radius and abs(y - by) < reach):
+            continue
+        side = 1.0 if (y > by or (y == by and target[1] >= by)) else -1.0
+        aside = (x, by + side * reach)
+        behind = (bx - reach, by + side * reach)
+        return [aside, behind, *layout.route(behind, target, lane=lane)]
+    return layout.route(start, target, lane=lane)
