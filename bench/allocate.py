@@ -1,5 +1,5 @@
-"""Benchmark: allocation of 10,000 tasks to 1,000 robots (target: reputation and beta
-under 1 s each), and the learning figure.
+"""Benchmark: allocation of 10,000 tasks to 1,000 robots (target: reputation, beta,
+thompson, tail and clairvoyant under 1 s each), and the learning figure.
 
 Timing: a seeded random fleet (thrust 1-6 N, speeds 0.2-1 m/s, hidden reliabilities
 0.3-0.95, four groups, a random DRM and Ω) and random tasks (needs 0.5-5.5 N, about
@@ -8,16 +8,16 @@ state so that γ, t_ij, Ψ and the beta evidence are not at their initial values
 each method's ``allocate`` is timed (best of ``--repeat``).
 
 Learning (``reputation.learning``): 7 robots, reliabilities evenly spread over
-[0.3, 0.95], equal priors, random single-robot outcomes; Spearman's ρ between the
-hidden reliabilities and the mean Γ over raters (both dynamics), the beta E, and the
-ideal estimator of the same outcomes (each robot's posterior mean (s + 1)/(n + 2)),
-after 50, 100 and 300 outcomes, over ``--seeds`` seeds from ``--first-seed``: the
-median with a distribution-free 95 % interval and the share of seeds with ρ ≥ 0.8
-with its 95 % Wilson interval.  The row "1 rater" is the diagnostic of
-``docs/reputation.md``: the same outcomes with a solo commander's outcome rated by one
-other robot instead of its whole group.  It prints tables; it never asserts.
+[0.3, 0.95], equal priors, random single-robot outcomes, commanded by the allocating
+robot (the highest Ω) or by a uniformly drawn one; Spearman's ρ between the hidden
+reliabilities and Γ(c, ·) of the allocating robot c (the ranking allocation uses), the
+mean Γ over raters, the beta E and the ideal estimator of the same outcomes (each
+robot's posterior mean (s + 1)/(n + 2)), after 50, 100 and 300 outcomes, over
+``--seeds`` seeds from ``--first-seed`` (the ``paper`` dynamics over the first
+``--paper-seeds``): the median with a distribution-free 95 % interval and the share of
+seeds with ρ ≥ 0.8 with its 95 % Wilson interval.  It prints tables; it never asserts.
 Run: ``python bench/allocate.py [--robots N] [--tasks M] [--repeat R] [--seeds S]
-[--first-seed F]``.
+[--first-seed F] [--paper-seeds P] [--no-timing]``.
 """
 
 from __future__ import annotations
@@ -33,7 +33,18 @@ from reputation.learning import learning_run
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe_round
 
-TIMED = ("reputation", "beta", "reputation-paper", "oracle", "greedy", "sequence", "random")
+TIMED = (
+    "thompson",
+    "tail",
+    "clairvoyant",
+    "reputation",
+    "beta",
+    "reputation-paper",
+    "oracle",
+    "greedy",
+    "sequence",
+    "random",
+)
 CHECKPOINTS = (50, 100, 300)
 
 
@@ -96,21 +107,23 @@ def timing(args: argparse.Namespace) -> None:
             f"{method:<18}{best:>10.3f}{len(plan.assignments):>10}{coalitions:>12}"
             f"{plan.makespan:>12.1f}"
         )
-    print("target: reputation and beta under 1 s each")
+    print("target: reputation, beta, thompson, tail and clairvoyant under 1 s each")
 
 
 def learning(args: argparse.Namespace) -> None:
     n = args.seeds
     seeds = range(args.first_seed, args.first_seed + n)
-    cal = [learning_run(s, "calibrated", CHECKPOINTS) for s in seeds]
-    paper = [learning_run(s, "paper", CHECKPOINTS) for s in seeds]
-    one_rater = [learning_run(s, "calibrated", CHECKPOINTS, solo=False) for s in seeds]
+    alloc = [learning_run(s, "calibrated", CHECKPOINTS, commander="allocator") for s in seeds]
+    uniform = [learning_run(s, "calibrated", CHECKPOINTS) for s in seeds]
+    paper = [learning_run(s, "paper", CHECKPOINTS) for s in seeds[: args.paper_seeds]]
     series = {
-        "Γ, calibrated": [[r[k].gamma for r in cal] for k in CHECKPOINTS],
-        "Γ, paper": [[r[k].gamma for r in paper] for k in CHECKPOINTS],
-        "beta E": [[r[k].beta for r in cal] for k in CHECKPOINTS],
-        "ideal (s+1)/(n+2)": [[r[k].ideal for r in cal] for k in CHECKPOINTS],
-        "Γ, cal., 1 rater": [[r[k].gamma for r in one_rater] for k in CHECKPOINTS],
+        "Γ(c,·), c commands": [[r[k].row for r in alloc] for k in CHECKPOINTS],
+        "mean Γ, c commands": [[r[k].gamma for r in alloc] for k in CHECKPOINTS],
+        "Γ(c,·), uniform": [[r[k].row for r in uniform] for k in CHECKPOINTS],
+        "mean Γ, uniform": [[r[k].gamma for r in uniform] for k in CHECKPOINTS],
+        "Γ(c,·), paper, unif.": [[r[k].row for r in paper] for k in CHECKPOINTS],
+        "beta E, c commands": [[r[k].beta for r in alloc] for k in CHECKPOINTS],
+        "ideal, c commands": [[r[k].ideal for r in alloc] for k in CHECKPOINTS],
     }
     print(f"\nlearning: seeds {seeds.start}-{seeds.stop - 1}")
     medians, shares = [], []
@@ -123,16 +136,17 @@ def learning(args: argparse.Namespace) -> None:
             ci = binomtest(hits, len(v)).proportion_ci(0.95, method="wilson")
             mid.append(f"{np.median(v):.3f} [{lo:.3f}, {hi:.3f}]")
             share.append(f"{hits / len(v):.1%} [{ci.low:.1%}, {ci.high:.1%}]")
-        medians.append(f"{name:<20}" + "".join(f"{c:>24}" for c in mid))
-        shares.append(f"{name:<20}" + "".join(f"{c:>24}" for c in share))
-    head = f"{'learner':<20}" + "".join(f"{f'after {k}':>24}" for k in CHECKPOINTS)
+        medians.append(f"{name:<22}" + "".join(f"{c:>24}" for c in mid))
+        shares.append(f"{name:<22}" + "".join(f"{c:>24}" for c in share))
+    head = f"{'learner':<22}" + "".join(f"{f'after {k}':>24}" for k in CHECKPOINTS)
     print("median Spearman ρ [distribution-free 95 % interval]")
     print("\n".join([head, *medians]))
     print("share of seeds with ρ ≥ 0.8 [95 % Wilson interval]")
     print("\n".join([head, *shares]))
     print(
-        "ideal: each robot's posterior mean of its own outcomes, each counted once;"
-        " '1 rater': a solo commander's outcome rated by one other robot instead of the group"
+        "c: the allocating robot (highest Ω); 'c commands': it commands every outcome,"
+        " 'uniform': a commander drawn per outcome; ideal: each robot's posterior mean of"
+        " its own outcomes, each counted once"
     )
 
 
@@ -152,10 +166,13 @@ def main() -> None:
     parser.add_argument("--tasks", type=int, default=10_000)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--seeds", type=int, default=500, help="seeds of the learning figure")
+    parser.add_argument("--seeds", type=int, default=1000, help="seeds of the learning figure")
+    parser.add_argument("--paper-seeds", type=int, default=200, help="of them, for `paper`")
+    parser.add_argument("--no-timing", dest="timing", action="store_false")
     parser.add_argument("--first-seed", type=int, default=0, help="first learning seed")
     args = parser.parse_args()
-    timing(args)
+    if args.timing:
+        timing(args)
     learning(args)
 
 
