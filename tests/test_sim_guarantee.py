@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from ltlkit.cli import main
-from ltlkit.decomposition import decompose
+from ltlkit.decomposition import DecompositionReport, decompose
 from ltlkit.spec import Mission, parse_mission
 from sim import simulate
 from sim.monitor import check_trace, task_monitor, task_of
@@ -61,7 +61,7 @@ def random_mission(seed: int) -> Mission:
     names = [f"R{i + 1}" for i in range(n)]
     owned: dict[str, list[str]] = {r: [] for r in names}
     events: dict[str, list[str]] = {r: [] for r in names}
-    boxes = []
+    boxes: list[tuple[str, float]] = []
     for r in names:
         for _ in range(rng.randint(1, 2)):
             b = f"D{len(boxes) + 1}"
@@ -95,8 +95,9 @@ def random_mission(seed: int) -> Mission:
     return parse_mission("\n".join(lines) + "\n")
 
 
-def decomposable_missions(count: int) -> list[tuple[Mission, object]]:
-    out = []
+def decomposable_missions(count: int) -> list[tuple[Mission, DecompositionReport]]:
+    """The first ``count`` random missions that decompose, with their reports."""
+    out: list[tuple[Mission, DecompositionReport]] = []
     seed = 0
     while len(out) < count:
         mission = random_mission(seed)
@@ -133,7 +134,9 @@ def test_every_completed_run_is_accepted_by_A_S_and_every_P_i(runs) -> None:
         if not result.completed:
             continue
         assert result.accepted, (mission.name, method, result.monitor.text())
-        again = check_trace(task_monitor(mission, report), result.trace)  # independently
+        monitor = task_monitor(mission, report)
+        assert monitor is not None
+        again = check_trace(monitor, result.trace)  # independently of the run's monitor
         assert again.accepted and all(v.accepted for v in again.robots)
 
 
