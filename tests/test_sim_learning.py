@@ -7,6 +7,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import sim.runner
@@ -23,7 +24,7 @@ from sim.learning import (
     run_learning,
     run_learning_one,
 )
-from sim.learning_report import format_learning, learning_dict, plot_learning
+from sim.learning_report import format_learning, learning_dict, plot_learning, recommendation
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 LEARNING = SPECS / "learning.toml"
@@ -92,6 +93,23 @@ def test_a_small_experiment_reports_every_measure(tmp_path: Path) -> None:
     assert len(data["methods"][0]["per_round"]["rho"]) == 2
     out = plot_learning(result, tmp_path / "curves.png")
     assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_the_table_names_the_fastest_method_and_the_fewest_failures() -> None:
+    result = run_learning(
+        rounds=1, runs=2, methods=["thompson", "greedy", "clairvoyant"], workers=1, progress=False
+    )
+    times = {m.label: float(np.mean(m.last("completion_time"))) for m in result.methods}
+    fails = {m.label: float(np.mean(m.last("failures"))) for m in result.methods}
+    sentence = recommendation(result)
+    assert sentence.startswith(
+        f"On {result.mission} the fastest method is {min(times, key=times.get)} ("
+    )
+    assert f"and {min(fails, key=fails.__getitem__)} has the fewest failures" in sentence
+    text = format_learning(result, per_round=False)
+    assert text.rstrip().endswith(sentence)
+    assert "time / clairvoyant" in text and "time / random" not in text
+    assert "recommendation" in learning_dict(result)
 
 
 def test_runs_are_reproducible_and_common_to_the_methods() -> None:
