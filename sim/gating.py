@@ -7,8 +7,9 @@ and answers two questions for the executor:
 
 - :meth:`Gate.job_allowed`: may a team take a job up?  The job's events (``h<k>``,
   ``FWD``, ``<team> to <b>``, ``<team> on <b>``, ``<b> to 3``) are read by every robot
-  that owns one, in order from its state, as far as its P_i defines them; each member
-  must allow its first one, and every robot's P_i must stay *live* (below).
+  that owns one, in order from its state, as far as its P_i defines them; a member
+  must allow all of its own but the delivery (which may wait: the push then stops
+  short of x3), and every robot's P_i must stay *live* (below).
 - :meth:`Gate.ready`: may an event happen now?  Every robot whose E_i holds it must
   allow it and stay live; otherwise the action that leads to it waits.
 
@@ -166,13 +167,13 @@ class Gate:
                 continue
             state = local.state
             left = set(self.open)
-            for n, event in enumerate(own):
+            for event in own:
                 nxt = local.delta.get((state, event))
                 about = self.about.get(event)
                 if nxt is None or (about is not None and about[0] not in left):
-                    if n == 0 and local.robot in team:
-                        return False  # the member's automaton does not allow its first step
-                    break  # the rest waits until this robot's automaton allows it
+                    if local.robot in team and not (about is not None and about[1]):
+                        return False  # a member's automaton does not allow this step
+                    break  # the delivery (or a partner's event) waits until allowed
                 state = nxt
                 if about is not None and about[1]:
                     left.discard(about[0])
