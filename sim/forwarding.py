@@ -233,10 +233,12 @@ class Forwarding:
         ex = self.ex
         gate = ex.gate
         assert gate is not None
+        why = []
+        jobs = {id(j): j for r in ex.robots for j in r.queue}.values()
+        names = sorted({ex.box_names[j.box] for j in jobs})
+        if names:
+            why.append(f"the robots' automata allow no job for {', '.join(names)}")
         if self.pending and not gate.ready(ev.FORWARD):
-            why = gate.blocked_by(ev.FORWARD)
-        else:
-            jobs = {id(j): j for r in ex.robots for j in r.queue}.values()
-            names = sorted({ex.box_names[j.box] for j in jobs}) or ["-"]
-            why = f"no robot's automaton allows a job for {', '.join(names)}"
-        return f"no event for {ex.settings.wait_limit:g} s: {why}"
+            pending = ", ".join(sorted({ex.box_names[j.box] for j in self.pending}))
+            why.append(f"the forward of {pending} waits: {gate.blocked_by(ev.FORWARD)}")
+        return f"no event for {ex.settings.wait_limit:g} s: {'; '.join(why) or 'nothing allowed'}"

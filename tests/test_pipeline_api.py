@@ -27,7 +27,8 @@ def test_readme_python_session_runs_in_under_ten_lines(capsys) -> None:  # type:
     code = _readme_session()
     assert len([line for line in code.splitlines() if line.strip()]) < 10
     exec(compile(code, "README.md", "exec"), {})
-    assert capsys.readouterr().out.split() == ["True", "True", "False"]
+    # the robots act on their P_i: the plan's first jobs are not in the story, the run stops
+    assert capsys.readouterr().out.split() == ["True", "False", "False"]
 
 
 def test_a_given_plan_and_check_are_used_not_recomputed(monkeypatch: pytest.MonkeyPatch) -> None:
