@@ -247,7 +247,7 @@ def advance(ex: Executor, attempt: Attempt) -> None:
     k = job.box
     if attempt.deadline is None and job.deadline is not None:
         attempt.deadline = job.deadline
-    if attempt.deadline is not None and t > attempt.deadline + 1e-9:
+    if attempt.deadline is not None and t > attempt.deadline + 1e-9 and not attempt.held:
         end(ex, attempt, "overdue")
         ex.rate(attempt, {i: False for i in job.team})
         return
@@ -349,12 +349,15 @@ def _hold_short(ex: Executor, attempt: Attempt, x: float) -> bool:
     if gate.ready(event):
         if attempt.held:  # lean in again, the stall clock from full force
             attempt.held = False
+            if attempt.deadline is not None:  # the wait is not the team's: it does not count
+                attempt.deadline += ex.t - attempt.held_at
             attempt.ref_x, attempt.ref_y = ex.world.box_position(job.box)
             attempt.ref_t = ex.t + ex.settings.accel_time
             _push(ex, attempt, speed)
         return False
     if not attempt.held:
         attempt.held = True
+        attempt.held_at = ex.t
         for i in job.team:
             ex.robots[i].follow(Stand())
     gate.waiting = True

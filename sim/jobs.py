@@ -108,8 +108,10 @@ class Attempt:
     #: step before which a look at this travelling attempt finds nothing new while
     #: its box sleeps (:func:`sim.attempts.advance`)
     idle_until: int = 0
-    #: waiting for the robots' automata (:mod:`sim.gating`) to allow its next event
+    #: waiting for the robots' automata (:mod:`sim.gating`) to allow its next event,
+    #: since ``held_at`` (a held push's delivery deadline moves on by the wait)
     held: bool = False
+    held_at: float = 0.0
 
 
 @dataclass(eq=False)

@@ -291,3 +291,71 @@ def test_a_robot_in_front_of_a_box_goes_around_it() -> None:
     assert route(ex, 0, layout.homes[0], lane=None) == layout.route(  # type: ignore[arg-type]
         (bx - 0.3, by), layout.homes[0], lane=None
     )
+
+
+# ---------------------------------------------------------------- a push waits at the line
+
+_P1 = {("0", "R1 to D1"): "1", ("1", "R1 on D1"): "2", ("0", "D2 to 3"): "a",
+       ("a", "R1 to D1"): "b", ("b", "R1 on D1"): "c", ("1", "D2 to 3"): "b",
+       ("2", "D2 to 3"): "c", ("c", "D1 to 3"): "done"}  # fmt: skip
+_P2 = {("0", "R2 to D2"): "1", ("1", "R2 on D2"): "2", ("2", "D2 to 3"): "done"}
+
+
+def _composition() -> str:
+    """A_S = P1 ‖ P2 as [task.automaton] rows: R1 goes to D1 and pushes whenever it
+    likes, but delivers D1 only after D2 (its E_1 holds ``D2 to 3``)."""
+    own1, own2 = {e for _, e in _P1}, {e for _, e in _P2}
+    rows, todo, seen = [], [("0", "0")], {("0", "0")}
+    while todo:
+        s1, s2 = todo.pop()
+        for e in sorted(own1 | own2):
+            n1 = _P1.get((s1, e)) if e in own1 else s1
+            n2 = _P2.get((s2, e)) if e in own2 else s2
+            if n1 is None or n2 is None:
+                continue
+            rows.append(f'["{s1}.{s2}", "{e}", "{n1}.{n2}"],')
+            if (n1, n2) not in seen:
+                seen.add((n1, n2))
+                todo.append((n1, n2))
+    return "\n".join(rows)
+
+
+def test_a_push_whose_delivery_is_not_allowed_yet_waits_short_of_the_line() -> None:
+    """R1 pushes D1 (0.5 m) long before the slow R2 delivers D2; R1's automaton allows
+    ``D1 to 3`` only after ``D2 to 3``, so the push stops short of x3, waits (no stall)
+    and leans in again once D2 is in."""
+    spec = f"""
+name = "hold"
+[simulation]
+opening = "homologous"
+failures = false
+[[robots]]
+name = "R1"
+thrust = 5.0
+speed = 0.5
+events = ["R1 to D1", "R1 on D1", "D1 to 3", "D2 to 3"]
+[[robots]]
+name = "R2"
+thrust = 5.0
+speed = 0.1
+events = ["R2 to D2", "R2 on D2", "D2 to 3"]
+[[boxes]]
+name = "D1"
+need = 1.0
+distance = 0.5
+[[boxes]]
+name = "D2"
+need = 1.0
+distance = 2.0
+[task.automaton]
+initial = "0.0"
+marked = ["done.done"]
+transitions = [
+{_composition()}
+]
+"""
+    result = simulate(parse_mission(spec), seed=0)
+    assert result.completed and result.accepted, result.reason
+    at = {e: t for t, e in result.trace}
+    assert at["R1 on D1"] + 10.0 < at["D2 to 3"] < at["D1 to 3"]
+    assert [a.result for a in result.attempts] == ["delivered", "delivered"]
