@@ -112,6 +112,8 @@ def timing(args: argparse.Namespace) -> None:
 
 def learning(args: argparse.Namespace) -> None:
     n = args.seeds
+    if n < 1:
+        return
     seeds = range(args.first_seed, args.first_seed + n)
     alloc = [learning_run(s, "calibrated", CHECKPOINTS, commander="allocator") for s in seeds]
     uniform = [learning_run(s, "calibrated", CHECKPOINTS) for s in seeds]
