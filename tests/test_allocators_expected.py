@@ -66,7 +66,7 @@ def test_oracle_uses_the_hidden_reliabilities_and_nobody_else_does(problem, rel)
     state = _state_for(problem)
     plan = allocate(hidden, "oracle", state)
     _check_choices(hidden, plan, np.maximum(rel[: len(problem.robots)], P_FLOOR), DEFAULT_DELAY)
-    for method in sorted(set(METHODS) - {"oracle"}):
+    for method in sorted(set(METHODS) - {"oracle", "clairvoyant"}):  # the two that may read it
         assert allocate(hidden, method, state, seed=1) == allocate(problem, method, state, seed=1)
 
 
