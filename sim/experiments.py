@@ -36,7 +36,7 @@ from sim.comparison import Comparison, MethodRuns, RunRecord
 from sim.variants import UNRELATED, unrelated_reliabilities
 
 if TYPE_CHECKING:
-    from sim.result import SimulationResult
+    from sim.executor.result import SimulationResult
 
 __all__ = [
     "PAPER_NAMES",

@@ -19,8 +19,8 @@ from ltlkit.spec import Mission, load_mission
 from reputation.fleet import merge_state, params_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
-from sim.monitor import task_of
-from sim.result import SimulationResult
+from sim.executor.monitor import task_of
+from sim.executor.result import SimulationResult
 from sim.runner import simulate
 
 __all__ = ["PipelineReport", "run_mission", "ledger_state"]

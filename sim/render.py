@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ltlkit.errors import LtlkitError
-from sim.result import Frame, SimulationResult
+from sim.executor.result import Frame, SimulationResult
 
 if TYPE_CHECKING:
     from PIL.Image import Image

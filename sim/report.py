@@ -1,4 +1,4 @@
-"""Plain-text and JSON views of a :class:`~sim.result.SimulationResult`."""
+"""Plain-text and JSON views of a :class:`~sim.executor.result.SimulationResult`."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ import math
 from typing import Any
 
 from reputation.report import format_table
-from sim.monitor import MonitorVerdict, TraceVerdict
-from sim.result import SimulationResult
+from sim.executor.monitor import MonitorVerdict, TraceVerdict
+from sim.executor.result import SimulationResult
 
 __all__ = ["format_summary", "format_trace", "format_verdict", "result_dict"]
 

@@ -3,7 +3,7 @@
 Pure in the sense the comparisons need: the result depends only on the mission, the
 method, the seed and the optional starting state (no global state, no global random
 generator; pymunk is deterministic for the same sequence of operations), the input
-can be rebuilt in a worker and the :class:`~sim.result.SimulationResult` pickles.
+can be rebuilt in a worker and the :class:`~sim.executor.result.SimulationResult` pickles.
 """
 
 from __future__ import annotations
@@ -21,11 +21,11 @@ from reputation.allocators import METHODS, Assignment, Plan, Problem, make_alloc
 from reputation.fleet import params_from_mission, problem_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
-from sim.executor import Executor
-from sim.gating import Gate
-from sim.layout import Layout, make_layout
-from sim.monitor import task_monitor, task_of
-from sim.result import SimulationResult
+from sim.executor.executor import Executor
+from sim.executor.gating import Gate
+from sim.executor.monitor import task_monitor, task_of
+from sim.executor.result import SimulationResult
+from sim.physics.layout import Layout, make_layout
 from sim.settings import SimSettings, settings_from_mission
 
 __all__ = [
@@ -171,13 +171,13 @@ def prepare(
     max_time:
         The simulated-time limit, s (default: ``[simulation] max_time`` or a bound).
     frame_interval:
-        Record a :class:`~sim.result.Frame` every so many simulated seconds (for
+        Record a :class:`~sim.executor.result.Frame` every so many simulated seconds (for
         :mod:`sim.render`); none by default.
     monitor:
         Check the trace against A_S and each P_i while running (missions with a
         ``[task]``; a task that does not decompose is an error).  A mission whose
         task decomposes is gated either way: each robot acts on its P_i
-        (:mod:`sim.gating`).
+        (:mod:`sim.executor.gating`).
     settings:
         Override the spec's ``[simulation]`` table.
     plan:

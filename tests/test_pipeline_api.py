@@ -49,7 +49,7 @@ def test_a_given_plan_and_check_are_used_not_recomputed(monkeypatch: pytest.Monk
 
 
 def test_run_decomposes_once(monkeypatch: pytest.MonkeyPatch) -> None:
-    import sim.monitor
+    import sim.executor.monitor
     import sim.pipeline
 
     calls = []

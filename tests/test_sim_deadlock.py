@@ -17,8 +17,8 @@ import pytest
 from ltlkit.spec import parse_mission
 from reputation.allocators import METHODS
 from sim import settings_from_mission, simulate
+from sim.executor.jobs import BoxState
 from sim.experiments import build_mission
-from sim.jobs import BoxState
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 
@@ -85,8 +85,8 @@ def test_a_circular_wait_is_broken_by_reallocation() -> None:
     executor finds the cycle, withdraws the job that comes last (Z) as a ``circular
     wait`` and reallocates it; every box is delivered."""
     from reputation.allocators import Assignment
-    from sim.attempts import join
-    from sim.jobs import Source
+    from sim.executor.attempts import join
+    from sim.executor.jobs import Source
     from sim.runner import prepare
 
     ex = prepare(parse_mission(PAIRS, file="pairs.toml"), method="simultaneous", seed=0)

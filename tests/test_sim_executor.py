@@ -1,4 +1,4 @@
-"""sim.executor through sim.simulate: breakdowns, deadlines, forwards, lanes, the ledger,
+"""sim.executor.executor through sim.simulate: breakdowns, deadlines, forwards, lanes, the ledger,
 bad input.  Small missions written inline; each runs in well under a second."""
 
 from __future__ import annotations

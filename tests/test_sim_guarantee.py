@@ -19,7 +19,7 @@ from ltlkit.cli import main
 from ltlkit.decomposition import DecompositionReport, decompose
 from ltlkit.spec import Mission, parse_mission
 from sim import simulate
-from sim.monitor import check_trace, task_monitor, task_of
+from sim.executor.monitor import check_trace, task_monitor, task_of
 from sim.report import format_summary
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
@@ -246,7 +246,7 @@ def test_the_greedy_round_that_stalled_on_the_coalition_box_completes() -> None:
 def test_a_push_turns_at_most_15_degrees_towards_its_lane() -> None:
     import math
 
-    from sim.behaviours import aim
+    from sim.physics.behaviours import aim
 
     dx, dy = aim(21.035, 0.939, 21.375, 1.125)  # the box of the round above
     assert math.degrees(math.atan2(dy, dx)) == pytest.approx(15.0)
@@ -267,19 +267,17 @@ class _World:
 
 
 def test_a_robot_in_front_of_a_box_goes_around_it() -> None:
-    from types import SimpleNamespace
-
-    from sim.layout import make_layout
-    from sim.routes import route
+    from sim.physics.layout import make_layout
+    from sim.physics.routes import route
     from sim.settings import SimSettings
 
     mission = parse_mission((SPECS / "two_robots_order.toml").read_text())
     layout = make_layout(mission.robots, mission.boxes, [1.0, 1.0, 1.0], SimSettings())
     bx, by = layout.x3 - 0.09, layout.lanes[0]
-    ex = SimpleNamespace(layout=layout, world=_World((bx + 0.175, by), (bx, by)))
-    points = route(ex, 0, layout.homes[0], lane=None)  # type: ignore[arg-type]
+    world = _World((bx + 0.175, by), (bx, by))
+    points = route(layout, world, 0, layout.homes[0], lane=None)  # type: ignore[arg-type]
     half = layout.box_size / 2 + layout.robot_radius
-    x, y = ex.world.robot
+    x, y = world.robot
     for px, py in points[:2]:  # sideways, then back past the rear face, clear of the box
         assert abs(py - by) > half
         for t in (0.25, 0.5, 0.75, 1.0):
@@ -287,8 +285,8 @@ def test_a_robot_in_front_of_a_box_goes_around_it() -> None:
             assert abs(qx - bx) >= half - 1e-9 or abs(qy - by) >= half - 1e-9
         x, y = px, py
     assert points[1][0] < bx - layout.box_size / 2
-    ex.world = _World((bx - 0.3, by), (bx, by))  # behind it: the layout's way
-    assert route(ex, 0, layout.homes[0], lane=None) == layout.route(  # type: ignore[arg-type]
+    world = _World((bx - 0.3, by), (bx, by))  # behind it: the layout's way
+    assert route(layout, world, 0, layout.homes[0], lane=None) == layout.route(  # type: ignore[arg-type]
         (bx - 0.3, by), layout.homes[0], lane=None
     )
 

@@ -1,4 +1,4 @@
-"""sim.monitor: traces against A_S (Figure 3, rebuilt) and the robots' P_i, step by step."""
+"""The monitor: traces against A_S (Figure 3, rebuilt) and the robots' P_i, step by step."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 
 from ltlkit.errors import LtlkitError
 from ltlkit.spec import load_mission, parse_mission
-from sim.monitor import TaskMonitor, check_trace, task_monitor, task_of
+from sim.executor.monitor import TaskMonitor, check_trace, task_monitor, task_of
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 

@@ -11,13 +11,13 @@ from pathlib import Path
 
 import pytest
 
-import sim.attempts
+import sim.executor.attempts
 from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
-from sim.behaviours import Travel
-from sim.layout import make_layout
+from sim.physics.behaviours import Travel
+from sim.physics.layout import make_layout
+from sim.physics.world import World
 from sim.settings import SimSettings
-from sim.world import World
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 
@@ -102,5 +102,5 @@ def test_coasting_and_idle_attempts_change_no_run(
     fast = fingerprint(spec, method, seed)
     assert sum(coasted) > 1000  # the shortcut was taken
     monkeypatch.setattr(Travel, "cruise_steps", lambda self, world, i: 0)
-    monkeypatch.setattr(sim.attempts, "_idle", lambda ex, attempt: None)
+    monkeypatch.setattr(sim.executor.attempts, "_idle", lambda ex, attempt: None)
     assert fingerprint(spec, method, seed) == fast

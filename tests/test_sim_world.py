@@ -1,4 +1,4 @@
-"""The physics of sim.world: the moving condition comes out of the constraint solver.
+"""The physics of sim.physics.world: the moving condition comes out of the constraint solver.
 
 Seed §4.1: "The moving condition is that the thrust provided by the robot is greater
 than the needed thrust of the box."  Each test docks real robots behind a real box
@@ -13,10 +13,10 @@ from typing import NamedTuple
 import pytest
 
 from ltlkit.spec import BoxSpec, RobotSpec
-from sim.behaviours import Dock, Push, offsets, place
-from sim.layout import make_layout
+from sim.physics.behaviours import Dock, Push, offsets, place
+from sim.physics.layout import make_layout
+from sim.physics.world import World
 from sim.settings import SimSettings
-from sim.world import World
 
 #: How far a box may settle when it cannot be moved: 2 mm, under 1 % of its side.
 HOLD = 0.002

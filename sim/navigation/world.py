@@ -2,7 +2,7 @@
 (no gravity) with the workspace's regions as circles at their centres and its moves as
 straight lanes between them.
 
-Robots are the discs of :mod:`sim.bodies` (pymunk's tank example: a dynamic disc
+Robots are the discs of :mod:`sim.physics.bodies` (pymunk's tank example: a dynamic disc
 dragged by a kinematic control body through a pivot and a gear joint, capped at the
 drive's thrust), so two robots that meet collide for real.  Each robot also carries a
 *sensor* disc (no physical response): pymunk reports when two sensors start and stop
@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 import pymunk
 
 from ltlkit.planning.workspace import Workspace
-from sim.bodies import ROBOT_TYPE, RobotParts, add_robot, new_space
 from sim.navigation.settings import REGION_CAP, NavSettings
+from sim.physics.bodies import ROBOT_TYPE, RobotParts, add_robot, new_space
 from sim.settings import SimSettings
 
 __all__ = ["World", "build_world", "region_radius", "start_slots", "Point"]

@@ -4,7 +4,7 @@ noticing touches and updating the attempts and robots after it.
 Before the step, :func:`drive_movers` asks each moving robot's behaviour for a
 velocity and drives it.  A robot that travels at its speed cap in a steady state,
 touching nothing, *coasts*: it is not asked again until the step its behaviour
-names (:meth:`sim.behaviours.Travel.cruise_steps`), kept in ``ex.coasting`` and the
+names (:meth:`sim.physics.behaviours.Travel.cruise_steps`), kept in ``ex.coasting`` and the
 heap ``ex.wakes``; :func:`notice_touches` ends coasting (and an attempt's idling) at
 any touch.  After the step, :func:`after_step` advances the attempts, watches loose
 boxes, brings robots home and parks those at rest (docs/simulation.md, "Speed").
@@ -15,12 +15,12 @@ from __future__ import annotations
 import heapq
 from typing import TYPE_CHECKING
 
-from sim.attempts import advance, watch_boxes
-from sim.behaviours import Stand, Travel
-from sim.jobs import Phase
+from sim.executor.attempts import advance, watch_boxes
+from sim.executor.jobs import Phase
+from sim.physics.behaviours import Stand, Travel
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
 

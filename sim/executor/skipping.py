@@ -13,11 +13,11 @@ import math
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from sim.jobs import Phase
-from sim.result import Frame
+from sim.executor.jobs import Phase
+from sim.executor.result import Frame
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["frame", "at_rest", "skip"]
 

@@ -1,6 +1,6 @@
 """A robot's way out from in front of a box: around it, not through it.
 
-:meth:`sim.layout.Layout.route` steps back from where a robot stands and leaves
+:meth:`sim.physics.layout.Layout.route` steps back from where a robot stands and leaves
 area 2 along a corridor.  That is right behind a box or between lanes, but a robot
 that has slid past a box's corner during a failed push stands *in front of* it
 (between the box and area 3), and its way back runs into the box: it presses the
@@ -17,7 +17,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.physics.layout import Layout
+    from sim.physics.world import World
 
 __all__ = ["CLEARANCE", "route"]
 
@@ -27,11 +28,11 @@ Point = tuple[float, float]
 CLEARANCE = 0.03
 
 
-def route(ex: Executor, i: int, target: Point, *, lane: int | None) -> list[Point]:
+def route(
+    layout: Layout, world: World, i: int, target: Point, *, lane: int | None
+) -> list[Point]:
     """Waypoints for robot i to ``target`` (``lane``: as :meth:`Layout.route`), around
     the box whose front the robot stands at, if any."""
-    layout = ex.layout
-    world = ex.world
     start = world.robot_position(i)
     x, y = start
     half = layout.box_size / 2

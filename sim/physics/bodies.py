@@ -1,13 +1,13 @@
-"""Building the pymunk world of :mod:`sim.world`: its space, the robots' and boxes'
+"""Building the pymunk world of :mod:`sim.physics.world`: its space, the robots' and boxes'
 bodies and joints, and the collision handlers that report touches.
 
 A robot is a dynamic disc that follows a kinematic control body through a pivot and a
 gear joint (``max_bias`` 0: on velocities only), capped at its thrust; a second pair of
 joints to the floor (``space.static_body``), built here and used by
-:meth:`sim.drive.Drive.park`, holds it when it is parked.  A box is a dynamic square
+:meth:`sim.physics.drive.Drive.park`, holds it when it is parked.  A box is a dynamic square
 tied to the floor the same way, for friction: the pivot's cap is its need, the gear's
 need × :data:`FRICTION_ARM` × side.  Robots go into the space at once; boxes only when
-they are put down (:meth:`sim.world.World.place_box`).
+they are put down (:meth:`sim.physics.world.World.place_box`).
 """
 
 from __future__ import annotations

@@ -26,7 +26,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from ltlkit.automata.automaton import Automaton
-from sim import events as ev
+from sim.executor import events as ev
 
 __all__ = ["Gate", "box_of_event"]
 

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 from reputation.allocators import Plan
 from reputation.state import ReputationState
-from sim.layout import Layout
-from sim.monitor import MonitorVerdict
+from sim.executor.monitor import MonitorVerdict
+from sim.physics.layout import Layout
 
 __all__ = ["AttemptRecord", "TaskOutcome", "RobotOutcome", "Frame", "SimulationResult"]
 
@@ -66,7 +66,7 @@ class RobotOutcome:
 class Frame:
     """The world at ``time``: robot positions and boxes' (x, y, angle), None if absent;
     ``links``: (robot, box, phase) of every robot working on a box (phase ``travel``,
-    ``dock`` or ``push``, :class:`sim.jobs.Phase`); ``broken``: robots broken down."""
+    ``dock`` or ``push``, :class:`sim.executor.jobs.Phase`); ``broken``: robots broken down."""
 
     time: float
     robots: tuple[Point, ...]

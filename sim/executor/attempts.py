@@ -1,6 +1,6 @@
 """The attempt state machine: a team takes a job up, travels, docks, pushes, ends.
 
-Phases (:class:`sim.jobs.Phase`) and their ends, checked once per physics step by
+Phases (:class:`sim.executor.jobs.Phase`) and their ends, checked once per physics step by
 :func:`advance` (docs/simulation.md, "Attempts"):
 
 - ``TRAVEL``: each member goes to its place behind the box (or, while the box waits
@@ -13,7 +13,7 @@ Phases (:class:`sim.jobs.Phase`) and their ends, checked once per physics step b
   ``stall_time`` at full force: ``stalled`` (no one's fault), or ``broke down`` if
   a member broke down on the way.  Past the delivery deadline: ``overdue``.
 
-An ended attempt that did not deliver is forwarded (:mod:`sim.forwarding`).
+An ended attempt that did not deliver is forwarded (:mod:`sim.executor.forwarding`).
 """
 
 from __future__ import annotations
@@ -21,14 +21,14 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from sim import events as ev
-from sim.behaviours import Dock, Push, Stand, Travel, offsets, place
-from sim.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
-from sim.result import AttemptRecord
-from sim.routes import route
+from sim.executor import events as ev
+from sim.executor.jobs import Attempt, BoxState, Job, Phase, RobotState, Source
+from sim.executor.result import AttemptRecord
+from sim.physics.behaviours import Dock, Push, Stand, Travel, offsets, place
+from sim.physics.routes import route
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["DOCK_LIMIT", "join", "go_home", "stand_by", "advance", "end", "suspend", "withdraw"]
 
@@ -81,7 +81,7 @@ def _head_for(ex: Executor, robot: RobotState, job: Job) -> None:
         target = place(ex.world, ex.layout, k, job.attempt.offsets[robot.index])
     else:
         target = ex.layout.waiting_place(lane, robot.index)
-    points = route(ex, robot.index, target, lane=lane)
+    points = route(ex.layout, ex.world, robot.index, target, lane=lane)
     robot.follow(Travel(points, robot.speed, _brake(ex, robot)))
 
 
@@ -106,9 +106,8 @@ def _brake(ex: Executor, robot: RobotState) -> float:
 def go_home(ex: Executor, robot: RobotState) -> None:
     if robot.going_home or robot.at_home:
         return
-    robot.follow(
-        Travel(route(ex, robot.index, robot.home, lane=None), robot.speed, _brake(ex, robot))
-    )
+    points = route(ex.layout, ex.world, robot.index, robot.home, lane=None)
+    robot.follow(Travel(points, robot.speed, _brake(ex, robot)))
     robot.going_home = True
     robot.standby = None
 
@@ -118,7 +117,8 @@ def stand_by(ex: Executor, robot: RobotState, lane: int) -> None:
     if robot.standby == lane:
         return
     target = ex.layout.waiting_place(lane, robot.index)
-    robot.follow(Travel(route(ex, robot.index, target, lane=None), robot.speed, _brake(ex, robot)))
+    points = route(ex.layout, ex.world, robot.index, target, lane=None)
+    robot.follow(Travel(points, robot.speed, _brake(ex, robot)))
     robot.standby = lane
     robot.going_home = False
     robot.at_home = False
@@ -322,7 +322,7 @@ def advance(ex: Executor, attempt: Attempt) -> None:
 
 
 def _ready(ex: Executor, attempt: Attempt, event: str) -> bool:
-    """May ``event`` happen now (:meth:`sim.gating.Gate.ready`)?  If not, the attempt
+    """May ``event`` happen now (:meth:`sim.executor.gating.Gate.ready`)?  If not, the attempt
     is held: it waits where it is, and the dock limit does not run."""
     gate = ex.gate
     ready = gate is None or gate.ready(event)

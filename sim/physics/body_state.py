@@ -1,11 +1,11 @@
 """The bodies' state, read once per physics step, and the lookups in it.
 
-:class:`BodyState` is the base of :class:`sim.world.World`.  :meth:`BodyState.refresh`
+:class:`BodyState` is the base of :class:`sim.physics.world.World`.  :meth:`BodyState.refresh`
 reads every body's angle, position and velocity with one call of pymunk's batch API
 and keeps the result as a view of pymunk's buffer (floats are made only where they
 are read); the index of each robot and box in it is rebuilt only when the bodies'
 order changes (a body added, removed, asleep or woken).  A box out of the solver
-(dozing, :meth:`sim.world.World.doze`) is not in the buffer: its pose is kept here
+(dozing, :meth:`sim.physics.world.World.doze`) is not in the buffer: its pose is kept here
 and it is at rest.
 """
 

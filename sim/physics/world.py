@@ -21,17 +21,17 @@ the drive curve: with a constant cap, a push of exactly the need is neutral (any
 velocity a contact or the solver's residual leaves is kept for ever, and a 2 N robot
 drags a 2 N box along); with the curve, any motion at equality lowers the drive below
 the need and the box returns to rest.  With the behaviours' gentle docking and
-leaning in (:mod:`sim.behaviours`), equality holds a box within a millimetre.  The
+leaning in (:mod:`sim.physics.behaviours`), equality holds a box within a millimetre.  The
 tests check both sides of the threshold.
 
 Robots collide with boxes and with each other (frictionless discs: robots that
 meet slide past each other or stop, pressed by at most their thrust; see
-:mod:`sim.layout` for the routes and the places where robots wait, which keep them
+:mod:`sim.physics.layout` for the routes and the places where robots wait, which keep them
 out of each other's way).  The world keeps no global state; :meth:`World.step`
 advances by the fixed dt.
 
-Split by job: :mod:`sim.bodies` builds the space and the bodies,
-:mod:`sim.body_state` reads the bodies' state once per step, :mod:`sim.drive` drives
+Split by job: :mod:`sim.physics.bodies` builds the space and the bodies,
+:mod:`sim.physics.body_state` reads the bodies' state once per step, :mod:`sim.physics.drive` drives
 and parks the robots.  This module keeps the world: the boxes on the floor (put down,
 taken away, dozing), the contacts, and the step.
 """
@@ -43,9 +43,9 @@ from collections.abc import Sequence
 
 import pymunk
 
-from sim.bodies import BoxParts, add_robot, new_box, new_space, report_touches
-from sim.drive import Drive
-from sim.layout import Layout
+from sim.physics.bodies import BoxParts, add_robot, new_box, new_space, report_touches
+from sim.physics.drive import Drive
+from sim.physics.layout import Layout
 from sim.settings import SimSettings
 
 __all__ = ["World"]

@@ -1,10 +1,10 @@
 """The executor's housekeeping: what it does when something has changed or is due.
 
-Run by :meth:`sim.executor.Executor.run` at the start, after a step that made the run
+Run by :meth:`sim.executor.executor.Executor.run` at the start, after a step that made the run
 *dirty* (a job added or dropped, an attempt ended, a box delivered) and when the
 clock reaches ``next_check`` (a job's start, a deadline).  In this order: withdraw
-overdue jobs, put boxes down in clear lanes (:mod:`sim.lanes`), let idle boxes doze,
-break deadlocks and forward tasks (:mod:`sim.forwarding`), dispatch the robots
+overdue jobs, put boxes down in clear lanes (:mod:`sim.executor.lanes`), let idle boxes doze,
+break deadlocks and forward tasks (:mod:`sim.executor.forwarding`), dispatch the robots
 without an attempt, and work out the next time something is due.
 """
 
@@ -13,12 +13,12 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from sim.attempts import advance, go_home, join, stand_by
-from sim.jobs import Phase
-from sim.lanes import place_boxes
+from sim.executor.attempts import advance, go_home, join, stand_by
+from sim.executor.jobs import Phase
+from sim.executor.lanes import place_boxes
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["housekeep", "dispatch", "doze_idle_boxes"]
 
@@ -50,7 +50,7 @@ def housekeep(ex: Executor) -> None:
 
 def dispatch(ex: Executor) -> None:
     """Every robot without an attempt takes the first job of its queue that is due,
-    whose box is in the world and that its automaton allows (:mod:`sim.gating`); a
+    whose box is in the world and that its automaton allows (:mod:`sim.executor.gating`); a
     robot whose due jobs all wait for their lanes stands by near the first one's lane,
     one with nothing due (or allowed) goes home.  So a robot never waits on a box that
     a lane holds back (docs/simulation.md)."""
@@ -81,7 +81,7 @@ def dispatch(ex: Executor) -> None:
 
 def doze_idle_boxes(ex: Executor) -> None:
     """Boxes at rest that no attempt works on leave the solver (docs/simulation.md,
-    "Speed"); :func:`sim.attempts.join` wakes a box when a team takes it up."""
+    "Speed"); :func:`sim.executor.attempts.join` wakes a box when a team takes it up."""
     world = ex.world
     busy = {a.job.box for a in ex.attempts}
     floor = ex.floor

@@ -1,16 +1,16 @@
 """Result assembly: the executor's state at the end of a run as a
-:class:`~sim.result.SimulationResult` (docs/simulation.md, "Results")."""
+:class:`~sim.executor.result.SimulationResult` (docs/simulation.md, "Results")."""
 
 from __future__ import annotations
 
 import math
 from typing import TYPE_CHECKING
 
-from sim.jobs import BoxState
-from sim.result import RobotOutcome, SimulationResult, TaskOutcome
+from sim.executor.jobs import BoxState
+from sim.executor.result import RobotOutcome, SimulationResult, TaskOutcome
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["assemble"]
 

@@ -12,10 +12,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from sim.jobs import BoxState
+from sim.executor.jobs import BoxState
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["next_box", "place_boxes"]
 

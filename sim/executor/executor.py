@@ -1,23 +1,24 @@
 """The executor: a plan becomes behaviours, the physics happens, events are emitted.
 
 Seed §4.1 and §2; docs/simulation.md, "The executor".  Each task (box) of the plan
-is a *job* for its team (:mod:`sim.jobs`); each robot keeps a queue of its jobs and
-takes the first once the job's planned start (the method's issue time, t_b, or the
-team's expected availability) has come.  The team works through an attempt
-(:mod:`sim.attempts`: travel, dock, push), then goes on to its next job or returns
-home to area 1 and waits.  Events (:mod:`sim.events`) are emitted at the physics
-step at which their condition holds, with its time.
+is a *job* for its team (:mod:`sim.executor.jobs`); each robot keeps a queue of its
+jobs and takes the first once the job's planned start (the method's issue time, t_b,
+or the team's expected availability) has come.  The team works through an attempt
+(:mod:`sim.executor.attempts`: travel, dock, push), then goes on to its next job or
+returns home to area 1 and waits.  Events (:mod:`sim.executor.events`) are emitted
+at the physics step at which their condition holds, with its time.
 
-Split by job: :mod:`sim.attempts` (the attempt state machine), :mod:`sim.forwarding`
-(reallocating failed and withdrawn tasks, breaking deadlocks), :mod:`sim.rating`
-(who rates whom), :mod:`sim.assembly` (the result), :mod:`sim.housekeeping` (what is
-done when something changed or is due: boxes put down, dispatching),
-:mod:`sim.stepping` (driving and coasting before a step, parking after it),
-:mod:`sim.skipping` (jumping over the steps at which nothing happens; the frames).
-This module keeps the run: the jobs and the queues, the boxes' states in their
-lanes, the events and ratings, and the step loop.
+Split by job: :mod:`sim.executor.attempts` (the attempt state machine),
+:mod:`sim.executor.forwarding` (reallocating failed and withdrawn tasks, breaking
+deadlocks), :mod:`sim.executor.rating` (who rates whom), :mod:`sim.executor.assembly`
+(the result), :mod:`sim.executor.housekeeping` (what is done when something changed
+or is due: boxes put down, dispatching), :mod:`sim.executor.stepping` (driving and
+coasting before a step, parking after it), :mod:`sim.executor.skipping` (jumping over
+the steps at which nothing happens; the frames).  This module keeps the run: the
+jobs and the queues, the boxes' states in their lanes, the events and ratings, and
+the step loop.
 
-Boxes wait for their lanes as :mod:`sim.lanes` says.
+Boxes wait for their lanes as :mod:`sim.executor.lanes` says.
 
 The executor keeps its state in one object per run; randomness comes only from
 ``random.Random`` streams seeded from the run's seed.
@@ -31,20 +32,20 @@ from ltlkit.spec import Mission
 from reputation.allocators import Allocator, Assignment, Plan, Problem
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
-from sim import events as ev
-from sim.assembly import assemble
-from sim.forwarding import Forwarding
-from sim.gating import Gate
-from sim.housekeeping import housekeep
-from sim.jobs import Attempt, BoxState, Job, RobotState, Source
-from sim.layout import Layout
-from sim.monitor import TaskMonitor
-from sim.rating import rate
-from sim.result import AttemptRecord, Frame, SimulationResult
+from sim.executor import events as ev
+from sim.executor.assembly import assemble
+from sim.executor.forwarding import Forwarding
+from sim.executor.gating import Gate
+from sim.executor.housekeeping import housekeep
+from sim.executor.jobs import Attempt, BoxState, Job, RobotState, Source
+from sim.executor.monitor import TaskMonitor
+from sim.executor.rating import rate
+from sim.executor.result import AttemptRecord, Frame, SimulationResult
+from sim.executor.skipping import at_rest, frame, skip
+from sim.executor.stepping import after_step, drive_movers, notice_touches
+from sim.physics.layout import Layout
+from sim.physics.world import World
 from sim.settings import SimSettings
-from sim.skipping import at_rest, frame, skip
-from sim.stepping import after_step, drive_movers, notice_touches
-from sim.world import World
 
 __all__ = ["Executor"]
 
@@ -86,7 +87,7 @@ class Executor:
         self.max_time = max_time
         self.ledger = ledger
         self.monitor = monitor
-        #: the robots' automata (sim.gating): None when the mission is not gated
+        #: the robots' automata (sim.executor.gating): None when the mission is not gated
         self.gate = gate
         #: why the run stopped before it was settled (None: it did not stop early)
         self.stopped: str | None = None
@@ -110,7 +111,7 @@ class Executor:
         #: the robots driven every step (their indices; see RobotState.moving)
         self.movers: set[int] = set()
         #: the movers that coast, and when each is asked again: (step, robot), a heap
-        #: (sim.stepping)
+        #: (sim.executor.stepping)
         self.coasting: set[int] = set()
         self.wakes: list[tuple[int, int]] = []
         self.robots = [
@@ -147,7 +148,7 @@ class Executor:
         self.lanes: dict[int, list[int]] = {}
         for k in range(m):
             self.lanes.setdefault(layout.lane_of[k], []).append(k)
-        #: the box in the world of each lane that has one (sim.lanes: at most one)
+        #: the box in the world of each lane that has one (sim.executor.lanes: at most one)
         self.floor: dict[int, int] = {}
         self.successes = 0
         self.failures = 0
@@ -243,7 +244,7 @@ class Executor:
         return out
 
     def allowed(self, job: Job, robot: RobotState) -> bool:
-        """May ``robot`` take ``job`` up (sim.gating; always, for an ungated mission)?"""
+        """May ``robot`` take ``job`` up (sim.executor.gating; always, for an ungated mission)?"""
         gate = self.gate
         if gate is None or gate.job_allowed(self.job_events(job, robot), job.team):
             return True
@@ -254,7 +255,7 @@ class Executor:
         return ev.team_label([self.names[i] for i in job.team])
 
     def rate(self, attempt: Attempt, ok: dict[int, bool]) -> None:
-        """Rate the attempt's members (:func:`sim.rating.rate`)."""
+        """Rate the attempt's members (:func:`sim.executor.rating.rate`)."""
         self.state = rate(
             self.state,
             commander=self.commander,

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from reputation.allocators import Assignment
-from sim.behaviours import Behaviour, Stand
+from sim.physics.behaviours import Behaviour, Stand
 
 __all__ = ["Phase", "BoxState", "Source", "RESULTS", "Job", "Attempt", "RobotState"]
 
@@ -44,7 +44,7 @@ class Source(Enum):
     FORWARD = "forward"
 
 
-#: How an attempt can end (:class:`sim.result.AttemptRecord`'s ``result``).
+#: How an attempt can end (:class:`sim.executor.result.AttemptRecord`'s ``result``).
 RESULTS = (
     "delivered",
     "stalled",
@@ -106,9 +106,9 @@ class Attempt:
     #: where the box was when the members' places were last computed
     placed_at: tuple[float, float] | None = None
     #: step before which a look at this travelling attempt finds nothing new while
-    #: its box sleeps (:func:`sim.attempts.advance`)
+    #: its box sleeps (:func:`sim.executor.attempts.advance`)
     idle_until: int = 0
-    #: waiting for the robots' automata (:mod:`sim.gating`) to allow its next event,
+    #: waiting for the robots' automata (:mod:`sim.executor.gating`) to allow its next event,
     #: since ``held_at`` (a held push's delivery deadline moves on by the wait)
     held: bool = False
     held_at: float = 0.0

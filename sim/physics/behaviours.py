@@ -1,8 +1,8 @@
 """Robot behaviours (seed §4.1): go to a box, dock, push it to area 3, return, wait.
 
 A behaviour turns the world's state into the velocity the robot asks of its control
-body (:meth:`sim.world.World.drive` caps it at the robot's speed and acceleration;
-the physics caps the force at its thrust).  The executor (:mod:`sim.executor`)
+body (:meth:`sim.physics.world.World.drive` caps it at the robot's speed and acceleration;
+the physics caps the force at its thrust).  The executor (:mod:`sim.executor.executor`)
 decides which behaviour each robot follows; behaviours only steer.
 
 The geometry of pushing: box b is pushed towards its goal beyond x3 in its lane
@@ -22,9 +22,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from sim.drive import NO_OP
-from sim.layout import Layout
-from sim.world import World
+from sim.physics.drive import NO_OP
+from sim.physics.layout import Layout
+from sim.physics.world import World
 
 __all__ = [
     "Behaviour",
@@ -150,7 +150,7 @@ class Travel:
         (:meth:`World.drive`).  The robot goes at its command c, on a line that misses
         the point by ``miss``; at distance d the request, speed × (the unit vector to
         the point), differs from c by f × (speed × miss / d + |speed - |c||) in L1
-        (f = |ĉx| + |ĉy|), which is written once over :data:`~sim.drive.NO_OP`: the
+        (f = |ĉx| + |ĉy|), which is written once over :data:`~sim.physics.drive.NO_OP`: the
         robot coasts while that stays under 0.9 × NO_OP, with ``miss`` widened by
         what the velocity's and the positions' rounding can add on the way."""
         if self.ahead <= 0.0:

@@ -1,6 +1,6 @@
 """The robots' drive: commanding a robot's velocity and force, and parking it.
 
-:class:`Drive` (a base of :class:`sim.world.World`) writes a robot's command to its
+:class:`Drive` (a base of :class:`sim.physics.world.World`) writes a robot's command to its
 control body: the velocity capped at its speed and at most one step of its
 acceleration away from its actual velocity, the force on the motor's line (from the
 thrust at rest to 0 at ``no_load`` × its speed).  Writes within :data:`NO_OP` of the
@@ -16,8 +16,8 @@ from collections.abc import Callable, Sequence
 
 import pymunk
 
-from sim.bodies import RobotParts
-from sim.body_state import BodyState
+from sim.physics.bodies import RobotParts
+from sim.physics.body_state import BodyState
 from sim.settings import SimSettings
 
 __all__ = ["Drive", "NO_OP"]

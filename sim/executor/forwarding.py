@@ -12,7 +12,7 @@ robot it counts on at once leaves the planned task it is doing (§4.1: R3 leaves
 to help with D2), to resume it after.
 
 Deadlock.  A robot takes up only jobs whose box is in the world
-(:mod:`sim.executor`), so it never waits on a lane; it can wait for the members of
+(:mod:`sim.executor.executor`), so it never waits on a lane; it can wait for the members of
 its team.  :meth:`Forwarding.find_cycle` looks for a circular wait among the
 attempts (a team waiting for a member held by an attempt that waits for it, or
 longer chains): the cycle is broken by withdrawing the job in it that comes last,
@@ -29,12 +29,12 @@ from typing import TYPE_CHECKING
 
 from reputation.allocators import Assignment, Plan
 from reputation.periodic import reallocate
-from sim import events as ev
-from sim.attempts import suspend, withdraw
-from sim.jobs import Attempt, Job, Phase, Source
+from sim.executor import events as ev
+from sim.executor.attempts import suspend, withdraw
+from sim.executor.jobs import Attempt, Job, Phase, Source
 
 if TYPE_CHECKING:
-    from sim.executor import Executor
+    from sim.executor.executor import Executor
 
 __all__ = ["Forwarding"]
 
