@@ -78,7 +78,10 @@ def test_an_overdue_task_is_withdrawn_and_finally_given_up() -> None:
     take 15 s, more than three windows of 1 s, so every attempt is withdrawn at its
     deadline and the task reallocated, until the attempts run out."""
     box = ONE_BOX.replace("distance = 1.0", "distance = 3.0")
-    extra = "[allocation]\nwindow = 1.0\n[simulation]\nmax_attempts = 3\nfailures = false\n"
+    extra = (
+        '[allocation]\nmethod = "reputation"\nwindow = 1.0\n'
+        "[simulation]\nmax_attempts = 3\nfailures = false\n"
+    )
     r = simulate(mission(TWO, box, extra), seed=0)
     assert [a.result for a in r.attempts] == ["overdue"] * 3
     for a in r.attempts:
@@ -86,8 +89,8 @@ def test_an_overdue_task_is_withdrawn_and_finally_given_up() -> None:
     assert r.undone == ("X",) and not r.completed and math.isinf(r.completion_time)
     assert r.reallocations == 2 and r.events()[-1] == "r"
     # A (highest Ω) allocates: the attempts alternate A, B, A (away from the team that
-    # failed); A rates B's overdue attempt a failure, and B (A's fleet: no groups) rates
-    # A's two solo attempts (reputation.observers)
+    # failed); A rates B's overdue attempt a failure, and B (A's successor) rates A's
+    # two solo attempts (reputation.observers)
     assert [a.team for a in r.attempts] == [("A",), ("B",), ("A",)]
     assert r.state.rounds == 3 and r.state.drm[0, 1] == pytest.approx(0.5 - 0.05)
     assert r.state.drm[1, 0] == pytest.approx(0.5 - 2 * 0.05)

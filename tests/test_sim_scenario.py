@@ -86,8 +86,8 @@ def test_the_events_happen_when_the_physics_says(run) -> None:
 
 def test_outcomes_update_the_reputation_state(mission, run) -> None:
     """R2 (the allocating robot) rates R1 and R3 after D2 and R3 after D3; R1 and R3
-    rate each other; R2, alone on D1, is rated by its group (R1 and R3,
-    reputation.collaboration_outcomes); capability stalls are forwards, not failures
+    rate each other; R2, alone on D1, is rated by its successor alone (R3, the highest
+    Ω after it: reputation.collaboration_outcomes); capability stalls are forwards, not failures
     (+0.01 each, §4.1)."""
     names = run.state.robots
     i = {n: names.index(n) for n in names}
@@ -97,7 +97,6 @@ def test_outcomes_update_the_reputation_state(mission, run) -> None:
     expected[i["R2"], i["R3"]] += 0.02
     expected[i["R1"], i["R3"]] += 0.01
     expected[i["R3"], i["R1"]] += 0.01
-    expected[i["R1"], i["R2"]] += 0.01
     expected[i["R3"], i["R2"]] += 0.01
     assert np.allclose(run.state.drm, expected)
     assert run.state.rounds == 3
