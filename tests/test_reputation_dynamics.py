@@ -259,37 +259,39 @@ def _share(values, bound=0.8):
 
 
 def test_calibrated_learns_the_ranking():
-    """Issue 9's learning property, asserted as far as it truly holds.
+    """The learning property, asserted as far as it truly holds.
 
-    Measured over seeds 0-999 (docs/reputation.md, ``bench/allocate.py --seeds 1000``),
-    after 300 outcomes: the calibrated Γ has ρ ≥ 0.8 in 89.4 % of seeds (95 % interval
-    87.3-91.2 %), short of the issue's 90 %; the ideal estimator of the same outcomes
-    (each robot's posterior mean of its own outcomes) in 99.8 % (99.3-99.9 %).  So the
-    outcomes carry enough information and the dynamics loses some (docs: a solo
-    commander's outcome weighs six times in the mean over raters).
+    Measured over seeds 0-999 (docs/reputation.md, ``bench/allocate.py``), after 300
+    outcomes with a commander drawn per outcome: the mean Γ over raters has ρ ≥ 0.8 in
+    97.8 % of seeds (95 % interval 96.7-98.5 %), Γ(c, ·) of the allocating robot, the
+    ranking allocation uses, in 78.2 % (75.5-80.6 %), short of the 90 % aimed at; the
+    ideal estimator of the same outcomes in 99.8 % (99.3-99.9 %).
 
     On seeds 0-199 this asserts what holds of any block of 200 seeds, not of a lucky
-    one: Γ reaches 0.8 in at least 80 % of them (were the rate the interval's lower
-    end, 87.3 %, a block would fall below 80 % with probability 0.13 %), the ideal in
-    at least 95 % (below with probability < 1e-6); and the median of Γ's ρ grows with
-    the number of outcomes."""
+    one: the mean Γ reaches 0.8 in at least 90 % of them, Γ(c, ·) in at least 68 % (were
+    the rate the interval's lower end, 75.5 %, a block would fall below 68 % with
+    probability 0.7 %), the ideal in at least 95 %; and the medians grow with the number
+    of outcomes."""
     runs = [learning_run(seed, "calibrated") for seed in range(200)]
     gamma = {k: [r[k].gamma for r in runs] for k in (50, 100, 300)}
     ideal = [r[300].ideal for r in runs]
-    assert _share(gamma[300]) >= 0.8
+    assert _share(gamma[300]) >= 0.9
+    assert _share([r[300].row for r in runs]) >= 0.68
     assert _share(ideal) >= 0.95
     medians = [np.median(np.nan_to_num(gamma[k])) for k in (50, 100, 300)]
     assert medians[0] < medians[1] < medians[2]
+    rows = [np.median(np.nan_to_num([r[k].row for r in runs])) for k in (50, 100, 300)]
+    assert rows[0] < rows[1] < rows[2]
 
 
-def test_with_one_rater_per_outcome_the_target_is_met():
-    """The diagnosis of docs/reputation.md: the same outcomes, but a solo commander's
-    rated by one other robot instead of its whole group, reach the issue's target
-    (seeds 0-999: ρ ≥ 0.8 in 97.7 % of seeds, 95 % interval 96.6-98.5 %).
-    Asserted on seeds 0-99 with the bound 90 % (were the rate 95 %, a block of 100
-    would fall below it with probability 1.1 %; at 96.6 %, 0.06 %)."""
-    runs = [learning_run(seed, solo=False, checkpoints=(300,))[300].gamma for seed in range(100)]
-    assert _share(runs) >= 0.9
+def test_a_solo_commander_counts_once_in_the_mean_over_raters():
+    """With the calibrated rater set a solo commander is rated by one robot, so moving
+    the commander off the actor (``solo=False``) changes the figure little: ρ ≥ 0.8 in
+    at least 90 % of seeds 0-99 either way (over seeds 0-999, 97.8 % with solo
+    commanders)."""
+    for solo in (True, False):
+        runs = [learning_run(s, solo=solo, checkpoints=(300,))[300].gamma for s in range(100)]
+        assert _share(runs) >= 0.9
 
 
 def test_the_paper_reading_does_not_learn():
