@@ -18,33 +18,33 @@ __all__ = ["assemble"]
 def assemble(ex: Executor, finished: bool) -> SimulationResult:
     """The run's result; ``finished``: the run settled before the time limit."""
     undone = tuple(
-        ex.box_names[k] for k, s in enumerate(ex.box_state) if s is not BoxState.DELIVERED
+        ex.box_names[k] for k, s in enumerate(ex.boxes.state) if s is not BoxState.DELIVERED
     )
-    delivered = [t for t in ex.delivered_at if t is not None]
+    delivered = [t for t in ex.boxes.delivered_at if t is not None]
     reason = _reason(ex, finished, undone)
-    completion = ex.t if reason is None else math.inf
+    completion = ex.clock.t if reason is None else math.inf
     return SimulationResult(
         mission=ex.mission.name,
         method=ex.method,
         seed=ex.seed,
-        trace=tuple(ex.trace),
+        trace=tuple(ex.log.trace),
         completion_time=completion,
         last_delivery=max(delivered) if delivered else None,
-        end_time=ex.t,
-        steps=ex.step_count,
-        successes=ex.successes,
-        failures=ex.failures,
-        reallocations=ex.reallocations,
-        forwards=ex.forwards,
-        withdrawals=ex.withdrawals,
-        deadlocks=ex.deadlocks,
+        end_time=ex.clock.t,
+        steps=ex.clock.step_count,
+        successes=ex.tally.successes,
+        failures=ex.tally.failures,
+        reallocations=ex.tally.reallocations,
+        forwards=ex.tally.forwards,
+        withdrawals=ex.tally.withdrawals,
+        deadlocks=ex.tally.deadlocks,
         tasks=tuple(
             TaskOutcome(
                 name=name,
-                delivered=ex.delivered_at[k],
-                team=ex.delivered_by[k],
-                attempts=ex.task_attempts[k],
-                reallocations=ex.task_reallocations[k],
+                delivered=ex.boxes.delivered_at[k],
+                team=ex.boxes.delivered_by[k],
+                attempts=ex.boxes.attempts[k],
+                reallocations=ex.boxes.reallocations[k],
             )
             for k, name in enumerate(ex.box_names)
         ),
@@ -59,13 +59,13 @@ def assemble(ex: Executor, finished: bool) -> SimulationResult:
             )
             for r in ex.robots
         ),
-        attempts=tuple(ex.records),
+        attempts=tuple(ex.log.records),
         undone=undone,
         plan=ex.plan,
         state=ex.state,
         monitor=None if ex.monitor is None else ex.monitor.verdict(),
         layout=ex.layout,
-        frames=tuple(ex.frames),
+        frames=tuple(ex.log.frames),
         thrusts=tuple(r.thrust for r in ex.mission.robots),
         needs=tuple(b.need for b in ex.mission.boxes),
         reason=reason,
@@ -76,7 +76,7 @@ def _reason(ex: Executor, finished: bool, undone: tuple[str, ...]) -> str | None
     """Why the run did not complete, or None when it did."""
     if ex.stopped is not None:
         return ex.stopped
-    given_up = [f"{ex.box_names[k]} ({why})" for k, why in ex.given_up.items()]
+    given_up = [f"{ex.box_names[k]} ({why})" for k, why in ex.boxes.given_up.items()]
     if given_up:
         return "given up: " + ", ".join(given_up)
     if not finished:

@@ -40,8 +40,9 @@ from sim.executor.housekeeping import housekeep
 from sim.executor.jobs import Attempt, BoxState, Job, RobotState, Source
 from sim.executor.monitor import TaskMonitor
 from sim.executor.rating import rate
-from sim.executor.result import AttemptRecord, Frame, SimulationResult
+from sim.executor.result import SimulationResult
 from sim.executor.skipping import at_rest, frame, skip
+from sim.executor.state import Boxes, Clock, Log, Motion, Tally
 from sim.executor.stepping import after_step, drive_movers, notice_touches
 from sim.physics.layout import Layout
 from sim.physics.world import World
@@ -91,8 +92,6 @@ class Executor:
         self.gate = gate
         #: why the run stopped before it was settled (None: it did not stop early)
         self.stopped: str | None = None
-        #: why each given-up task was given up
-        self.given_up: dict[int, str] = {}
         self.failures_on = settings.failures
         self.names = mission.robot_names()
         self.box_names = tuple(b.name for b in mission.boxes)
@@ -107,13 +106,10 @@ class Executor:
             [b.need for b in mission.boxes],
             settings,
         )
-        self.dt = settings.dt
-        #: the robots driven every step (their indices; see RobotState.moving)
-        self.movers: set[int] = set()
-        #: the movers that coast, and when each is asked again: (step, robot), a heap
-        #: (sim.executor.stepping)
-        self.coasting: set[int] = set()
-        self.wakes: list[tuple[int, int]] = []
+        #: the time, and when housekeeping is due (sim.executor.state)
+        self.clock = Clock(settings.dt)
+        #: which robots the step loop drives (sim.executor.state)
+        self.motion = Motion()
         self.robots = [
             RobotState(
                 index=i,
@@ -122,8 +118,6 @@ class Executor:
                 reliability=r.reliability,
                 home=layout.homes[i],
                 rng=random.Random(f"ltlkit-sim:{seed}:breakdowns:{r.name}"),
-                movers=self.movers,
-                coasting=self.coasting,
             )
             for i, r in enumerate(mission.robots)
         ]
@@ -133,34 +127,12 @@ class Executor:
         m = len(self.box_names)
         self.box_jobs: list[list[Job]] = [[] for _ in range(m)]
         self.attempts: list[Attempt] = []
-        self.records: list[AttemptRecord] = []
-        self.trace: list[tuple[float, str]] = []
-        self.frames: list[Frame] = []
-        self.frame_every = max(1, round(frame_interval / self.dt)) if frame_interval else 0
-        self.box_state = [BoxState.WAITING] * m
-        self.open_boxes = m
-        self.delivered_at: list[float | None] = [None] * m
-        self.delivered_by: list[tuple[str, ...]] = [()] * m
-        self.task_attempts = [0] * m
-        self.task_reallocations = [0] * m
-        self.watch: set[int] = set()
-        self.last_team: list[tuple[str, ...]] = [()] * m
-        self.lanes: dict[int, list[int]] = {}
-        for k in range(m):
-            self.lanes.setdefault(layout.lane_of[k], []).append(k)
-        #: the box in the world of each lane that has one (sim.executor.lanes: at most one)
-        self.floor: dict[int, int] = {}
-        self.successes = 0
-        self.failures = 0
-        self.reallocations = 0
-        self.forwards = 0
-        self.withdrawals = 0
-        self.deadlocks = 0
-        self.step_count = 0
-        self.t = 0.0
-        self.last_event = 0.0
-        self.dirty = True
-        self.next_check = 0.0
+        #: the trace, the attempts' records and the frames (sim.executor.state)
+        self.log = Log(max(1, round(frame_interval / settings.dt)) if frame_interval else 0)
+        #: the boxes' states, lanes and outcomes (sim.executor.state)
+        self.boxes = Boxes.waiting(tuple(layout.lane_of[k] for k in range(m)))
+        #: the run's counts (sim.executor.state)
+        self.tally = Tally()
         self._add_plan(plan, homologous)
 
     # ------------------------------------------------------------------ jobs
@@ -198,7 +170,7 @@ class Executor:
             queue = self.robots[i].queue
             queue.append(job)
             queue.sort(key=lambda j: j.key)
-        self.dirty = True
+        self.clock.dirty = True
         return job
 
     def drop_job(self, job: Job) -> None:
@@ -209,26 +181,26 @@ class Executor:
         live = self.box_jobs[job.box]
         if job in live:
             live.remove(job)
-        self.dirty = True
+        self.clock.dirty = True
 
     def retry(self, job: Job) -> None:
         """A task whose attempt failed or was withdrawn: forward it, or give it up
         after ``max_attempts``."""
-        if self.task_attempts[job.box] >= self.settings.max_attempts:
-            self.give_up(job.box, f"{self.task_attempts[job.box]} attempts (max_attempts)")
+        if self.boxes.attempts[job.box] >= self.settings.max_attempts:
+            self.give_up(job.box, f"{self.boxes.attempts[job.box]} attempts (max_attempts)")
         else:
             self.forwarding.queue(job)
 
     # ------------------------------------------------------------------ events and ratings
 
     def emit(self, name: str) -> None:
-        self.trace.append((self.t, name))
-        self.last_event = self.t
+        self.log.trace.append((self.clock.t, name))
+        self.clock.last_event = self.clock.t
         if self.monitor is not None:
-            self.monitor.feed(self.t, name)
+            self.monitor.feed(self.clock.t, name)
         gate = self.gate
         if gate is not None and gate.advance(name) and gate.waiting:
-            self.dirty = True  # a robot waited for its automaton: look again
+            self.clock.dirty = True  # a robot waited for its automaton: look again
 
     def job_events(self, job: Job, robot: RobotState) -> list[str]:
         """The events ``job`` leads to when ``robot`` takes it up, in order: ``FWD``
@@ -262,7 +234,7 @@ class Executor:
             team=[self.names[i] for i in attempt.job.team],
             ok={self.names[i]: v for i, v in ok.items()},
             task=self.box_names[attempt.job.box],
-            now=self.t0 + self.t,
+            now=self.t0 + self.clock.t,
             ledger=self.ledger,
             mission=self.mission.name,
         )
@@ -271,23 +243,23 @@ class Executor:
 
     def set_box(self, k: int, state: BoxState) -> None:
         closed = (BoxState.DELIVERED, BoxState.UNDONE)
-        self.open_boxes += (self.box_state[k] in closed) - (state in closed)
-        self.box_state[k] = state
+        self.boxes.open += (self.boxes.state[k] in closed) - (state in closed)
+        self.boxes.state[k] = state
         if state in closed and self.gate is not None:
             self.gate.close(k)
         lane = self.layout.lane_of[k]
         if state is BoxState.PRESENT:
-            self.floor[lane] = k
-        elif self.floor.get(lane) == k:
-            del self.floor[lane]
+            self.boxes.floor[lane] = k
+        elif self.boxes.floor.get(lane) == k:
+            del self.boxes.floor[lane]
 
     def give_up(self, k: int, reason: str) -> None:
         """Task k stays undone (``reason``); its box is taken out of the world (freeing
         its lane).  If a robot's automaton cannot be done without it, the run stops."""
-        self.given_up[k] = reason
+        self.boxes.given_up[k] = reason
         self.set_box(k, BoxState.UNDONE)
         self.world.remove_box(k)
-        self.dirty = True
+        self.clock.dirty = True
         if self.gate is not None and self.stopped is None:
             dead = self.gate.dead()
             if dead is not None:
@@ -297,7 +269,7 @@ class Executor:
 
     def _settled(self) -> bool:
         return (
-            self.open_boxes == 0
+            self.boxes.open == 0
             and not self.forwarding.pending
             and not self.attempts
             and all(not r.queue and r.at_home for r in self.robots)
@@ -310,8 +282,8 @@ class Executor:
         housekeep(self)
         finished = False
         while True:
-            if self.frame_every and self.step_count % self.frame_every == 0:
-                self.frames.append(frame(self))
+            if self.log.frame_every and self.clock.step_count % self.log.frame_every == 0:
+                self.log.frames.append(frame(self))
             if self.stopped is not None:
                 break
             if self._settled():
@@ -322,7 +294,7 @@ class Executor:
                 finished = True
                 self.emit(ev.RETURNED)
                 break
-            if self.t >= self.max_time:
+            if self.clock.t >= self.max_time:
                 break
             if at_rest(self):
                 skip(self)
@@ -330,9 +302,9 @@ class Executor:
             world.step()
             if world.bumped:  # a touch: whoever was cruising decides again
                 notice_touches(self)
-            self.step_count += 1
-            self.t = self.step_count * self.dt
+            self.clock.step_count += 1
+            self.clock.t = self.clock.step_count * self.clock.dt
             after_step(self)
-            if self.dirty or self.t >= self.next_check:
+            if self.clock.dirty or self.clock.t >= self.clock.next_check:
                 housekeep(self)
         return assemble(self, finished)

@@ -50,7 +50,7 @@ class Forwarding:
 
     def queue(self, job: Job) -> None:
         if not self.pending:
-            self.since = self.ex.t
+            self.since = self.ex.clock.t
         self.pending.append(job)
 
     def issued(self) -> int:
@@ -58,7 +58,7 @@ class Forwarding:
         plan's and the reallocations (§4.1's homologous opening is no allocation)."""
         ex = self.ex
         planned = 0 if ex.plan.method == "homologous" else len(ex.plan.assignments)
-        return planned + ex.reallocations
+        return planned + ex.tally.reallocations
 
     def discard_box(self, k: int) -> None:
         self.pending = [j for j in self.pending if j.box != k]
@@ -76,7 +76,7 @@ class Forwarding:
             if (
                 job.attempt is None
                 and job.deadline is not None
-                and ex.t > job.deadline + 1e-9
+                and ex.clock.t > job.deadline + 1e-9
                 and any(job in ex.robots[i].queue for i in job.team)
             ):
                 ex.drop_job(job)
@@ -88,7 +88,7 @@ class Forwarding:
         way at the team's speed); work on plan jobs can be interrupted, so it is not
         a commitment."""
         ex = self.ex
-        free = [ex.t] * len(ex.robots)
+        free = [ex.clock.t] * len(ex.robots)
         out = []
         outstanding = {
             id(job): job
@@ -97,7 +97,7 @@ class Forwarding:
             if job.source is Source.FORWARD
         }
         for job in sorted(outstanding.values(), key=lambda j: j.key):
-            start = max(ex.t, *(free[i] for i in job.team))
+            start = max(ex.clock.t, *(free[i] for i in job.team))
             x = (
                 ex.world.box_position(job.box)[0]
                 if ex.world.present[job.box]
@@ -117,8 +117,8 @@ class Forwarding:
         ex = self.ex
         if not self.pending:
             return
-        if self._undecided() and ex.t < self.since + ex.settings.stall_time:
-            ex.next_check = min(ex.next_check, self.since + ex.settings.stall_time)
+        if self._undecided() and ex.clock.t < self.since + ex.settings.stall_time:
+            ex.clock.next_check = min(ex.clock.next_check, self.since + ex.settings.stall_time)
             return
         gate = ex.gate
         if gate is not None and gate.owns(ev.FORWARD) and not gate.ready(ev.FORWARD):
@@ -126,7 +126,7 @@ class Forwarding:
             return
         jobs, self.pending = self.pending, []
         self.since = math.inf
-        ex.forwards += 1
+        ex.tally.forwards += 1
         self.batches += 1
         ex.emit(ev.FORWARD)
         names = [ex.box_names[j.box] for j in jobs]
@@ -139,7 +139,7 @@ class Forwarding:
             ex.problem,
             failed,
             names,
-            ex.t0 + ex.t,
+            ex.t0 + ex.clock.t,
             ex.state,
             seed=ex.alloc_rng.randrange(2**31),
             issued=self.issued(),
@@ -154,11 +154,11 @@ class Forwarding:
             team = tuple(ex.index[r] for r in a.robots)
             deadline = a.deadline - ex.t0 if ex.windowed[k] and a.deadline is not None else None
             key = (0.0, float(self.batches), float(order))
-            ex.new_job(k, team, ex.t, key, deadline, Source.FORWARD, a)
+            ex.new_job(k, team, ex.clock.t, key, deadline, Source.FORWARD, a)
             order += 1
-            ex.reallocations += 1
-            ex.task_reallocations[k] += 1
-            if a.start - ex.t0 <= ex.t + ex.dt:
+            ex.tally.reallocations += 1
+            ex.boxes.reallocations[k] += 1
+            if a.start - ex.t0 <= ex.clock.t + ex.clock.dt:
                 called.update(team)  # the allocator counted on them now: interrupt plan work
         for name in new.unassigned:
             ex.give_up(ex.box_index[name], "no robot or coalition left to push it")
@@ -216,14 +216,15 @@ class Forwarding:
         if cycle is not None:
             withdraw(ex, max(cycle, key=lambda a: a.job.key).job, "circular wait")
             return
-        if ex.t - ex.last_event < ex.settings.wait_limit:
-            ex.next_check = min(ex.next_check, ex.last_event + ex.settings.wait_limit)
+        clock = ex.clock
+        if clock.t - clock.last_event < ex.settings.wait_limit:
+            clock.next_check = min(clock.next_check, clock.last_event + ex.settings.wait_limit)
             return
         if any(a.phase is Phase.PUSH and not a.held for a in ex.attempts):
             return
         travelling = [a for a in ex.attempts if a.phase is Phase.TRAVEL or a.held]
         if travelling:
-            ex.last_event = ex.t
+            ex.clock.last_event = ex.clock.t
             withdraw(ex, min(travelling, key=lambda a: a.dispatched).job, "stuck")
         elif ex.gate is not None and ex.gate.waiting:
             ex.stopped = self._gate_deadlock()

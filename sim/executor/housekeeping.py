@@ -13,9 +13,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from sim.executor.attempts import advance, go_home, join, stand_by
+from sim.executor.attempts import go_home, join, stand_by
 from sim.executor.jobs import Phase
 from sim.executor.lanes import place_boxes
+from sim.executor.phases import advance
 
 if TYPE_CHECKING:
     from sim.executor.executor import Executor
@@ -24,9 +25,9 @@ __all__ = ["housekeep", "dispatch", "doze_idle_boxes"]
 
 
 def housekeep(ex: Executor) -> None:
-    """Bring the run up to date (the module docs) and set ``ex.next_check``."""
-    ex.dirty = False
-    ex.next_check = math.inf
+    """Bring the run up to date (the module docs) and set ``ex.clock.next_check``."""
+    ex.clock.dirty = False
+    ex.clock.next_check = math.inf
     forwarding = ex.forwarding
     forwarding.withdraw_overdue()
     place_boxes(ex)
@@ -38,14 +39,14 @@ def housekeep(ex: Executor) -> None:
     dispatch(ex)
     for job in ex.jobs:
         if job.deadline is not None and job.attempt is None:
-            ex.next_check = min(ex.next_check, job.deadline + ex.dt)
+            ex.clock.next_check = min(ex.clock.next_check, job.deadline + ex.clock.dt)
     present = ex.world.present
     for attempt in list(ex.attempts):
         if attempt.phase is Phase.TRAVEL and not present[attempt.job.box]:
             advance(ex, attempt)  # waiting for its box: only its deadlines can pass
             for t_e in (attempt.pickup_by, attempt.deadline, attempt.job.deadline):
                 if t_e is not None:
-                    ex.next_check = min(ex.next_check, t_e + ex.dt)
+                    ex.clock.next_check = min(ex.clock.next_check, t_e + ex.clock.dt)
 
 
 def dispatch(ex: Executor) -> None:
@@ -61,8 +62,8 @@ def dispatch(ex: Executor) -> None:
         chosen = None
         waiting = None
         for job in robot.queue:
-            if ex.t + 1e-9 < job.start:
-                ex.next_check = min(ex.next_check, job.start)
+            if ex.clock.t + 1e-9 < job.start:
+                ex.clock.next_check = min(ex.clock.next_check, job.start)
                 continue
             if present[job.box]:
                 if not ex.allowed(job, robot):
@@ -84,15 +85,15 @@ def doze_idle_boxes(ex: Executor) -> None:
     "Speed"); :func:`sim.executor.attempts.join` wakes a box when a team takes it up."""
     world = ex.world
     busy = {a.job.box for a in ex.attempts}
-    floor = ex.floor
-    for lane in ex.lanes:
+    floor = ex.boxes.floor
+    for lane in ex.boxes.lanes:
         k = floor.get(lane)
         if (
             k is not None
             and world.present[k]
             and not world.dozing[k]
             and k not in busy
-            and k not in ex.watch
+            and k not in ex.boxes.watch
             and world.box_speed(k) < 1e-6
             and not world.in_contact(k)
         ):

@@ -106,7 +106,7 @@ class Attempt:
     #: where the box was when the members' places were last computed
     placed_at: tuple[float, float] | None = None
     #: step before which a look at this travelling attempt finds nothing new while
-    #: its box sleeps (:func:`sim.executor.attempts.advance`)
+    #: its box sleeps (:func:`sim.executor.phases.travel`)
     idle_until: int = 0
     #: waiting for the robots' automata (:mod:`sim.executor.gating`) to allow its next event,
     #: since ``held_at`` (a held push's delivery deadline moves on by the wait)
@@ -128,11 +128,6 @@ class RobotState:
     queue: list[Job] = field(default_factory=list)
     attempt: Attempt | None = None
     behaviour: Behaviour = field(default_factory=Stand)
-    #: the indices of the run's robots that are driven every step (one set shared by
-    #: the run's robots, so the step loop visits only those)
-    movers: set[int] = field(default_factory=set, repr=False)
-    #: the movers that coast (not asked for a velocity until their ``until``; shared)
-    coasting: set[int] = field(default_factory=set, repr=False)
     going_home: bool = False
     at_home: bool = True
     #: the lane it stands by at (its due jobs' boxes wait for their lanes), or None
@@ -142,22 +137,3 @@ class RobotState:
     failures: int = 0
     breakdowns: int = 0
     suspended: int = 0
-
-    @property
-    def moving(self) -> bool:
-        """Driven every step (False: at rest and holding still, skipped until it moves on)."""
-        return self.index in self.movers
-
-    @moving.setter
-    def moving(self, value: bool) -> None:
-        if value:
-            self.movers.add(self.index)
-        else:
-            self.movers.discard(self.index)
-            self.coasting.discard(self.index)
-
-    def follow(self, behaviour: Behaviour) -> None:
-        """Do ``behaviour`` from the next step on."""
-        self.behaviour = behaviour
-        self.movers.add(self.index)
-        self.coasting.discard(self.index)

@@ -33,15 +33,15 @@ def next_box(ex: Executor, waiting: list[int]) -> int:
 
 def place_boxes(ex: Executor) -> None:
     """Put a box down in every clear lane."""
-    for lane, boxes in ex.lanes.items():
-        if not boxes or lane in ex.floor:  # done, or a box of it is in the world
+    for lane, boxes in ex.boxes.lanes.items():
+        if not boxes or lane in ex.boxes.floor:  # done, or a box of it is in the world
             continue
-        boxes[:] = [k for k in boxes if ex.box_state[k] is BoxState.WAITING]
+        boxes[:] = [k for k in boxes if ex.boxes.state[k] is BoxState.WAITING]
         if not boxes:
             continue
         k = next_box(ex, boxes) if ex.settings.placement == "plan" else boxes[0]
         spot = ex.layout.spots[k]
-        if ex.t == 0.0 or ex.world.spot_clear(spot):
+        if ex.clock.t == 0.0 or ex.world.spot_clear(spot):
             ex.world.place_box(k, spot)
             ex.set_box(k, BoxState.PRESENT)
-            ex.dirty = True
+            ex.clock.dirty = True

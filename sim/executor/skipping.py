@@ -27,15 +27,15 @@ def frame(ex: Executor) -> Frame:
     r, b = ex.world.snapshot()
     links = tuple((i, a.job.box, a.phase.value) for a in ex.attempts for i in a.joined)
     broken = tuple(i for a in ex.attempts for i in a.broken)
-    return Frame(ex.t, r, b, links, broken)
+    return Frame(ex.clock.t, r, b, links, broken)
 
 
 def at_rest(ex: Executor) -> bool:
     """Nothing moves and nothing is due before ``next_check``: no robot is driven,
     no box is pushed or loose (every attempt is travelling and its robots parked)."""
-    if ex.dirty or ex.watch or ex.world.touched:
+    if ex.clock.dirty or ex.boxes.watch or ex.world.touched:
         return False
-    if ex.movers:
+    if ex.motion.movers:
         return False
     return all(a.phase is Phase.TRAVEL for a in ex.attempts)
 
@@ -44,16 +44,16 @@ def skip(ex: Executor) -> None:
     """Jump over the steps at which nothing can happen, to the step before
     ``next_check`` (the world is at rest: stepping it would change nothing that
     the executor looks at), recording the frames that fall in between."""
-    until = min(ex.next_check, ex.max_time)
+    until = min(ex.clock.next_check, ex.max_time)
     if not math.isfinite(until):
         return
-    last = math.ceil(until / ex.dt - 1e-9) - 1
-    if last <= ex.step_count:
+    last = math.ceil(until / ex.clock.dt - 1e-9) - 1
+    if last <= ex.clock.step_count:
         return
-    if ex.frame_every:
+    if ex.log.frame_every:
         now = frame(ex)
-        first = ex.step_count + 1
-        for n in range(first + (-first) % ex.frame_every, last + 1, ex.frame_every):
-            ex.frames.append(replace(now, time=n * ex.dt))
-    ex.step_count = last
-    ex.t = last * ex.dt
+        first = ex.clock.step_count + 1
+        for n in range(first + (-first) % ex.log.frame_every, last + 1, ex.log.frame_every):
+            ex.log.frames.append(replace(now, time=n * ex.clock.dt))
+    ex.clock.step_count = last
+    ex.clock.t = last * ex.clock.dt

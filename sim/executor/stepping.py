@@ -4,10 +4,11 @@ noticing touches and updating the attempts and robots after it.
 Before the step, :func:`drive_movers` asks each moving robot's behaviour for a
 velocity and drives it.  A robot that travels at its speed cap in a steady state,
 touching nothing, *coasts*: it is not asked again until the step its behaviour
-names (:meth:`sim.physics.behaviours.Travel.cruise_steps`), kept in ``ex.coasting`` and the
-heap ``ex.wakes``; :func:`notice_touches` ends coasting (and an attempt's idling) at
-any touch.  After the step, :func:`after_step` advances the attempts, watches loose
-boxes, brings robots home and parks those at rest (docs/simulation.md, "Speed").
+names (:meth:`sim.physics.behaviours.Travel.cruise_steps`), kept in the run's
+:class:`~sim.executor.state.Motion` (``coasting`` and the heap ``wakes``);
+:func:`notice_touches` ends coasting (and an attempt's idling) at any touch.  After
+the step, :func:`after_step` advances the attempts, watches loose boxes, brings
+robots home and parks those at rest (docs/simulation.md, "Speed").
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from __future__ import annotations
 import heapq
 from typing import TYPE_CHECKING
 
-from sim.executor.attempts import advance, watch_boxes
+from sim.executor.attempts import watch_boxes
 from sim.executor.jobs import Phase
+from sim.executor.phases import advance
 from sim.physics.behaviours import Stand, Travel
 
 if TYPE_CHECKING:
@@ -36,15 +38,16 @@ def drive_movers(ex: Executor) -> None:
     as the drive would skip their writes (docs/simulation.md, "Speed")."""
     world = ex.world
     robots = ex.robots
-    step = ex.step_count
-    coasting = ex.coasting
-    wakes = ex.wakes
+    step = ex.clock.step_count
+    motion = ex.motion
+    coasting = motion.coasting
+    wakes = motion.wakes
     while wakes and wakes[0][0] <= step:
         until, i = heapq.heappop(wakes)
         behaviour = robots[i].behaviour
         if isinstance(behaviour, Travel) and behaviour.until == until:
             coasting.discard(i)
-    for i in [i for i in ex.movers if i not in coasting] if coasting else ex.movers:
+    for i in [i for i in motion.movers if i not in coasting] if coasting else motion.movers:
         behaviour = robots[i].behaviour
         vx, vy = behaviour.velocity(world, i)
         if (
@@ -66,7 +69,7 @@ def notice_touches(ex: Executor) -> None:
     world = ex.world
     robots = ex.robots
     for i in world.bumped:
-        ex.coasting.discard(i)
+        ex.motion.coasting.discard(i)
         touched = robots[i].attempt
         if touched is not None:
             touched.idle_until = 0
@@ -78,7 +81,7 @@ def after_step(ex: Executor) -> None:
     housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
     world = ex.world
     present = world.present
-    step = ex.step_count
+    step = ex.clock.step_count
     for attempt in list(ex.attempts):
         if attempt.phase is Phase.TRAVEL:
             k = attempt.job.box
@@ -87,19 +90,19 @@ def after_step(ex: Executor) -> None:
         advance(ex, attempt)
     watch_boxes(ex)
     robots = ex.robots
-    coasting = ex.coasting  # cruising: neither arrived nor holding
-    for i in [i for i in ex.movers if i not in coasting]:
+    coasting = ex.motion.coasting  # cruising: neither arrived nor holding
+    for i in [i for i in ex.motion.movers if i not in coasting]:
         robot = robots[i]
         behaviour = robot.behaviour
         if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
             robot.going_home = False
             robot.at_home = True
             behaviour = Stand()
-            robot.follow(behaviour)
-            ex.dirty = True
+            ex.motion.follow(robot, behaviour)
+            ex.clock.dirty = True
         holding = isinstance(behaviour, Stand) or (
             isinstance(behaviour, Travel) and behaviour.arrived
         )
         if holding and world.robot_speed(robot.index) < PARK_SPEED:
             world.park(robot.index)
-            robot.moving = False
+            ex.motion.park(robot.index)

@@ -1,0 +1,132 @@
+"""The run's state, in small records (docs/simulation.md, "The run's state").
+
+One record per concern: :class:`Clock` (the time and when housekeeping is due),
+:class:`Boxes` (the boxes' states, lanes and outcomes), :class:`Motion` (which
+robots the step loop drives), :class:`Tally` (the run's counts) and :class:`Log`
+(the trace, the attempts' records, the frames).  A robot's own record
+(:class:`sim.executor.jobs.RobotState`) holds no reference to the run's sets:
+whether it is driven is asked of :class:`Motion`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from sim.executor.jobs import BoxState, RobotState
+from sim.executor.result import AttemptRecord, Frame
+from sim.physics.behaviours import Behaviour
+
+__all__ = ["Clock", "Boxes", "Motion", "Tally", "Log"]
+
+
+@dataclass(eq=False)
+class Motion:
+    """Which robots the step loop drives.  ``movers``: the robots driven every step
+    (a robot at rest and holding still is parked, not driven, until its behaviour
+    changes); ``coasting``: the movers not asked for a velocity until their
+    behaviour's ``until``; ``wakes``: when each coasting robot is asked again,
+    ``(step, robot)`` in a heap (:mod:`sim.executor.stepping`)."""
+
+    movers: set[int] = field(default_factory=set)
+    coasting: set[int] = field(default_factory=set)
+    wakes: list[tuple[int, int]] = field(default_factory=list)
+
+    def moving(self, i: int) -> bool:
+        """Robot i is driven every step."""
+        return i in self.movers
+
+    def start(self, i: int) -> None:
+        """Drive robot i every step from the next one on."""
+        self.movers.add(i)
+
+    def park(self, i: int) -> None:
+        """Robot i is at rest: not driven again until its behaviour changes."""
+        self.movers.discard(i)
+        self.coasting.discard(i)
+
+    def follow(self, robot: RobotState, behaviour: Behaviour) -> None:
+        """``robot`` does ``behaviour`` from the next step on."""
+        robot.behaviour = behaviour
+        self.movers.add(robot.index)
+        self.coasting.discard(robot.index)
+
+
+@dataclass(eq=False)
+class Clock:
+    """The run's time.  ``t``: the simulated time, ``step_count`` × ``dt``;
+    ``next_check``: when housekeeping is due next (a job's start, a deadline), and
+    ``dirty``: something changed that housekeeping must see (a job added or dropped,
+    an attempt ended, a box delivered); ``last_event``: when the last event was
+    emitted (the deadlock test's wait)."""
+
+    dt: float
+    t: float = 0.0
+    step_count: int = 0
+    next_check: float = 0.0
+    dirty: bool = True
+    last_event: float = 0.0
+
+
+@dataclass(eq=False)
+class Tally:
+    """The run's counts: attempts that delivered or failed, reallocations, forwards,
+    withdrawals and deadlocks resolved."""
+
+    successes: int = 0
+    failures: int = 0
+    reallocations: int = 0
+    forwards: int = 0
+    withdrawals: int = 0
+    deadlocks: int = 0
+
+
+@dataclass(eq=False)
+class Log:
+    """What the run records: the timed trace, the attempts' records and the frames
+    (one every ``frame_every`` steps; 0: none)."""
+
+    frame_every: int = 0
+    trace: list[tuple[float, str]] = field(default_factory=list)
+    records: list[AttemptRecord] = field(default_factory=list)
+    frames: list[Frame] = field(default_factory=list)
+
+
+@dataclass(eq=False)
+class Boxes:
+    """The boxes (tasks) during a run, by index.  ``state``: each box's
+    :class:`~sim.executor.jobs.BoxState` (``open``: how many are neither delivered nor
+    given up); ``lanes``: each lane's boxes still to be put down, ``floor``: the box
+    in the world of each lane that has one (:mod:`sim.executor.lanes`: at most one);
+    ``watch``: boxes moved outside a push, watched until they rest; ``last_team``:
+    the team that pushed each box last; per task, when and by whom it was delivered,
+    its attempts and reallocations, and why it was given up."""
+
+    state: list[BoxState]
+    open: int
+    lanes: dict[int, list[int]]
+    delivered_at: list[float | None]
+    delivered_by: list[tuple[str, ...]]
+    attempts: list[int]
+    reallocations: list[int]
+    last_team: list[tuple[str, ...]]
+    floor: dict[int, int] = field(default_factory=dict)
+    watch: set[int] = field(default_factory=set)
+    given_up: dict[int, str] = field(default_factory=dict)
+
+    @classmethod
+    def waiting(cls, lane_of: list[int] | tuple[int, ...]) -> Boxes:
+        """Every box waiting for its lane (``lane_of[k]``: box k's lane)."""
+        m = len(lane_of)
+        lanes: dict[int, list[int]] = {}
+        for k in range(m):
+            lanes.setdefault(lane_of[k], []).append(k)
+        return cls(
+            state=[BoxState.WAITING] * m,
+            open=m,
+            lanes=lanes,
+            delivered_at=[None] * m,
+            delivered_by=[()] * m,
+            attempts=[0] * m,
+            reallocations=[0] * m,
+            last_team=[()] * m,
+        )
