@@ -221,7 +221,7 @@ def test_the_order_holds_with_failures_over_many_seeds(spec) -> None:
 
 # ---------------------------------------------------------------- the learning mission
 
-COALITION = SPECS / "learning_coalition.toml"
+COALITION = SPECS / "learning_one_coalition.toml"
 
 
 def test_the_greedy_round_that_stalled_on_the_coalition_box_completes() -> None:

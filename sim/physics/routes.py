@@ -6,7 +6,7 @@ that has slid past a box's corner during a failed push stands *in front of* it
 (between the box and area 3), and its way back runs into the box: it presses the
 box (a robot gives less than most boxes need), never arrives, and holds the box
 against the next team that pushes it (every push of that box stalls).  A seeded
-``greedy`` run of ``specs/learning_coalition.toml`` (seed 530000) did not complete
+``greedy`` run of ``specs/learning_one_coalition.toml`` (seed 530000) did not complete
 so.  :func:`route` goes around such a box first: sideways out of its band, back
 past its rear face, then the layout's way from there.  Everywhere else the way is
 the layout's.
