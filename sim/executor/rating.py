@@ -3,7 +3,9 @@
 The one place where the executor turns an attempt's outcome into reputation
 observations, by the rule of :func:`reputation.collaboration_outcomes`: the allocating
 robot rates each member other than itself, the members of a coalition rate each other,
-and a commander that acted alone is rated by its group (or the fleet); each pair once.
+and a commander that acted alone is rated by exactly one robot, the one that would
+allocate in its place (under the ``calibrated`` dynamics; docs/reputation.md); each pair
+once.
 ``ok`` says, per member, whether it did its part (it did not break down, and the task
 was not overdue).  With a ledger the round is one atomic read-modify-write of the stored
 state (:meth:`reputation.ledger.Ledger.observe`).  The executor calls :func:`rate` and
