@@ -16,7 +16,7 @@ Part 3 (:func:`bench_chain`) checks the chain-plus-permutation family under the
 observer reading, each size in a fresh process so that its peak memory is its
 own: n states, state q has ``next`` to q+1 (mod n) and ``jump`` to π(q) for a
 seeded random permutation π, every tenth state marked, robot 1 owning ``next``
-and robot 2 ``jump`` (issue 12's family: 2n transitions).  Hiding ``jump`` makes
+and robot 2 ``jump`` (the family with 2n transitions).  Hiding ``jump`` makes
 the ε-graph the cycles of π, hiding ``next`` one cycle of n states: the
 ε-closure projection of either robot has about n² transitions, which the checker
 never lists (it works on ε-components).  Targets: 10⁴ states ≤ 30 s and ≤ 1 GB,

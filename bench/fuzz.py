@@ -1,4 +1,4 @@
-"""The fuzz suite's inputs at scale, tallied per input kind (issue 12, point 7).
+"""The fuzz suite's inputs at scale, tallied per input kind.
 
     python bench/fuzz.py [--examples 2000] [--kinds formula,hoa,toml,json,simulate] [--seed 0]
 

@@ -1,6 +1,6 @@
 """Benchmark: simulated seconds per wall-clock second of ``sim.simulate``.
 
-Two missions: scenario (b) of issue 5 (``specs/seven_robots.toml``: seven robots,
+Two missions: the paper's scenario (b) (``specs/seven_robots.toml``: seven robots,
 14 boxes; target ≥ 1000× real time) and a generated one of 100 robots and 1,000
 boxes (target ≥ 500×; seeded: thrust 3-6 N, speed 0.3-0.7 m/s, reliability 0.5-0.95 with the
 initial reputation equal to it, one group, boxes needing 1-5 N moved 5-20 m, boxes

@@ -1,4 +1,4 @@
-"""Startup and throughput of the ``ltlkit`` command (issue 8, points 2 and 3).
+"""Startup and throughput of the ``ltlkit`` command.
 
     python bench/startup.py [--runs 21] [--count 1000]
 

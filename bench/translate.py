@@ -20,7 +20,7 @@ one function of :data:`SECTIONS`:
   family ltlkit's BA and TGBA state totals beside Spot's, how many formulas have a
   BA above / equal to / below Spot's, how many BAs are deterministic (ltlkit's and
   Spot's), and the formulas with the largest excess over Spot;
-* ``labels``: truth-table labels against BDD labels (issue 12): microseconds per
+* ``labels``: truth-table labels against BDD labels: microseconds per
   operation by number of atoms, the classic families translated in each backend,
   and the times of the issue's many-atom formulas;
 * ``tables``: for each formula of each family, TGBA states, edges and acceptance
@@ -389,7 +389,7 @@ def _label_ops(k: int, symbolic: bool, number: int) -> tuple[float, float, float
 
 
 def section_labels(args: argparse.Namespace) -> None:
-    """Truth tables against BDDs (issue 12, point 4): the cost of label operations per
+    """Truth tables against BDDs: the cost of label operations per
     number of atoms, the translation of the classic families in each backend, and the
     issue's three formulas (target: 1 s each, as a TGBA and as a BA)."""
     from ltlkit.automata.alphabet import MAX_TABLE_ATOMS, TABLE_ATOMS

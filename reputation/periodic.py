@@ -13,7 +13,7 @@ Each withdrawn task goes through the method's own rule: the allocator sees the
 fleet's state (every robot free when its kept work ends) and, through
 ``Problem.rotation``, how many tasks were issued before, so the sequence and the
 simultaneous allocation continue their rotation and random draws again with the
-given seed (issue 10, point 4), instead of a fresh one-task problem whose task 1
+given seed, instead of a fresh one-task problem whose task 1
 always goes to the first robot.
 """
 

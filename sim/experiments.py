@@ -8,7 +8,7 @@ numbers: run k of every method sees the same draws where the methods agree), thr
 parameters carry the spec's *text*, so a worker (a local process or a Dask worker on
 another machine) rebuilds the mission without the file.
 
-:data:`SCENARIOS` holds the paper's two comparisons (issue 5, point 4):
+:data:`SCENARIOS` holds the paper's two comparisons:
 
 - ``b``, §4.1: seven robots, 14 boxes (``specs/seven_robots.toml``): sequence, auction
   (bid matrix eq. 16) and reputation (eq. 17, DRM eq. 18); the paper averages six runs

@@ -95,7 +95,7 @@ _FLOATS: dict[str, tuple[float, bool]] = {
     "progress": (0.0, True),
     "wait_limit": (0.0, True),
 }
-#: Upper bounds of the sensible ranges (issue 12: a step of 10 µs or a world of
+#: Upper bounds of the sensible ranges (a step of 10 µs or a world of
 #: kilometres runs for hours; such a spec is a mistake, said so at once).
 _HIGH: dict[str, float] = {
     "dt": 0.5,  # s: coarser steps let a robot pass through a box

@@ -60,7 +60,7 @@ def lassos(alphabet: Alphabet, max_prefix: int = 4, max_cycle: int = 4) -> st.Se
 
 # Temporal operators weigh more (repeated entries), so eventualities nest under X
 # and inside each other: the shape of the translator bugs that small uniform
-# formulas never reached (issue 8).
+# formulas never reached.
 _NESTED_UNARY = (X, X, F, F, G, G, Not)
 _NESTED_BINARY = (U, U, R, R, W, M, And, Or, Implies, Equiv, Xor)
 FIVE_ATOMS = ("a", "b", "c", "d", "e")

@@ -1,4 +1,4 @@
-"""ltlkit.cli._atomic: a file is written whole or not at all (issue 12, point 5)."""
+"""ltlkit.cli._atomic: a file is written whole or not at all."""
 
 from __future__ import annotations
 

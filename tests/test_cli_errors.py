@@ -1,4 +1,4 @@
-"""Issue 12, points 1, 5 and 6: no traceback, nothing lost, messages name the culprit."""
+"""No traceback, nothing lost, messages name the culprit."""
 
 from __future__ import annotations
 

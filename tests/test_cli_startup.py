@@ -1,4 +1,4 @@
-"""Issue 8, point 2: parse and translate import only what they use; the parsers are
+"""Parse and translate import only what they use; the parsers are
 built once, from a cache that is rebuilt when stale."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The label algebra (issue 12, point 4): truth tables and BDDs against their definition.
+"""The label algebra: truth tables and BDDs against their definition.
 
 A label of a Boolean formula holds exactly the letters (valuations) where the
 formula is true; both backends must agree with that definition and with each

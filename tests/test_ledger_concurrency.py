@@ -246,7 +246,7 @@ def test_a_version_1_ledger_is_upgraded_in_place(tmp_path):
 
 
 class _DeferredLedger(Ledger):
-    """The mutant of issue 9, point 5: a deferred BEGIN takes no lock until it writes."""
+    """A mutant that survived once: a deferred BEGIN takes no lock until it writes."""
 
     begin = "BEGIN"
 

@@ -1,4 +1,4 @@
-"""The two dynamics over multi-round histories (issue 9, point 2): no collapse,
+"""The two dynamics over multi-round histories: no collapse,
 monotone in outcomes, one rating per (rater, ratee) per outcome, no self-preference;
 and the literal ``paper`` reading's collapse, kept on purpose (docs/reputation.md)."""
 

@@ -1,4 +1,4 @@
-"""Tests aimed at the mutants that survived the reputation tests (issue 9, point 6):
+"""Tests aimed at the mutants that survived the reputation tests:
 a robot's γ towards itself decaying, the S() clamp of eq. 8 removed, the reward of
 eq. 11 cut off too early.  (The deferred-BEGIN mutant of the ledger is caught in
 tests/test_ledger_concurrency.py.)"""

@@ -95,7 +95,7 @@ def test_help_ends_with_the_exit_statuses(verb: str, capsys) -> None:
 
 
 def test_compare_shows_a_method_that_never_completes_and_exits_1(tmp_path: Path, capsys) -> None:
-    """Issue 10, point 2: box X needs 100 N, more than the one robot has, so X stays
+    """Box X needs 100 N, more than the one robot has, so X stays
     undone in every run: DID NOT COMPLETE, exit status 1."""
     spec = tmp_path / "never.toml"
     spec.write_text(

@@ -1,4 +1,4 @@
-"""Issue 10, point 2: no deadlock, ever.
+"""No deadlock, ever.
 
 Scenario (c) with N = 9 used to deadlock under ``optimal`` (O8 queued before O2 on
 S2, O8 behind O2 in the same lane).  Now a lane puts down the box the plan needs

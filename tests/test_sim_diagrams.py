@@ -1,4 +1,4 @@
-"""Issue 10, point 6: diagrams of P_i and of the composition name states compactly
+"""Diagrams of P_i and of the composition name states compactly
 (numbers; the full set of states of A_S in the node's tooltip), so the box-pushing
 P_1 stays narrow; A_S, whose names are short, keeps them."""
 

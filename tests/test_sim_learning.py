@@ -1,4 +1,4 @@
-"""Experiment ``learning`` (issue 10, point 1; docs/simulation.md, "The learning
+"""Experiment ``learning`` (docs/simulation.md, "The learning
 experiment") and the unrelated-priors variant of scenario (b)."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Unbiased reallocation (issue 10, point 4; docs/simulation.md, "Forwarding").
+"""Unbiased reallocation (docs/simulation.md, "Forwarding").
 
 A failed task goes through the method's own rule over the fleet's state: the
 sequence and the simultaneous allocation continue their rotation, random draws

@@ -1,4 +1,4 @@
-"""Issue 10, point 6: the pictures show who pushes what, thrust against need,
+"""The pictures show who pushes what, thrust against need,
 breakdowns and the last events, from one reused figure."""
 
 from __future__ import annotations

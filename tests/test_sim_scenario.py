@@ -170,7 +170,7 @@ def test_the_core_never_imports_the_renderer() -> None:
 
 
 def test_robots_never_pass_through_each_other(mission) -> None:
-    """Issue 10, point 5: in every frame of the story (every 0.1 s), no two robots
+    """In every frame of the story (every 0.1 s), no two robots
     overlap by more than a step's pressing (10 % of a diameter)."""
     import itertools
     import math

@@ -1,4 +1,4 @@
-"""Issue 10, point 3: the stall test follows the physics.
+"""The stall test follows the physics.
 
 One robot of 0.05 m/s pushes a 2 N box 0.6 m.  The world moves the box whenever the
 thrust exceeds the need (at 1.005 × the need, 2.5 mm/s); the executor's stall test

@@ -150,7 +150,7 @@ def test_the_drive_is_capped_at_the_speed() -> None:
 
 
 def test_robots_collide_with_each_other() -> None:
-    """Issue 10, point 5: two robots driven head-on along one line meet and stop
+    """Two robots driven head-on along one line meet and stop
     against each other (pymunk shapes); neither passes through the other."""
     settings = SimSettings()
     robots = [

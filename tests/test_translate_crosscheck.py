@@ -2,7 +2,7 @@
 
 Three independent oracles (see :mod:`tests.crosscheck`): emptiness of A(φ) × A(¬φ),
 the LTL evaluator on random lasso words, and the never claim read back.  The
-formulas are the ones issue 8 found translated wrongly, every formula of the three
+formulas are the ones once found translated wrongly, every formula of the three
 benchmark families and of the paper's patterns, and random formulas of size up to
 25 over up to 5 atoms biased towards nested temporal operators.
 ``LTLKIT_EXAMPLES`` sets the number of random examples (CI: the default; locally
@@ -37,7 +37,7 @@ from tests.never_reader import read_never
 
 FAMILIES = Path(__file__).resolve().parent.parent / "bench" / "families"
 
-#: Translated wrongly before the fix of issue 8 (an eventuality nested under X or
+#: Translated wrongly before a fix (an eventuality nested under X or
 #: inside another eventuality got no mark on edges built before it was discovered).
 ISSUE_8 = [
     "G(a -> XF(b & Fc))",

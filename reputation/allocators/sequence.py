@@ -11,7 +11,7 @@ alone delegates it (:mod:`.schedule`), using Γ when a state is given.
 A reallocation continues the rotation (``Problem.rotation``: the tasks issued
 before): the n-th task issued overall goes to robot n mod n' of the robots it may
 go to (n' of them), so repeat attempts are spread over the fleet instead of always
-falling on the first robot (issue 10, point 4).
+falling on the first robot.
 """
 
 from __future__ import annotations
