@@ -44,6 +44,8 @@ from reputation.state import ReputationState
 __all__ = [
     "P_FLOOR",
     "DEFAULT_DELAY",
+    "place_each",
+    "reallocation_delay",
     "ExpectedCompletionAllocator",
     "reputation_success",
     "beta_success",
@@ -100,23 +102,45 @@ class ExpectedCompletionAllocator:
     ) -> Plan:
         p = self.predict(problem, state)
         retries = (1.0 - p) / p  # expected failures before a success
-        delay = self.reallocation_delay
-        if delay is None:
-            delay = problem.window if problem.window is not None else DEFAULT_DELAY
-        schedule = Schedule(problem)
-        thrust, speed, free = schedule.thrust, schedule.speed, schedule.free
-        for k, task in enumerate(problem.tasks):
-            release = schedule.release(k)
-            capable = thrust > task.need
-            if not capable.any():
-                schedule.assign_team(k, p, release)
-                continue
-            start = np.maximum(free, release)
-            duration = task.way / speed
-            cost = start - release + duration + retries * (duration + delay)
-            j = int(np.argmin(np.where(capable, cost, np.inf)))
-            schedule.place(k, (j,), float(start[j]), float(p[j]))
-        return schedule.plan(self.name)
+        delay = reallocation_delay(problem, self.reallocation_delay)
+
+        def cost(start: FloatArray, release: float, duration: FloatArray) -> FloatArray:
+            return start - release + duration + retries * (duration + delay)
+
+        return place_each(problem, Schedule(problem), p, p, cost, self.name)
+
+
+def reallocation_delay(problem: Problem, given: float | None) -> float:
+    """The delay a failure costs before the task is allocated again: ``given``, else the
+    problem's window, else :data:`DEFAULT_DELAY`."""
+    if given is not None:
+        return given
+    return problem.window if problem.window is not None else DEFAULT_DELAY
+
+
+def place_each(
+    problem: Problem,
+    schedule: Schedule,
+    p: FloatArray,
+    team_weights: FloatArray,
+    cost: Callable[[FloatArray, float, FloatArray], FloatArray],
+    name: str,
+) -> Plan:
+    """Each task in turn to the capable robot of least ``cost(start, release, duration)``
+    (arrays over the robots); a task that no robot moves alone goes to the best team by
+    ``team_weights`` (:meth:`Schedule.assign_team`)."""
+    thrust, speed, free = schedule.thrust, schedule.speed, schedule.free
+    for k, task in enumerate(problem.tasks):
+        release = schedule.release(k)
+        capable = thrust > task.need
+        if not capable.any():
+            schedule.assign_team(k, team_weights, release)
+            continue
+        start = np.maximum(free, release)
+        duration = task.way / speed
+        j = int(np.argmin(np.where(capable, cost(start, release, duration), np.inf)))
+        schedule.place(k, (j,), float(start[j]), float(p[j]))
+    return schedule.plan(name)
 
 
 def ReputationAllocator(reallocation_delay: float | None = None) -> ExpectedCompletionAllocator:  # noqa: N802

@@ -50,7 +50,12 @@ from numpy.typing import NDArray
 from ltlkit.errors import LtlkitError
 from reputation.allocators.base import Plan, Problem
 from reputation.allocators.by_reputation import fleet_index
-from reputation.allocators.expected import DEFAULT_DELAY, P_FLOOR, oracle_success
+from reputation.allocators.expected import (
+    P_FLOOR,
+    oracle_success,
+    place_each,
+    reallocation_delay,
+)
 from reputation.allocators.schedule import Schedule
 from reputation.state import ReputationState
 
@@ -128,26 +133,15 @@ class TailAllocator:
         self, problem: Problem, state: ReputationState | None = None, *, seed: int | None = None
     ) -> Plan:
         p = self.predict(problem, state, seed)
-        delay = self.reallocation_delay
-        if delay is None:
-            delay = problem.window if problem.window is not None else DEFAULT_DELAY
+        delay = reallocation_delay(problem, self.reallocation_delay)
         schedule = Schedule(problem)
-        thrust, speed, free = schedule.thrust, schedule.speed, schedule.free
-        end = fluid_end(problem, p, free)
-        log_p = np.log(p)
-        for k, task in enumerate(problem.tasks):
-            release = schedule.release(k)
-            capable = thrust > task.need
-            if not capable.any():
-                schedule.assign_team(k, log_p, release)
-                continue
-            start = np.maximum(free, release)
-            duration = task.way / speed
+        end = fluid_end(problem, p, schedule.free)
+
+        def cost(start: FloatArray, release: float, duration: FloatArray) -> FloatArray:
             finish = start + duration
-            cost = finish + (1.0 - p) * np.maximum(0.0, finish + delay + duration - end)
-            j = int(np.argmin(np.where(capable, cost, np.inf)))
-            schedule.place(k, (j,), float(start[j]), float(p[j]))
-        return schedule.plan(self.name)
+            return finish + (1.0 - p) * np.maximum(0.0, finish + delay + duration - end)
+
+        return place_each(problem, schedule, p, np.log(p), cost, self.name)
 
 
 def TailRuleAllocator(reallocation_delay: float | None = None) -> TailAllocator:  # noqa: N802
