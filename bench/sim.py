@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 
 from ltlkit.parallel import default_workers, run_many  # noqa: E402
 from ltlkit.spec import AllocationSpec, BoxSpec, Mission, RobotSpec, load_mission  # noqa: E402
-from sim.experiments import RunParams, run_one  # noqa: E402
+from sim.experiments.paper import RunParams, run_one  # noqa: E402
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 TARGET = 1000.0

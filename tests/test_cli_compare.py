@@ -15,9 +15,9 @@ from pathlib import Path
 
 import pytest
 
-import sim.experiments
+import sim.experiments.paper
 from ltlkit.cli import main
-from sim.experiments import RunParams, RunRecord, build_mission
+from sim.experiments.paper import RunParams, RunRecord, build_mission
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 SEVEN = str(SPECS / "seven_robots.toml")
@@ -44,7 +44,7 @@ class FakeTTY(io.StringIO):
 
 @pytest.fixture
 def fake_sim(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(sim.experiments, "run_one", stand_in)
+    monkeypatch.setattr(sim.experiments.paper, "run_one", stand_in)
 
 
 def test_help_lists_the_options_and_exit_statuses(capsys: pytest.CaptureFixture[str]) -> None:
@@ -117,7 +117,7 @@ def test_progress_bar_on_a_terminal(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_a_rejected_trace_exits_1(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    monkeypatch.setattr(sim.experiments, "run_one", rejecting)
+    monkeypatch.setattr(sim.experiments.paper, "run_one", rejecting)
     assert main(["compare", SEVEN, "-n", "3", "-m", "reputation", "-j", "1"]) == 1
     assert "WARNING: the runtime monitor rejected 1 run(s)" in capsys.readouterr().out
 

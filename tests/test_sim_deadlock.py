@@ -18,7 +18,7 @@ from ltlkit.spec import parse_mission
 from reputation.allocators import METHODS
 from sim import settings_from_mission, simulate
 from sim.executor.jobs import BoxState
-from sim.experiments import build_mission
+from sim.experiments.paper import build_mission
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 

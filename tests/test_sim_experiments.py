@@ -1,4 +1,4 @@
-"""sim.experiments, sim.tables, sim.plots: the paper's scenarios and their machinery,
+"""sim.experiments.paper, sim.experiments.tables, sim.experiments.plots: the paper's scenarios and their machinery,
 run with a stand-in job; the real simulator only where it is installed."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import pytest
 
 from ltlkit.errors import LtlkitError
 from ltlkit.spec import load_mission
-from sim.experiments import (
+from sim.experiments.paper import (
     SCENARIOS,
     Comparison,
     MethodRuns,
@@ -26,8 +26,8 @@ from sim.experiments import (
     run_experiment,
     scenario_spec,
 )
-from sim.plots import plot_comparisons
-from sim.tables import comparison_dict, format_comparison, format_comparisons, verdict
+from sim.experiments.plots import plot_comparisons
+from sim.experiments.tables import comparison_dict, format_comparison, format_comparisons, verdict
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 SPEED = {"sequence": 640.0, "auction": 590.0, "reputation": 530.0, "random": 700.0,
@@ -211,7 +211,7 @@ def test_report_of_the_trimmed_protocol_compares_improvements() -> None:
 
 
 def test_verdict_inside_and_outside() -> None:
-    from sim.stats import mean_ci
+    from sim.experiments.stats import mean_ci
 
     ci = mean_ci([1.0, 2.0, 3.0])
     assert verdict(2.5, ci).startswith("consistent")
@@ -261,7 +261,7 @@ def test_real_runs_are_deterministic_for_a_seed() -> None:
     sim = pytest.importorskip("sim")
     if not hasattr(sim, "simulate"):
         pytest.skip("the simulator core (sim.simulate) is not installed")
-    from sim.experiments import run_one
+    from sim.experiments.paper import run_one
 
     text = (SPECS / "three_robots_tasks.toml").read_text(encoding="utf-8")
     p = RunParams(spec_text=text, spec_file="three_robots_tasks.toml", method="reputation",
@@ -296,7 +296,7 @@ def test_real_runs_agree_across_serial_pool_and_dask() -> None:
         pytest.skip("the simulator core (sim.simulate) is not installed")
     distributed = pytest.importorskip("dask.distributed")
     from ltlkit.parallel import run_many
-    from sim.experiments import run_one
+    from sim.experiments.paper import run_one
 
     text = (SPECS / "three_robots_tasks.toml").read_text(encoding="utf-8")
     params = [

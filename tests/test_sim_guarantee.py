@@ -231,7 +231,7 @@ def test_the_greedy_round_that_stalled_on_the_coalition_box_completes() -> None:
     front of the box and, going back through it, held it against every later push:
     the round stopped at the time limit.  Pushes now turn at most 15° and a robot in
     front of a box goes around it."""
-    from sim.learning import LearningParams, run_learning_one
+    from sim.experiments.learning import LearningParams, run_learning_one
 
     result = simulate(COALITION, method="greedy", seed=530000)
     assert result.completed, result.reason

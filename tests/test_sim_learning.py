@@ -15,8 +15,8 @@ from ltlkit.cli import main
 from ltlkit.errors import LtlkitError
 from ltlkit.spec import load_mission
 from reputation.ranking import spearman
-from sim.experiments import build_mission, unrelated_reliabilities
-from sim.learning import (
+from sim.experiments.paper import build_mission, unrelated_reliabilities
+from sim.experiments.learning import (
     LEARNING_METHODS,
     ROUND_STRIDE,
     LearningParams,
@@ -24,7 +24,7 @@ from sim.learning import (
     run_learning,
     run_learning_one,
 )
-from sim.learning_report import format_learning, learning_dict, plot_learning, recommendation
+from sim.experiments.learning_report import format_learning, learning_dict, plot_learning, recommendation
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 LEARNING = SPECS / "learning.toml"
@@ -142,7 +142,7 @@ def test_unrelated_priors_permute_the_reliabilities() -> None:
 
 
 def test_scenario_b_runs_with_unrelated_priors() -> None:
-    from sim.experiments import RunParams, RunRecord, run_experiment
+    from sim.experiments.paper import RunParams, RunRecord, run_experiment
 
     seen: list[tuple[float, ...] | None] = []
 

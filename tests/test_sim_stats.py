@@ -1,4 +1,4 @@
-"""sim.stats: the definitions as properties (hypothesis) and a few worked examples."""
+"""sim.experiments.stats: the definitions as properties (hypothesis) and a few worked examples."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 
 from ltlkit.errors import LtlkitError
-from sim.stats import (
+from sim.experiments.stats import (
     improvement_ci,
     improvement_over_second_best,
     mean_ci,
@@ -228,6 +228,6 @@ def test_improvement_over_second_best_uses_the_paper_protocol() -> None:
 def test_docstring_examples() -> None:
     import doctest
 
-    import sim.stats
+    import sim.experiments.stats
 
-    assert doctest.testmod(sim.stats).failed == 0
+    assert doctest.testmod(sim.experiments.stats).failed == 0

@@ -5,8 +5,8 @@ Dask cluster (``--scheduler``), and prints our mean completion times with 95 %
 intervals; ``--experiment b|c`` runs the seed paper's §4.1 or §4.2 protocol and
 prints our figures beside the paper's; ``--experiment learning --rounds R`` runs the
 fair test of the paper's claim (docs/simulation.md, "The learning experiment").  The
-work is done by :mod:`sim.experiments`, :mod:`sim.tables`, :mod:`sim.plots`,
-:mod:`sim.learning` and :mod:`sim.learning_report`.
+work is done by :mod:`sim.experiments.paper`, :mod:`sim.experiments.tables`, :mod:`sim.experiments.plots`,
+:mod:`sim.experiments.learning` and :mod:`sim.experiments.learning_report`.
 """
 
 from __future__ import annotations
@@ -138,9 +138,9 @@ def _task_counts(text: str | None) -> tuple[int, ...] | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.experiments import compare, run_experiment
-    from sim.plots import plot_comparisons
-    from sim.tables import comparison_dict, format_comparisons
+    from sim.experiments.paper import compare, run_experiment
+    from sim.experiments.plots import plot_comparisons
+    from sim.experiments.tables import comparison_dict, format_comparisons
 
     if args.experiment == "learning":
         return _learning(args)
@@ -193,8 +193,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _learning(args: argparse.Namespace) -> int:
-    from sim.learning import run_learning
-    from sim.learning_report import format_learning, learning_dict, plot_learning
+    from sim.experiments.learning import run_learning
+    from sim.experiments.learning_report import format_learning, learning_dict, plot_learning
 
     labels = list(iter_nonempty(args.methods)) or None
     result = run_learning(

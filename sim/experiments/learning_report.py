@@ -1,4 +1,4 @@
-"""Tables and learning curves of the experiment ``learning`` (:mod:`sim.learning`).
+"""Tables and learning curves of the experiment ``learning`` (:mod:`sim.experiments.learning`).
 
 docs/simulation.md, "The learning experiment".  Text tables use
 :func:`reputation.report.format_table`; the curves are drawn on matplotlib's Agg
@@ -14,8 +14,8 @@ from typing import Any
 
 from ltlkit.errors import LtlkitError
 from reputation.report import format_table
-from sim.learning import LAST_ROUNDS, LearningResult, MethodCurve
-from sim.stats import Interval, mean_ci
+from sim.experiments.learning import LAST_ROUNDS, LearningResult, MethodCurve
+from sim.experiments.stats import Interval, mean_ci
 
 __all__ = [
     "MEASURES",

@@ -15,9 +15,9 @@ from collections.abc import Iterable
 from typing import Any
 
 from reputation.report import format_table
-from sim.comparison import Comparison, MethodRuns
-from sim.experiments import PAPER_NAMES
-from sim.stats import Interval, relative_improvement, second_best
+from sim.experiments.comparison import Comparison, MethodRuns
+from sim.experiments.paper import PAPER_NAMES
+from sim.experiments.stats import Interval, relative_improvement, second_best
 
 __all__ = ["format_comparison", "format_comparisons", "comparison_dict", "verdict"]
 

@@ -3,8 +3,8 @@
 A comparison runs every method on the same seeds ``seed, seed + 1, …`` (common random
 numbers: run k of every method sees the same draws where the methods agree), through
 :func:`ltlkit.parallel.run_many`, and summarises the completion times with
-:mod:`sim.stats` into the values of :mod:`sim.comparison`.  Each run is one
-:class:`RunParams` → :func:`run_one` → :class:`~sim.comparison.RunRecord`; the
+:mod:`sim.experiments.stats` into the values of :mod:`sim.experiments.comparison`.  Each run is one
+:class:`RunParams` → :func:`run_one` → :class:`~sim.experiments.comparison.RunRecord`; the
 parameters carry the spec's *text*, so a worker (a local process or a Dask worker on
 another machine) rebuilds the mission without the file.
 
@@ -32,8 +32,8 @@ from ltlkit.errors import LtlkitError
 from ltlkit.parallel import run_many
 from ltlkit.spec import BoxSpec, Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
-from sim.comparison import Comparison, MethodRuns, RunRecord
-from sim.variants import UNRELATED, unrelated_reliabilities
+from sim.experiments.comparison import Comparison, MethodRuns, RunRecord
+from sim.experiments.variants import UNRELATED, unrelated_reliabilities
 
 if TYPE_CHECKING:
     from sim.executor.result import SimulationResult
@@ -210,7 +210,7 @@ def _check_methods(methods: Sequence[str]) -> tuple[str, ...]:
 
 def scenario_spec(scenario: Scenario) -> Path:
     """The scenario's spec file in the source tree's ``specs/`` folder."""
-    path = Path(__file__).resolve().parent.parent / "specs" / scenario.spec
+    path = Path(__file__).resolve().parents[2] / "specs" / scenario.spec
     if not path.is_file():
         raise LtlkitError(
             f"scenario {scenario.key}'s spec specs/{scenario.spec} is not here "

@@ -5,7 +5,7 @@ A :class:`RunRecord` is what a comparison keeps of one simulation; a
 (mean and 95 % interval) and the paper's (§4.2: drop the max and the min); a
 :class:`Comparison` holds every method's runs on one mission, with the paper's
 figures, and gives the improvement of the focus method over the second best.
-Plain frozen values: picklable, comparable, no behaviour beyond :mod:`sim.stats`.
+Plain frozen values: picklable, comparable, no behaviour beyond :mod:`sim.experiments.stats`.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from sim.stats import Improvement, Interval, improvement_over_second_best, mean_ci, trimmed_mean
+from sim.experiments.stats import Improvement, Interval, improvement_over_second_best, mean_ci, trimmed_mean
 
 __all__ = ["RunRecord", "MethodRuns", "Comparison"]
 

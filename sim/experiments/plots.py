@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 
 from ltlkit.errors import LtlkitError
-from sim.comparison import Comparison
-from sim.experiments import PAPER_NAMES
+from sim.experiments.comparison import Comparison
+from sim.experiments.paper import PAPER_NAMES
 
 __all__ = ["plot_comparisons"]
 

@@ -17,7 +17,7 @@ allocate by it (``beta``, ``thompson``, ``tail``), Γ(c, ·) of the allocating r
 (the highest Ω; eq. 6) for every other method; beside it, ρ of the mean Γ over
 raters (:func:`reputation.ranking.standing`).  The state is updated by the outcomes
 whatever the method allocates by.  Runs go through :func:`ltlkit.parallel.run_many`,
-one job per run (its rounds are sequential); statistics come from :mod:`sim.stats`.
+one job per run (its rounds are sequential); statistics come from :mod:`sim.experiments.stats`.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from ltlkit.spec import Mission, load_mission, parse_mission
 from reputation.allocators import METHODS
 from reputation.params import DYNAMICS
 from reputation.state import ReputationState
-from sim.stats import Interval, mean_ci
+from sim.experiments.stats import Interval, mean_ci
 
 __all__ = [
     "LEARNING_METHODS",
@@ -233,7 +233,7 @@ class LearningResult:
 
 def learning_spec() -> Path:
     """``specs/learning.toml`` of the source tree."""
-    path = Path(__file__).resolve().parent.parent / "specs" / "learning.toml"
+    path = Path(__file__).resolve().parents[2] / "specs" / "learning.toml"
     if not path.is_file():
         raise LtlkitError(
             "the learning experiment's spec specs/learning.toml is not here "
