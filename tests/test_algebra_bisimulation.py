@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import os
 import random
 
 import numpy as np
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
@@ -34,11 +33,7 @@ from tests.event_automata_strategies import (
     run,
 )
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings()
 
 AB = Events(("a", "b", "c"))
 

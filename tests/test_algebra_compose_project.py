@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import os
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
@@ -33,11 +32,7 @@ from tests.event_automata_strategies import (
     step,
 )
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "120")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings(max_examples=settings().max_examples * 120 // 150)
 K = 4
 
 

@@ -92,7 +92,7 @@ def test_reallocation_waits_for_robots_busy_with_kept_tasks():
     assert a.robots == ("Y",) and a.start == pytest.approx(100.0)  # Y is busy with B until 100
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(st.lists(st.sampled_from(["D1", "D2", "D3"]), unique=True), st.floats(30.0, 200.0))
 def test_reallocation_keeps_every_task_once_and_respects_now(withdrawn, now):
     problem, state = _problem(), _state()

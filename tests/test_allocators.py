@@ -86,7 +86,7 @@ def test_no_single_robot_moves_d2_and_need_must_be_exceeded_strictly():
 # ---------------------------------------------------------------- coalitions
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80)
 @given(
     st.lists(st.integers(0, 6), min_size=1, max_size=7),
     st.integers(0, 20),
@@ -112,7 +112,7 @@ def test_minimal_coalition_is_minimal_feasible_and_best(thrusts, need, data):
     assert np.mean([score[i] for i in team]) == pytest.approx(best)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(st.lists(st.floats(0.5, 10.0), min_size=8, max_size=40), st.floats(5.0, 60.0), st.data())
 def test_greedy_coalition_beyond_the_enumeration_limit_is_feasible_and_minimal(th, need, data):
     score = data.draw(st.lists(st.floats(0, 1), min_size=len(th), max_size=len(th)))
@@ -169,7 +169,7 @@ def _state_for(problem, seed=0):
     )
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(problems(), st.sampled_from(sorted(METHODS)), st.integers(0, 3))
 def test_every_plan_is_feasible(problem, method, seed):
     state = _state_for(problem, seed)
@@ -200,7 +200,7 @@ def test_every_plan_is_feasible(problem, method, seed):
             assert s2 >= e1 - 1e-9
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(problems(windows=False), st.integers(0, 3))
 def test_reputation_paper_picks_the_highest_gamma_among_free_capable_robots(problem, seed):
     state = _state_for(problem, seed)
@@ -224,7 +224,7 @@ def test_reputation_paper_picks_the_highest_gamma_among_free_capable_robots(prob
             free[r] = a.end
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(problems(windows=False), st.integers(1, 5))
 def test_sequence_asks_robot_n_mod_n_and_delegates_when_it_cannot(problem, interval):
     plan = SequenceAllocator(interval=float(interval)).allocate(problem)
@@ -264,7 +264,7 @@ def test_random_is_seeded_uniform_and_leaves_the_global_rng_alone():
     assert ((counts - expected) ** 2 / expected).sum() < 13.8  # χ², 2 dof, p = 0.001
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(
     st.lists(st.sampled_from([0.5, 1.0, 2.0, 3.0]), min_size=1, max_size=3),
     st.lists(st.floats(0.5, 4.0), min_size=1, max_size=4),
@@ -301,7 +301,7 @@ def test_optimal_refuses_huge_instances(monkeypatch):
         OptimalAllocator().allocate(Problem(tasks=tasks, robots=robots))
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=30)
 @given(st.integers(1, 6), st.integers(1, 6), st.integers(0, 100))
 def test_auction_winner_has_the_highest_bid(n, m, seed):
     bids = np.random.default_rng(seed).integers(0, 10, (n, m))

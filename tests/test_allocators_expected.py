@@ -45,7 +45,7 @@ def _check_choices(problem, plan, p, delay):
             free[r] = a.end
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(problems(), st.integers(0, 3))
 def test_reputation_minimises_the_expected_completion_with_p_from_gamma(problem, seed):
     state = _state_for(problem, seed)
@@ -56,7 +56,7 @@ def test_reputation_minimises_the_expected_completion_with_p_from_gamma(problem,
     _check_choices(problem, plan, p, DEFAULT_DELAY)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(problems(), st.lists(st.floats(0.0, 1.0), min_size=5, max_size=5))
 def test_oracle_uses_the_hidden_reliabilities_and_nobody_else_does(problem, rel):
     hidden = replace(
@@ -102,7 +102,7 @@ def test_a_busy_reliable_robot_beats_a_free_unreliable_one():
     assert allocate(three, "reputation-paper", learnt).by_task["T"].robots == ("poor",)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(
     st.lists(st.tuples(st.integers(0, 2), st.booleans(), st.floats(0.0, 900.0)), max_size=10),
     st.floats(0.5, 1.0),
@@ -134,7 +134,7 @@ def test_beta_is_josang_ismail_with_forgetting(history, lam, wait):
     assert expected[chosen] == pytest.approx(expected.max(), rel=1e-9)  # equal robots otherwise
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(problems(), st.integers(0, 3), st.integers(0, 3))
 def test_greedy_ignores_reputation_and_takes_the_earliest_free(problem, s1, s2):
     plan = allocate(problem, "greedy", _state_for(problem, s1))

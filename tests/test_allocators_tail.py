@@ -90,7 +90,7 @@ def test_fluid_end_is_the_bound():
     assert fluid_end(problem, p, np.zeros(2)) == pytest.approx(40.0)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=30)
 @given(
     st.sampled_from(NEW),
     st.lists(st.floats(0.05, 1.0), min_size=1, max_size=6),

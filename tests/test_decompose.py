@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events
@@ -145,11 +144,7 @@ def deterministic_tasks(draw: st.DrawFn) -> tuple[Automaton, list[list[str]]]:
     return dfa(events, edges, marked, n), sets
 
 
-@settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "300")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+@settings(max_examples=settings().max_examples * 300 // 150)
 @given(deterministic_tasks())
 def test_conditions_agree_with_the_direct_bisimulation_verdict(
     case: tuple[Automaton, list[list[str]]],

@@ -9,10 +9,9 @@ of the negation); and, on ``G F a & G F b``, the sizes the constructions give.
 
 from __future__ import annotations
 
-import os
 from itertools import permutations
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -28,11 +27,7 @@ from ltlkit.translation.degeneralize import degeneralize, degeneralize_tba, perm
 from ltlkit.translation.tableau import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+SETTINGS = settings(max_examples=settings().max_examples // 2)
 ATOMS = ("a", "b", "c")
 
 

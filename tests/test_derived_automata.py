@@ -31,7 +31,7 @@ from tests.formula_strategies import formulas
 
 # The patch of ``validating`` holds for the whole test, the same for every example.
 PATCHED = settings(
-    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+    max_examples=150, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
 
 
@@ -79,7 +79,7 @@ def test_derive_still_checks_the_counts() -> None:
         bad.replace()
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(
     automata(max_states=6, max_edges=14, num_sets=None, state_based=False),
     st.sampled_from(["all", "none"]),

@@ -110,7 +110,7 @@ def test_highlighted_states_and_edges_are_bold_and_coloured() -> None:
         to_dot(aut, highlight_edges=[Edge(0, a, 1)])
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(automata(None, num_sets=None, state_based=None, max_initial=2, named=None,
                 names=st.sampled_from(TRICKY_NAMES + ("<b>", "a&b", "x\ny"))),
        st.text(max_size=12))

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import itertools
-import os
 
 import pytest
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -26,11 +25,7 @@ from ltlkit.translation.tableau import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import formulas, lassos
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "100")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings(max_examples=settings().max_examples * 100 // 150)
 
 #: Alphabets of at most two letters, so that brute force over lassos stays small.
 SMALL = st.sampled_from([Events(("a",)), Events(("a", "b")), Propositional(("p",))])

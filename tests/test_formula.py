@@ -37,13 +37,13 @@ def test_formulas_are_immutable() -> None:
         a.op = Op.NOT  # type: ignore[misc]
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(formulas(max_leaves=8))
 def test_pickle_roundtrip_keeps_identity(f: Formula) -> None:
     assert pickle.loads(pickle.dumps(f)) is f
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(formulas(max_leaves=8))
 def test_size_and_atoms_are_structural(f: Formula) -> None:
     assert f.size == 1 + sum(x.size for x in f.args)
@@ -77,7 +77,7 @@ def test_the_hash_consing_table_forgets_formulas_that_are_gone() -> None:
     assert ours() == 0
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8), formulas(max_leaves=4))
 def test_rebuild_gives_the_formula_back_over_its_own_operands(f: Formula, g: Formula) -> None:
     assert rebuild(f, f.args) is f is make(f.op, f.args) if f.args else True
@@ -86,7 +86,7 @@ def test_rebuild_gives_the_formula_back_over_its_own_operands(f: Formula, g: For
         assert rebuild(f, other) is make(f.op, other)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(formulas(max_leaves=10))
 def test_atoms_are_those_of_a_walk_in_order_of_first_appearance(f: Formula) -> None:
     walked = tuple(dict.fromkeys(n.name for n in f.walk() if n.op is Op.AP))

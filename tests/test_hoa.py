@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Events, Propositional
@@ -34,7 +34,7 @@ def round_trip(aut: Automaton) -> Automaton:
 
 # Round trips --------------------------------------------------------------------
 
-ROUND_TRIP = settings(max_examples=60, deadline=None)
+ROUND_TRIP = settings(max_examples=60)
 
 
 @ROUND_TRIP
@@ -78,7 +78,7 @@ def test_write_then_read_keeps_names_that_need_escaping(aut: Automaton) -> None:
     assert same_automaton(round_trip(aut), aut)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=30)
 @given(automata("events", num_sets=1, max_names=3))
 def test_event_minterms_read_propositionally_are_the_singleton_letters(aut: Automaton) -> None:
     """A propositional reader sees exactly the event automaton on singleton letters."""
@@ -474,7 +474,7 @@ def mutated_hoa(draw: st.DrawFn) -> str:
     return text
 
 
-@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=250)
 @given(mutated_hoa(), st.sampled_from([None, "events", "propositional"]))
 @example("HOA: v1\nStates: 1\nAcceptance: 99999999999 Inf(99999999998)\n--BODY--\n"
          "State: 0 {99999999998}\n--END--", None)

@@ -9,11 +9,10 @@ on the three formulas of the issue, far beyond what truth tables can hold.
 
 from __future__ import annotations
 
-import os
 import random
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -37,15 +36,9 @@ TABLES = Propositional(NAMES, symbolic_labels=False)
 BDDS = Propositional(NAMES, symbolic_labels=True)
 LETTERS = range(1 << len(NAMES))
 
-RANDOM = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+RANDOM = settings()
 FEW = settings(
-    max_examples=max(10, int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 5),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    max_examples=max(10, settings().max_examples // 5),
 )
 
 

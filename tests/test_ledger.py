@@ -83,7 +83,7 @@ def test_new_ledger_is_empty_and_default_path_is_beside_the_spec(tmp_path):
         assert ledger.load_state() is None
 
 
-@settings(max_examples=20, deadline=None)
+@settings(max_examples=20)
 @given(
     st.lists(
         st.tuples(
@@ -341,5 +341,5 @@ class LedgerMachine(RuleBasedStateMachine):
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-LedgerMachine.TestCase.settings = settings(max_examples=25, stateful_step_count=12, deadline=None)
+LedgerMachine.TestCase.settings = settings(max_examples=25, stateful_step_count=12)
 test_ledger_matches_a_model = LedgerMachine.TestCase

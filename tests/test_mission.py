@@ -214,7 +214,7 @@ def documents(draw):
     return "\n".join(lines) + "\n", expected
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(documents())
 def test_locator_finds_the_line_of_every_key(doc):
     text, expected = doc

@@ -165,7 +165,7 @@ def _read_never(text: str) -> dict[str, list[tuple[str, str]] | str]:
     return states
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(automata(None, num_sets=1,
                 state_based=True, max_initial=2, max_names=3,
                 names=st.sampled_from(TRICKY_NAMES + ("a", "b"))))

@@ -62,14 +62,14 @@ def test_alternative_symbols(text: str, ascii_text: str) -> None:
     assert parse(text) is parse(ascii_text)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=10))
 def test_print_then_parse_is_identity(f: object) -> None:
     assert parse(to_spot(f)) is f  # type: ignore[arg-type]
     assert parse(to_unicode(f)) is f  # type: ignore[arg-type]
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(st.text(st.sampled_from("abFGXURWM!&|()-><\"x 01∧◇□¬→"), max_size=15))
 def test_quoted_atoms_roundtrip(name: str) -> None:
     if not name:
@@ -93,7 +93,7 @@ def _mutate(text: str, edits: list[tuple[int, int, str]]) -> str:
 _NOISE = st.sampled_from(list("ab()!&|-><UXFGRWM \"\\x1~^[]$◇□¬∧\n"))
 
 
-@settings(max_examples=400, deadline=None)
+@settings(max_examples=400)
 @given(
     formulas(max_leaves=8),
     st.lists(st.tuples(st.integers(0, 2), st.integers(0, 200), _NOISE), min_size=1, max_size=4),
@@ -109,7 +109,7 @@ def test_mutated_formulas_parse_or_raise_the_one_error(f: object, edits: list) -
         assert parse(to_spot(result)) is result
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(st.text(max_size=30))
 def test_random_text_parses_or_raises_the_one_error(text: str) -> None:
     try:
@@ -150,7 +150,7 @@ def test_parse_many_reports_bad_lines_and_keeps_the_others() -> None:
     assert results[2][1] is F(b)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(st.lists(formulas(max_leaves=4) | st.sampled_from([TRUE, FALSE, ap("a"), Not(ap("a"))]),
                 max_size=5))
 def test_conjunction_text_is_the_text_of_the_conjunction(parts: list) -> None:

@@ -11,10 +11,9 @@ over all lassos up to the plan's length (tests/plan_brute.py).
 from __future__ import annotations
 
 import math
-import os
 
 import pytest
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Propositional
@@ -31,11 +30,7 @@ from ltlkit.translation.wdba import equivalent, minimize_wdba
 from tests.formula_strategies import formulas
 from tests.plan_brute import least_lasso
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("PLAN_EXAMPLES", "60")),  # more for a longer hunt
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings(max_examples=settings().max_examples * 60 // 150)
 
 ATOMS = ("a", "b", "c")
 #: Lassos up to this length are enumerated by the oracle.

@@ -10,7 +10,7 @@ import time
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.decomposition.checker import decompose
@@ -297,7 +297,7 @@ def missions(draw: st.DrawFn) -> tuple[Workspace, str, dict[str, int]]:
     return ws, mission(speeds, " & ".join(conj), events), starts
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60)
 @given(missions())
 def test_random_missions(case: tuple[Workspace, str, dict[str, int]]) -> None:
     ws, text, starts = case
@@ -333,7 +333,7 @@ def _brute_cost(ws: Workspace, start: int, targets: list[int]) -> float:
     return best
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(workspaces(3, 4), st.data())
 def test_single_robot_cost_is_least(ws: Workspace, data: st.DataObject) -> None:
     n = len(ws)

@@ -9,9 +9,8 @@ lasso words), and on the Somenzi & Bloem formula that motivated it.
 
 from __future__ import annotations
 
-import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.ltl.formula import And, F, Formula, G, Not, Or, ap
@@ -20,11 +19,7 @@ from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import nested_formulas
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+SETTINGS = settings(max_examples=settings().max_examples // 2)
 ATOMS = ("a", "b", "c")
 LITERALS = st.sampled_from([ap(x) for x in ATOMS] + [Not(ap(x)) for x in ATOMS])
 

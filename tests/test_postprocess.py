@@ -8,9 +8,8 @@ a TGBA no larger than that BA, and it passes the ltlcross-style self-check.
 
 from __future__ import annotations
 
-import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -22,11 +21,7 @@ from ltlkit.translation.tableau import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import lassos, nested_formulas
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+SETTINGS = settings(max_examples=settings().max_examples // 2)
 ATOMS = ("a", "b", "c")
 
 

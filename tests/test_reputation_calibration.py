@@ -43,7 +43,7 @@ def params(draw, *, k3_at_most_k0: bool = False):
     )
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80)
 @given(params(), unit, times, st.sampled_from([None, True, False]))
 def test_time_calibration_stays_in_unit_interval(p, g, delta, success):
     assert 0.0 <= time_calibration(g, delta, p, success) <= 1.0
@@ -51,7 +51,7 @@ def test_time_calibration_stays_in_unit_interval(p, g, delta, success):
     assert correction(delta, p) >= 0.0
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80)
 @given(params(k3_at_most_k0=True), st.floats(0.01, 1.0), st.data())
 def test_characteristic_1_gamma_strictly_decreases_without_outcomes(p, g0, data):
     # eq. 12; stay where e^{-kt} is not yet 0 in floating point
@@ -64,14 +64,14 @@ def test_characteristic_1_gamma_strictly_decreases_without_outcomes(p, g0, data)
     assert g1 - g2 == pytest.approx(expected, rel=1e-6, abs=1e-12)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(params(), unit, times, times)
 def test_gamma_never_rises_without_outcomes(p, g0, a, b):
     t1, t2 = sorted((a, b))
     assert time_calibration(g0, t1, p) >= time_calibration(g0, t2, p)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(st.floats(1e-3, 60.0))
 def test_characteristic_2_curves_are_ordered(t):
     curves = [attenuation_curve(np.array([t]), k)[0] for k in (0.1, 0.2, 0.3, 0.4)]
@@ -85,7 +85,7 @@ def test_characteristic_2_endpoints():
         assert start == 1.0 and end == pytest.approx(0.5)  # k0·γ0 and (k0 − k3)·γ0
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80)
 @given(params(), unit, times)
 @example(ReputationParams(), 0.8, 5.0)
 def test_sign_fix_success_rewards_failure_penalises(p, g, delta):
@@ -108,7 +108,7 @@ def test_reward_and_penalty_vanish_at_zero_elapsed_time():
     assert time_calibration(0.7, 0.0, p, True) == time_calibration(0.7, 0.0, p, False) == 0.7
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80)
 @given(params(), unit, unit, st.booleans(), st.booleans())
 def test_group_calibration(p, oa, ob, same, known):
     t = group_calibration(same, oa, ob, p, known=known)
@@ -121,7 +121,7 @@ def test_group_calibration(p, oa, ob, same, known):
         assert t == pytest.approx(p.m0 / (1 + p.m1 * math.sqrt((oa + ob) / 2)))
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(params(), unit, unit, unit)
 def test_group_calibration_falls_as_group_reputations_rise(p, oa, ob, more):
     # the paper's formula, kept (docs/reputation.md): τ is non-increasing in Ω_D

@@ -52,7 +52,7 @@ def test_the_paper_reading_collapses():
     assert gamma(calibrated, "R1", "R2", t) == 1.0 and individual(calibrated, "R2") > 0.5
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(st.lists(st.floats(0.45, 1.0), min_size=2, max_size=2), st.floats(0.45, 1.0))
 def test_no_collapse_after_20_successes_40_s_apart(omega, drm):
     """Starts within the range of the paper's values (eqs. 15, 17, 18: 0.46-0.9), in
@@ -78,13 +78,12 @@ def test_no_collapse_after_20_successes_40_s_apart(omega, drm):
     assert later[-1] >= floor > 0.0
 
 
-def test_no_collapse_figures_beside_the_paper(capsys):
+def test_no_collapse_figures_beside_the_paper():
+    """20 successes R1 → R2, 40 s apart: Γ stays above 0.5 calibrated, not on the paper's rules."""
     cal, t = _successes(_pair(CAL), 20)
     pap, _ = _successes(_pair(PAPER), 20)
     c, p = overall(cal, "R1", "R2", t), overall(pap, "R1", "R2", t)
-    with capsys.disabled():
-        print(f"\n20 successes R1 → R2, 40 s apart: Γ calibrated {c:.3f}, paper {p:.3f}")
-    assert c >= 0.5 > p
+    assert c >= 0.5 > p, f"Γ calibrated {c:.3f}, paper {p:.3f}"
 
 
 @st.composite
@@ -120,7 +119,7 @@ def _play(state, history):
     return state, t
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150)
 @given(fleets().flatmap(lambda s: st.tuples(st.just(s), tasks(s))), st.data())
 def test_monotone_in_outcomes(case, data):
     """Replacing one failure by a success never lowers the final Γ of the robots that
@@ -151,7 +150,7 @@ def test_monotone_in_outcomes(case, data):
                 )
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150)
 @given(
     st.sampled_from([CAL, PAPER])
     .flatmap(fleets)
@@ -187,7 +186,7 @@ def test_each_outcome_rates_each_pair_once_and_every_actor_at_least_once(case, d
                 assert step == 0.0
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(fleets().flatmap(lambda s: st.tuples(st.just(s), tasks(s, (0, 8)))), st.data())
 def test_no_self_preference(case, data):
     """Calibrated: a robot scores itself as it scores an equal robot of its group (same Ω,
@@ -210,7 +209,7 @@ def _alone(state, robot):
     return g is None or state.groups.count(g) == 1
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(
     fleets().flatmap(lambda s: st.tuples(st.just(s), tasks(s, (0, 8)))),
     st.floats(0.0, 1.0),
@@ -299,7 +298,7 @@ def test_the_paper_reading_does_not_learn():
     assert np.median(runs) < 0.8
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(st.lists(st.floats(0.0, 1.0), min_size=2, max_size=9), st.data())
 def test_spearman_is_the_correlation_of_the_ranks(x, data):
     from scipy.stats import spearmanr

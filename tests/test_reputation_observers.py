@@ -43,7 +43,7 @@ def fleets(draw: st.DrawFn, dynamics: str = "calibrated") -> ReputationState:
     return s
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(fleets(), st.data())
 def test_every_outcome_is_counted_once_per_acting_robot(state, data):
     """The rater set: each robot that acted is rated, by the commander (unless it is
@@ -131,7 +131,7 @@ def _with_equal_peer(state: ReputationState, i: int) -> ReputationState:
     )
 
 
-@settings(max_examples=120, deadline=None)
+@settings(max_examples=120)
 @given(fleets(), st.data(), st.floats(0.0, 1e6))
 def test_no_robot_prefers_itself(state, data, idle):
     """Γ(i, i) equals Γ(i, P) for an equal peer P (same Ω, DRM, freshness), grouped or

@@ -45,7 +45,7 @@ def _outside(name: str) -> st.SearchStrategy[float]:
     return st.one_of(options)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(st.sampled_from(sorted(_RANGES)).flatmap(lambda n: st.tuples(st.just(n), _outside(n))))
 def test_out_of_range_value_names_the_parameter(case):
     name, value = case
@@ -55,7 +55,7 @@ def test_out_of_range_value_names_the_parameter(case):
     assert name in str(info.value)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(st.floats(0, 1), st.floats(0, 1), st.floats(0, 1))
 def test_weights_must_sum_to_one(a, b, c):
     if abs(a + b + c - 1) <= 1e-6:

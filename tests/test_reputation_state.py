@@ -97,7 +97,7 @@ def _all_values(state, t):
     yield group_matrix(state, t)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(states().flatmap(history), st.floats(0.0, 1e3))
 def test_every_value_stays_in_the_unit_interval(state, later):
     for values in _all_values(state, state.clock + later):
@@ -108,7 +108,7 @@ def test_every_value_stays_in_the_unit_interval(state, later):
             assert 0.0 <= gamma(state, i, j, state.clock + later) <= 1.0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(states().flatmap(history), st.data())
 def test_overall_is_eq_6(state, data):
     i, j = data.draw(st.sampled_from(state.robots)), data.draw(st.sampled_from(state.robots))
@@ -121,7 +121,7 @@ def test_overall_is_eq_6(state, data):
     assert overall_row(state, i, t)[state.index(j)] == pytest.approx(overall(state, i, j, t))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(states().flatmap(history), st.data())
 def test_direct_is_eq_7(state, data):
     i, j = data.draw(st.sampled_from(state.robots)), data.draw(st.sampled_from(state.robots))
@@ -134,7 +134,7 @@ def test_direct_is_eq_7(state, data):
         assert direct(state, i, j, t) == pytest.approx(d * gamma(state, i, j, t) * tau(state, i, j))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(states(), st.data())
 def test_characteristic_1_pair_gamma_decays_in_time(state, data):
     p = state.params
@@ -148,7 +148,7 @@ def test_characteristic_1_pair_gamma_decays_in_time(state, data):
         assert g1 > g2
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(states().flatmap(history), st.data())
 def test_characteristic_3_success_beats_failure_at_every_later_time(state, data):
     """History relatedness, for any groups (the argument is in reputation.update)."""
@@ -164,7 +164,7 @@ def test_characteristic_3_success_beats_failure_at_every_later_time(state, data)
             assert gw > gl
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(states(dynamics="paper").flatmap(history), st.data())
 def test_success_never_lowers_and_failure_never_raises_direct_reputation(state, data):
     """The sign fix of eq. 11.  At the outcome, the stored γ (eq. 11 with S) is at
@@ -187,7 +187,7 @@ def test_success_never_lowers_and_failure_never_raises_direct_reputation(state, 
             assert direct(win, i, j, t + later) >= direct(loss, i, j, t + later)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(
     states(p=ReputationParams(k1=0.7, k2=0.9, r_plus=0.8, r_minus=0.6, dynamics="paper")).flatmap(
         history
@@ -206,7 +206,7 @@ def test_with_k0_one_success_never_lowers_theta_at_the_outcome(state, data):
         assert direct(win, i, j, t) >= direct(state, i, j, t) >= direct(loss, i, j, t)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(states(groups=st.just(None)), st.data())
 def test_characteristic_4_newcomer_reward(state, data):
     """Robots without a group history get τ = newcomer ∈ [0.5, 0.8] (eq. 13)."""
@@ -229,7 +229,7 @@ def test_tau_is_one_within_a_group_and_newcomer_across_without_history():
     assert tau(s, "R1", "R3") == tau(s, "R2", "R3")
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(states(dynamics="paper").flatmap(history), st.data())
 def test_observe_follows_eqs_8_9_10_11(state, data):
     n = len(state.robots)

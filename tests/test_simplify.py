@@ -123,26 +123,26 @@ def _equivalent_on(f: Formula, g: Formula, data: st.DataObject) -> None:
         assert satisfies(f, word, SIGMA) == satisfies(g, word, SIGMA), (str(f), str(g))
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8), st.data())
 def test_simplify_preserves_semantics(f: Formula, data: st.DataObject) -> None:
     _equivalent_on(f, simplify(f), data)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(formulas(max_leaves=8))
 def test_simplify_is_idempotent(f: Formula) -> None:
     once = simplify(f)
     assert simplify(once) is once
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8), st.data())
 def test_nnf_preserves_semantics(f: Formula, data: st.DataObject) -> None:
     _equivalent_on(f, nnf(f), data)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8))
 def test_nnf_has_negations_on_atoms_only(f: Formula) -> None:
     for node in nnf(f).walk():
@@ -151,7 +151,7 @@ def test_nnf_has_negations_on_atoms_only(f: Formula) -> None:
             assert node.args[0].op is Op.AP
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8), st.data())
 def test_the_kept_normal_forms_are_right(f: Formula, data: st.DataObject) -> None:
     # nnf() keeps its results with the formulas (and marks each result its own
@@ -164,7 +164,7 @@ def test_the_kept_normal_forms_are_right(f: Formula, data: st.DataObject) -> Non
     _equivalent_on(Not(f), h, data)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300)
 @given(formulas(max_leaves=8), st.data())
 def test_a_pure_eventuality_is_equivalent_to_eventually_itself(
     f: Formula, data: st.DataObject

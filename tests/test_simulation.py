@@ -10,9 +10,8 @@ state-based BAs, in both alphabets; and it is never larger.
 
 from __future__ import annotations
 
-import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -37,11 +36,7 @@ from ltlkit.translation.tableau import translate_tgba
 from tests.automaton_strategies import automata, made_deterministic
 from tests.formula_strategies import lassos, nested_formulas
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")) // 2,
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+SETTINGS = settings(max_examples=settings().max_examples // 2)
 ATOMS = ("a", "b", "c")
 
 

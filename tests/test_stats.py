@@ -43,7 +43,7 @@ def test_nondeterminism_and_incompleteness() -> None:
     assert format_stats(two_initial, "%d %n") == "0 0"
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(automata(None, num_sets=None, state_based=None, max_initial=2))
 def test_figures_agree_with_their_definitions(aut: Automaton) -> None:
     s, e, t, a, d, p, c, n = map(int, format_stats(aut, "%s %e %t %a %d %p %c %n").split())

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import itertools
-import os
 
 import pytest
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts, accepts_finite
@@ -31,11 +30,7 @@ from ltlkit.translation.task import (
 from ltlkit.translation.task_build import _refute
 from tests.formula_strategies import formulas, lassos
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings()
 
 EVENTS = st.sampled_from([("a", "b"), ("a", "b", "c")])
 

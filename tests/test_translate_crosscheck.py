@@ -11,12 +11,11 @@ run it with 2000 or more).
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, example, given, reject, settings
+from hypothesis import example, given, reject, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -50,11 +49,7 @@ ISSUE_8 = [
     "b R (!b | X(b R (!b | XFb)))",
 ]
 
-RANDOM = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+RANDOM = settings()
 
 
 def _family(name: str) -> list[Formula]:

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
@@ -14,11 +13,7 @@ from ltlkit.ltl.semantics import satisfies
 from ltlkit.translation.tableau import translate
 from tests.formula_strategies import ATOMS, formulas, lassos
 
-SETTINGS = settings(
-    max_examples=int(os.environ.get("LTLKIT_EXAMPLES", "150")),
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+SETTINGS = settings()
 
 
 def _check(f: Formula, kind: str, alphabet_kind: str, data: st.DataObject) -> None:

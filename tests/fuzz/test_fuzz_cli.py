@@ -27,7 +27,6 @@ def _settings(kind: Kind) -> settings:
     examples = profile.max_examples if profile.max_examples > 1000 else CI_EXAMPLES[kind.name]
     return settings(
         max_examples=examples,
-        deadline=None,
         database=None,
         suppress_health_check=[
             HealthCheck.too_slow,
@@ -49,7 +48,7 @@ def test_the_command_line_keeps_its_contract(kind: Kind) -> None:
 
 
 @given(st.data())
-@settings(max_examples=1, deadline=None)
+@settings(max_examples=1)
 def test_the_strategies_reach_past_the_parsers(data: st.DataObject) -> None:
     """The unmutated inputs are good: each kind's commands accept them (exit 0 or 1)."""
     from tests.fuzz.inputs import SPEC_BASE, run_cli
