@@ -22,6 +22,7 @@ from ltlkit.planning.workspace import Workspace
 from sim.navigation.gates import AtomGate, EventTask, atom_gate, event_task
 from sim.navigation.motion import drive
 from sim.navigation.phases import decide, stop
+from sim.navigation.recurrence import recurrence_agenda
 from sim.navigation.replan import atom_path, replan
 from sim.navigation.result import Frame, NavigationResult, RobotRun, Step
 from sim.navigation.settings import NavSettings
@@ -61,7 +62,7 @@ def _max_time(plan: Plan, settings: NavSettings) -> float:
 
 def _walkers(mission: Mission, plan: Plan, ws: Workspace, starts: list[int],
              gates: Mapping[str, AtomGate], task: EventTask | None,
-             turns: int) -> list[Walker]:
+             turns: int, beta: float, max_states: int) -> list[Walker]:
     out = []
     for i, robot in enumerate(mission.robots):
         p = plan.robots.get(robot.name)
@@ -73,9 +74,17 @@ def _walkers(mission: Mission, plan: Plan, ws: Workspace, starts: list[int],
             w.path, w.cycle_from, w.suffix = atom_path(prefix, suffix, turns), len(prefix), suffix
             w.before = gates[robot.name].initial
         elif isinstance(p, RobotPlan) and task is not None and robot.name in task.gates:
-            w.path, w.events_at = agenda_of(p, ws)
-            w.cycle_from, w.suffix = len(w.path) - 1, w.path[-1:]
-            w.q = task.gates[robot.name].initial
+            gate = task.gates[robot.name]
+            if task.groups[gate.group].kind == "deterministic-büchi":
+                agenda = recurrence_agenda(ws, gate.automaton, task.bindings.offers[robot.name],
+                                           start, turns, beta=beta, max_states=max_states)
+                assert agenda is not None, f"{robot.name} has a plan but no lasso"
+                w.path, w.events_at = agenda.path, agenda.events_at
+                w.cycle_from, w.suffix = agenda.cycle_from, agenda.suffix
+            else:
+                w.path, w.events_at = agenda_of(p, ws)
+                w.cycle_from, w.suffix = len(w.path) - 1, w.path[-1:]
+            w.q = gate.initial
         w.steps.append(Step(0.0, ws.names[start], "start"))
         out.append(w)
     return out
@@ -107,13 +116,13 @@ def simulate_plan(
         gates, task, world.region_radius + world.radius, _max_time(plan, settings), seed,
         plan_settings(mission).suffix_weight,
     )
+    chosen = plan_settings(mission)
     st = RunState(setup, world, random.Random(seed), Clock(),
-                  _walkers(mission, plan, ws, starts, gates, task, settings.turns))
+                  _walkers(mission, plan, ws, starts, gates, task, settings.turns,
+                           chosen.suffix_weight, chosen.max_states))
     missing = [(n, p) for n, p in plan.robots.items() if isinstance(p, NoPlan)]
     if missing:
         stop(st, "; ".join(f"{n} has no plan: {'; '.join(p.reasons)}" for n, p in missing))
-    elif task is not None and any(g.kind == "deterministic-büchi" for g in task.groups):
-        stop(st, "a recurrence group of a global task is not simulated (co-safe groups only)")
     else:
         for w in st.robots:
             decide(st, w)

@@ -9,7 +9,9 @@ on its own, with none of the executor's state.
   no state left from which it could accept is named (region, time, states before).
 * A global task: the timed trace of task events is read by A_S of each group, and
   each robot's own events by its P_i; accepted when every monitor ends in a marked
-  state.  Region entries that are no task event are left out (and listed).
+  state.  A recurrence group's A_S (deterministic Büchi) must end in an accepting
+  state it was in before: the events since then, repeated for ever, are accepted.
+  Region entries that are no task event are left out (and listed).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from ltlkit.ltl.semantics import Lasso, satisfies
 from ltlkit.planning.workspace import Workspace
 from sim.navigation.result import NavigationResult, Verdict
 
-__all__ = ["check_walk", "check_events", "monitor"]
+__all__ = ["check_walk", "check_events", "check_recurrence", "monitor"]
 
 
 def check_walk(
@@ -98,6 +100,36 @@ def check_events(
     return True, f"{label}: accepted ({count} events, ends in marked state {_name(aut, q)})"
 
 
+def check_recurrence(
+    label: str, aut, trace: Sequence[tuple[float, str]]  # type: ignore[no-untyped-def]
+) -> tuple[bool, str]:
+    """Is the trace of a deterministic Büchi ``aut``'s events ``u · v`` with
+    ``u · v^ω`` accepted: it ends in an accepting state it was in before, ``v`` the
+    events since then?  With a line naming, on a rejection, the event, its time and
+    the state, or the state the trace ended in."""
+    from ltlkit.planning.event_search import transitions
+
+    delta = transitions(aut)
+    known = set(aut.alphabet.names)
+    q = aut.initial[0]
+    seen = [q]
+    for t, e in trace:
+        if e not in known:
+            continue
+        nxt = delta[q].get(e)
+        if nxt is None:
+            return False, (f"{label}: REJECTED: {e} at {t:.2f} s has no transition from "
+                           f"state {_name(aut, q)}")
+        q = nxt
+        seen.append(q)
+    if not aut.state_marks[q] & 1 or q not in seen[:-1]:
+        return False, (f"{label}: REJECTED: the trace ends in state {_name(aut, q)}, not an "
+                       "accepting state it was in before (no cycle through an accepting state)")
+    j = len(seen) - 2 - seen[-2::-1].index(q)
+    return True, (f"{label}: accepted ({len(seen) - 1} events; the last {len(seen) - 1 - j} "
+                  f"repeated for ever pass accepting state {_name(aut, q)})")
+
+
 def _name(aut, q: int) -> str:  # type: ignore[no-untyped-def]
     return aut.state_names[q] if aut.state_names else str(q)
 
@@ -141,14 +173,15 @@ def _global(mission, ws: Workspace, result: NavigationResult) -> Verdict:  # typ
     lines: list[str] = []
     ok = True
     for group in groups:
-        good, line = check_events(f"A_S of {group.label}", group.automaton, trace)
+        check = check_recurrence if group.kind == "deterministic-büchi" else check_events
+        good, line = check(f"A_S of {group.label}", group.automaton, trace)
         ok, lines = ok and good, [*lines, line]
         if len(group.robots) < 2:
             continue
         report = decompose(group.automaton, [bindings.local[r] for r in group.robots],
                            agents=group.robots, projection="observer")
         for sub in report.subtasks if report.decomposable else ():
-            good, line = check_events(f"P_i of {sub.agent}", sub.automaton, own[sub.agent])
+            good, line = check(f"P_i of {sub.agent}", sub.automaton, own[sub.agent])
             ok, lines = ok and good, [*lines, line]
     events = set(bindings.events)
     entries = sorted({f"{r.name} at {s.region}" for r in result.robots for s in r.steps})

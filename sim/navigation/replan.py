@@ -23,6 +23,7 @@ from ltlkit.planning.single import NoWalk, optimal_walk
 from ltlkit.planning.team_plans import sequenced
 from ltlkit.planning.workspace import Workspace
 from sim.navigation.gates import AtomGate
+from sim.navigation.recurrence import recurrence_agenda
 from sim.navigation.result import Incident
 from sim.navigation.state import Lane, RunState, Walker, lane_of
 
@@ -110,10 +111,22 @@ def _event_replan(st: RunState, w: Walker, ws: Workspace) -> str | None:
     gate = task.gates[w.name]
     if gate.shared:
         return "its group shares one A_S state (planned on the team product)"
+    aut = gate.automaton.replace(initial=(w.q,))
+    if task.groups[gate.group].kind == "deterministic-büchi":
+        done = w.turns()
+        agenda = recurrence_agenda(ws, aut, task.bindings.offers[w.name], w.region,
+                                   max(1, st.setup.settings.turns - done), beta=st.setup.beta,
+                                   max_states=REPLAN_STATES)
+        if agenda is None:
+            return (f"no lasso from {st.setup.workspace.names[w.region]} passes an accepting "
+                    "state of its A_S infinitely often")
+        w.path, w.events_at = agenda.path, agenda.events_at
+        w.cycle_from, w.suffix = agenda.cycle_from, agenda.suffix
+        w.k, w.taken, w.turns_before = 0, 0, min(done, st.setup.settings.turns - 1)
+        return None
     rest = [e for at in w.events_at[w.k:] for e in at][w.taken:]
     shared = {e for e in task.bindings.local[w.name] if task.bindings.events[e].shared}
     order = [e for e in rest if e in shared]
-    aut = gate.automaton.replace(initial=(w.q,))
     if shared:
         aut = sequenced(aut, shared, order)
     route = cosafe_route(ws, aut, task.bindings.offers[w.name], w.region,

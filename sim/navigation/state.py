@@ -75,6 +75,8 @@ class Walker:
     taken: int = 0
     before: frozenset[int] = frozenset()
     q: int = 0
+    #: turns finished on earlier agendas (a recurrence robot's replan keeps them)
+    turns_before: int = 0
     mode: str = "idle"
     target: int = -1
     #: driving back to ``region`` (after a replan half-way along a lane): no entry
@@ -100,9 +102,10 @@ class Walker:
         return self.events_at[self.k] if self.events_at else ()
 
     def turns(self) -> int:
+        """The turns of the suffix finished: on this agenda, plus ``turns_before``."""
         if self.k < self.cycle_from or not self.suffix:
-            return 0
-        return (self.k + 1 - self.cycle_from) // len(self.suffix)
+            return self.turns_before
+        return self.turns_before + (self.k + 1 - self.cycle_from) // len(self.suffix)
 
 
 @dataclass(eq=False)
