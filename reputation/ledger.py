@@ -19,6 +19,11 @@ file (stdlib :mod:`sqlite3`; by default beside the spec, see
 - A file that is not SQLite, an SQLite file of another application, a newer schema
   or damaged contents raise :class:`LedgerError` naming the file; nothing is ever
   reset or overwritten silently.  An empty or missing file becomes a new ledger.
+- ``Ledger(path, read_only=True)`` (the reading verbs, ``ltlkit allocate`` and
+  ``ltlkit reputation``) never writes the file: it reads one snapshot of it into
+  memory (a version-1 ledger is upgraded there, not on disk); a missing file is
+  :class:`LedgerError`, an empty one a ledger with no state; :meth:`Ledger.round`
+  and the other writes are refused (docs/cli.md, "Reading verbs write nothing").
 """
 
 from __future__ import annotations
@@ -54,6 +59,7 @@ __all__ = [
     "SCHEMA_VERSION",
     "DEFAULT_TIMEOUT",
     "default_ledger_path",
+    "ledger_exists",
 ]
 
 #: Seconds to wait for another process's lock before giving up (SQLite's busy timeout).
@@ -81,6 +87,11 @@ class OutcomeRecord:
 def default_ledger_path(spec: str | Path) -> Path:
     """The ledger beside a spec: ``missions/a.toml`` → ``missions/a.ledger.sqlite``."""
     return Path(spec).with_suffix(".ledger.sqlite")
+
+
+def ledger_exists(path: str | Path) -> bool:
+    """Whether a file (even an empty one) stands at ``path``."""
+    return Path(path).is_file()
 
 
 def _locked(exc: sqlite3.Error) -> bool:
@@ -124,15 +135,27 @@ class Ledger:
     begin = "BEGIN IMMEDIATE"
 
     def __init__(
-        self, path: str | Path, *, create: bool = True, timeout: float | None = None
+        self,
+        path: str | Path,
+        *,
+        create: bool = True,
+        timeout: float | None = None,
+        read_only: bool = False,
     ) -> None:
         self.path = Path(path)
         self.file = str(path)
         self.timeout = DEFAULT_TIMEOUT if timeout is None else float(timeout)
+        self.read_only = read_only
         if self.path.is_dir():
             raise LedgerError("the ledger path is a directory", file=self.file)
+        if read_only and not self.path.exists():
+            raise LedgerError(
+                "there is no ledger at this path, and reading creates none "
+                "(--create-db starts one from the spec's state)",
+                file=self.file,
+            )
         exists = self.path.exists() and self.path.stat().st_size > 0
-        if not exists and not create:
+        if not exists and not create and not read_only:
             raise LedgerError("there is no ledger at this path", file=self.file)
         if exists:
             with open(self.path, "rb") as fh:
@@ -142,9 +165,12 @@ class Ledger:
                         file=self.file,
                     )
         try:
-            self._db = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
+            if read_only:
+                self._db = self._snapshot(exists)
+            else:
+                self._db = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
         except sqlite3.Error as exc:
-            raise LedgerError(f"cannot open the ledger: {exc}", file=self.file) from exc
+            raise self._error(exc, "cannot open the ledger") from exc
         try:
             self._db.execute("PRAGMA synchronous = FULL")
             self._check_or_create()
@@ -154,6 +180,30 @@ class Ledger:
         except LedgerError:
             self._db.close()
             raise
+
+    def _snapshot(self, exists: bool) -> sqlite3.Connection:
+        """An in-memory copy of the file, read in one read transaction (the file is
+        opened read-only; an empty file gives an empty copy)."""
+        memory = sqlite3.connect(":memory:", isolation_level=None)
+        if not exists:
+            return memory
+        uri = f"{self.path.resolve().as_uri()}?mode=ro"
+        source = sqlite3.connect(uri, uri=True, timeout=self.timeout, isolation_level=None)
+        try:
+            source.execute("BEGIN")
+            source.execute("SELECT count(*) FROM sqlite_master").fetchone()
+            source.backup(memory)
+            source.execute("COMMIT")
+        except sqlite3.Error:
+            memory.close()
+            raise
+        finally:
+            source.close()
+        return memory
+
+    def _refuse_writes(self) -> None:
+        if self.read_only:
+            raise LedgerError("the ledger was opened read-only", file=self.file)
 
     def _error(self, exc: sqlite3.Error, what: str) -> LedgerError:
         if _locked(exc):
@@ -216,7 +266,8 @@ class Ledger:
 
     @contextmanager
     def _transaction(self) -> Iterator[None]:
-        """One write transaction: committed whole or, on any error, rolled back whole."""
+        """One write transaction: committed whole or, on any error, rolled back whole
+        (of the in-memory copy, for a read-only ledger: the file is not touched)."""
         try:
             self._db.execute(self.begin)
         except sqlite3.Error as exc:
@@ -272,6 +323,7 @@ class Ledger:
     @contextmanager
     def round(self, params: ReputationParams | None = None) -> Iterator[LedgerRound]:
         """One atomic read-modify-write of the state (see the module docs)."""
+        self._refuse_writes()
         with self._transaction():
             current = self.load_state(params)
             r = LedgerRound(current)
@@ -289,6 +341,7 @@ class Ledger:
 
     def save_state(self, state: ReputationState) -> None:
         """Replace the stored state with ``state``, in one transaction."""
+        self._refuse_writes()
         with self._transaction():
             write_state(self._db, state)
 
@@ -307,6 +360,7 @@ class Ledger:
             (state.rounds, float(t), o.rater, o.ratee, int(bool(o.success)), o.task, mission)
             for o in outcomes
         ]
+        self._refuse_writes()
         with self._transaction():
             self._insert(rows)  # type: ignore[arg-type]
             write_state(self._db, state)

@@ -1,9 +1,10 @@
 """What the ``ltlkit allocate`` and ``ltlkit reputation`` verbs do, as library calls.
 
-:func:`allocate_spec` loads a spec, opens its ledger (``--db`` or beside the spec),
-takes the stored state (or the spec's initial state, which it saves), allocates and
-returns an :class:`AllocationReport`; :func:`reputation_spec` returns the state for
-:func:`format_state`.  The ``format_*`` functions render plain-text tables.
+:func:`allocate_spec` loads a spec, reads its ledger (``--db`` or beside the spec,
+if there is one), takes the stored state (or the spec's initial state, saved only
+with ``create``), allocates and returns an :class:`AllocationReport`;
+:func:`reputation_spec` returns the state for :func:`format_state`.  The
+``format_*`` functions render plain-text tables.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from reputation.fleet import (
     problem_from_mission,
     state_from_mission,
 )
-from reputation.ledger import Ledger, default_ledger_path
+from reputation.ledger import Ledger, default_ledger_path, ledger_exists
 from reputation.queries import group_matrix
 from reputation.ranking import Ranking
 from reputation.state import ReputationState
@@ -43,22 +44,30 @@ __all__ = [
 class AllocationReport:
     mission: Mission
     plan: Plan
-    ledger: Path
+    ledger: Path | None
     time: float
 
 
 def _state(
-    mission: Mission, db: str | Path | None, spec: str | Path
-) -> tuple[ReputationState, Path]:
+    mission: Mission, db: str | Path | None, spec: str | Path, create: bool = False
+) -> tuple[ReputationState, Path | None]:
+    """The ledger's state (brought up to the spec's fleet) and the ledger read, or the
+    spec's initial state and None; only ``create`` writes a missing ledger."""
     params = params_from_mission(mission)
     path = Path(db) if db is not None else default_ledger_path(spec)
-    with Ledger(path) as ledger, ledger.round(params) as r:  # one atomic read (and write)
-        if r.state is None:
-            r.state = state_from_mission(mission, params)
-            state = r.state
-        else:
-            state = merge_state(r.state, mission, params)
-    return state, path
+    if create:
+        with Ledger(path) as ledger, ledger.round(params) as r:  # one atomic read (and write)
+            if r.state is None:
+                r.state = state_from_mission(mission, params)
+                return r.state, path
+            return merge_state(r.state, mission, params), path
+    if db is None and not ledger_exists(path):
+        return state_from_mission(mission, params), None
+    with Ledger(path, read_only=True) as ledger:  # a named ledger that is missing: an error
+        stored = ledger.load_state(params)
+    if stored is None:
+        return state_from_mission(mission, params), path
+    return merge_state(stored, mission, params), path
 
 
 def allocate_spec(
@@ -67,9 +76,11 @@ def allocate_spec(
     *,
     db: str | Path | None = None,
     seed: int | None = None,
+    create: bool = False,
 ) -> AllocationReport:
     """Allocate the boxes of the mission at ``spec`` with ``method`` (default: the
-    spec's ``[allocation] method``) at the ledger's clock."""
+    spec's ``[allocation] method``) at the ledger's clock; writes no ledger unless
+    ``create`` (then a missing one is created from the spec)."""
     mission = load_mission(spec)
     name = method or mission.allocation.method
     if name not in METHODS:
@@ -79,7 +90,7 @@ def allocate_spec(
         )
     if name == "auction" and mission.bids is None:
         raise mission.spec_error("the auction needs a bid matrix: add 'bids' to the spec", "bids")
-    state, path = _state(mission, db, spec)
+    state, path = _state(mission, db, spec, create)
     problem = problem_from_mission(mission, time=state.clock)
     allocator = make_allocator(name, interval=mission.allocation.interval)
     plan = allocator.allocate(
@@ -88,11 +99,13 @@ def allocate_spec(
     return AllocationReport(mission=mission, plan=plan, ledger=path, time=state.clock)
 
 
-def reputation_spec(spec: str | Path, *, db: str | Path | None = None) -> ReputationState:
+def reputation_spec(
+    spec: str | Path, *, db: str | Path | None = None, create: bool = False
+) -> ReputationState:
     """The reputation state of the mission at ``spec``: its ledger's, brought up to
-    the spec's fleet, or the spec's initial state."""
+    the spec's fleet, or the spec's initial state (written only with ``create``)."""
     mission = load_mission(spec)
-    return _state(mission, db, spec)[0]
+    return _state(mission, db, spec, create)[0]
 
 
 def hidden_reliabilities(mission: Mission, state: ReputationState) -> list[float] | None:

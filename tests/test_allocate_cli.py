@@ -1,7 +1,9 @@
-"""``ltlkit allocate``: the table, the ledger beside the spec, exit statuses."""
+"""``ltlkit allocate``: the table, the ledger it reads (and writes only when asked),
+JSON, exit statuses."""
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -31,7 +33,7 @@ def _rows(out: str) -> dict[str, list[str]]:
     return rows
 
 
-def test_reputation_table_and_default_ledger(three, capsys):
+def test_reputation_table_and_no_ledger_written(three, capsys):
     assert main(["allocate", str(three)]) == 0
     out = capsys.readouterr().out
     assert out.splitlines()[0].split() == [
@@ -46,16 +48,39 @@ def test_reputation_table_and_default_ledger(three, capsys):
     rows = _rows(out)
     assert rows["D1"][0] == "R2" and rows["D2"][0] == "R1+R3" and rows["D3"][0] == "R3"
     assert "method reputation: 3 assigned, 0 unassigned" in out
+    assert sorted(p.name for p in three.parent.iterdir()) == ["three_robots.toml"]
+
+
+def test_create_db_saves_the_spec_state_beside_the_spec(three, capsys):
+    assert main(["allocate", str(three), "--create-db"]) == 0
     ledger = three.with_suffix(".ledger.sqlite")
-    assert ledger.exists()
     with Ledger(ledger) as led:
         assert led.load_state() is not None  # the spec's initial state was saved
+
+
+def test_a_named_ledger_that_is_missing_is_an_error(three, tmp_path, capsys):
+    db = tmp_path / "typo.sqlite"
+    assert main(["allocate", str(three), "--db", str(db)]) == 2
+    err = capsys.readouterr().err
+    assert f"{db}: there is no ledger" in err and "--create-db" in err
+    assert not db.exists()
+
+
+def test_json_names_every_task(three, capsys):
+    assert main(["allocate", str(three), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["method"] == "reputation" and doc["ledger"] is None
+    assert {a["task"]: a["robots"] for a in doc["assignments"]} == {
+        "D1": ["R2"], "D2": ["R1", "R3"], "D3": ["R3"]
+    }
+    assert doc["unassigned"] == []
 
 
 @pytest.mark.parametrize("method", ["sequence", "simultaneous", "random", "optimal"])
 def test_every_method_prints_every_task(three, tmp_path, capsys, method):
     db = tmp_path / "x.sqlite"
-    assert main(["allocate", str(three), "--method", method, "--db", str(db), "--seed", "3"]) == 0
+    argv = ["allocate", str(three), "--method", method, "--db", str(db), "--seed", "3"]
+    assert main([*argv, "--create-db"]) == 0
     rows = _rows(capsys.readouterr().out)
     assert set(rows) == {"D1", "D2", "D3"}
     assert db.exists() and not three.with_suffix(".ledger.sqlite").exists()
@@ -83,6 +108,7 @@ def test_random_seed_changes_the_draw(three, tmp_path, capsys):
                 str(seed),
                 "--db",
                 str(tmp_path / "r.db"),
+                "--create-db",
             ]
         )
         outs.add(capsys.readouterr().out)

@@ -63,8 +63,8 @@ def test_json_and_hoa_inputs(tmp_path: Path, capsys) -> None:  # type: ignore[no
                      "--type", "ba", "-o", str(hoa))
     assert code == 0
     code, _, err = run(capsys, "check", str(hoa))
-    assert code == 2 and "--local" in err
-    code, out, _ = run(capsys, "check", str(hoa), "--local", "a", "--local", "b")
+    assert code == 2 and "--robot-events" in err
+    code, out, _ = run(capsys, "check", str(hoa), "--robot-events", "a", "--robot-events", "b")
     assert code == 0 and "decomposable" in out and "marking" in out
 
 
@@ -90,7 +90,7 @@ def test_bad_task_files_are_clear_errors(tmp_path: Path, capsys) -> None:  # typ
 
 
 def test_draw_a_task_highlights_the_witness(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    code, out, _ = run(capsys, "draw", str(SPECS / "exclusive_push.toml"), "-o", str(tmp_path))
+    code, out, _ = run(capsys, "draw", str(SPECS / "exclusive_push.toml"), "--output-dir", str(tmp_path))
     assert code == 0 and "NOT decomposable" in out
     names = sorted(p.name for p in tmp_path.glob("*.dot"))
     assert names == ["exclusive_push-P1.dot", "exclusive_push-P2.dot",

@@ -188,7 +188,7 @@ def test_json_task_values_of_the_wrong_type(
     path = tmp_path / "t.json"
     path.write_text(json.dumps({**TASK, **change}, indent=1), encoding="utf-8")
     for verb in ("check", "draw"):
-        extra = ["-o", str(tmp_path / "d")] if verb == "draw" else []
+        extra = ["--output-dir", str(tmp_path / "d")] if verb == "draw" else []
         code, _, err = run(capsys, verb, str(path), *extra)
         assert code == 2, err
         assert f"{path}:" in err and f"(key '{key}')" in err and message in err
@@ -329,7 +329,7 @@ def test_later_stages_name_the_spec(tmp_path: Path, capsys: pytest.CaptureFixtur
     seven = tmp_path / "g.toml"
     seven.write_text((ROOT / "specs" / "seven_robots.toml").read_text(encoding="utf-8"))
     db = str(tmp_path / "l.sqlite")
-    assert main(["reputation", str(seven), "--db", db]) == 0
+    assert main(["reputation", str(seven), "--db", db, "--create-db"]) == 0
     capsys.readouterr()
     seven.write_text(seven.read_text(encoding="utf-8").replace('group = "G"', 'group = "H"', 1))
     assert main(["reputation", str(seven), "--db", db]) == 2

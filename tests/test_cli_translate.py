@@ -70,7 +70,8 @@ def test_parse_prints_normalised_nnf_and_tree(capsys: pytest.CaptureFixture[str]
 
 def test_draw_writes_one_diagram_per_formula(tmp_path: Path, capsys: pytest.CaptureFixture[str]):
     spec = Path(__file__).resolve().parent.parent / "specs" / "paper_patterns.ltl"
-    code, out, _ = run(capsys, "draw", str(spec), "--alphabet", "events", "-o", str(tmp_path))
+    code, out, _ = run(capsys, "draw", str(spec), "--alphabet", "events", "--output-dir",
+                         str(tmp_path))
     assert code == 0
     dots = sorted(tmp_path.glob("*.dot"))
     assert len(dots) == 4 and len(out.strip().splitlines()) >= 4

@@ -124,7 +124,7 @@ def test_the_command_line_says_locked_with_exit_2(tmp_path, monkeypatch, capsys)
         '[[boxes]]\nname = "D1"\nneed = 1.0\n'
     )
     db = tmp_path / "m.sqlite"
-    assert main(["allocate", str(spec), "--db", str(db)]) == 0
+    assert main(["allocate", str(spec), "--db", str(db), "--create-db"]) == 0
     capsys.readouterr()
     monkeypatch.setattr("reputation.ledger.DEFAULT_TIMEOUT", 0.3)
     holder = _hold(db, "BEGIN EXCLUSIVE", 5.0)

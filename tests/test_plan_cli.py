@@ -203,7 +203,8 @@ def test_output_file_is_written_whole(tmp_path: Path, capsys: pytest.CaptureFixt
 
 def test_draw_writes_the_plan_picture(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     pytest.importorskip("matplotlib")
-    code, out, err = run(capsys, "draw", str(PLANS / "lab_trigger.toml"), "-o", str(tmp_path))
+    code, out, err = run(capsys, "draw", str(PLANS / "lab_trigger.toml"), "--output-dir",
+                         str(tmp_path))
     assert code == 0, err
     picture = tmp_path / "lab_trigger-plan.png"
     assert picture.is_file() and "lab_trigger-plan.png" in out

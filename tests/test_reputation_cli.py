@@ -66,7 +66,7 @@ def test_plot_to_unwritable_place_exits_2(seven, tmp_path, capsys):
 
 
 def test_group_change_against_the_ledger_exits_2(seven, capsys):
-    assert main(["reputation", str(seven)]) == 0
+    assert main(["reputation", str(seven), "--create-db"]) == 0
     capsys.readouterr()
     seven.write_text(seven.read_text().replace('group = "G"', 'group = "H"', 1))
     assert main(["reputation", str(seven)]) == 2
@@ -77,7 +77,7 @@ def test_newcomer_in_the_spec_joins_the_ledger_state(tmp_path, capsys):
     spec = tmp_path / "fleet.toml"
     robot = '[[robots]]\nname = "{}"\nthrust = 3\nreputation = {}\ngroup = "G"\n'
     spec.write_text(robot.format("R1", 0.8) + robot.format("R2", 0.6))
-    assert main(["reputation", str(spec)]) == 0
+    assert main(["reputation", str(spec), "--create-db"]) == 0
     with Ledger(spec.with_suffix(".ledger.sqlite")) as ledger:
         state = ledger.load_state()
         ledger.observe(state, [Outcome("R1", "R2", True)], 5.0)
@@ -128,7 +128,7 @@ def test_no_reliability_column_when_the_spec_gives_none(tmp_path, capsys):
         '[[robots]]\nname = "A"\nthrust = 3.0\n[[robots]]\nname = "B"\nthrust = 3.0\n'
         '[[boxes]]\nname = "D1"\nneed = 1.0\n'
     )
-    assert main(["reputation", str(spec), "--db", str(tmp_path / "l.sqlite")]) == 0
+    assert main(["reputation", str(spec)]) == 0
     out = capsys.readouterr().out
     assert "learned ranking" in out and "reliability" not in out and "Spearman" not in out
 

@@ -61,11 +61,22 @@ def _walk(parser: argparse.ArgumentParser) -> Iterator[argparse.ArgumentParser]:
                 yield from _walk(child)
 
 
+def _misc_last(parser: argparse.ArgumentParser) -> None:
+    """``--help`` lists a verb's input, processing and output options first and the
+    miscellaneous ones (``-h``, ``--debug``) last, as Spot's tools do."""
+    misc = parser._optionals
+    if len(parser._action_groups) > 2:
+        misc.title = "miscellaneous options"
+        parser._action_groups.remove(misc)
+        parser._action_groups.append(misc)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The root parser with every available verb registered.
 
     Every parser, the root's and each verb's, takes ``--debug`` and states the
-    exit statuses in its ``--help``.
+    exit statuses in its ``--help``; a verb's option groups come in the order of
+    :func:`ltlkit.cli._common.option_groups`, the miscellaneous options last.
     """
     parser = argparse.ArgumentParser(
         prog="ltlkit",
@@ -93,6 +104,7 @@ def build_parser() -> argparse.ArgumentParser:
             "print the traceback",
         )
         p.formatter_class = _HelpFormatter
+        _misc_last(p)
         if "3 internal error" not in (p.epilog or ""):
             p.epilog = f"{p.epilog}\n{EXIT_STATUS_HELP}" if p.epilog else EXIT_STATUS_HELP
     return parser

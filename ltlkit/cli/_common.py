@@ -18,9 +18,16 @@ if TYPE_CHECKING:  # the parser (and lark) is imported by the verbs that read fo
 __all__ = [
     "FormulaInput",
     "METHODS_TEXT",
+    "OptionGroups",
+    "option_groups",
     "add_method_option",
     "add_parallel_options",
     "add_output_option",
+    "add_output_dir_option",
+    "add_format_option",
+    "add_db_option",
+    "DeprecatedAlias",
+    "warn",
     "read_text",
     "add_formula_options",
     "read_formulas",
@@ -36,20 +43,139 @@ METHODS_TEXT = (
 )
 
 
-def add_output_option(parser: argparse.ArgumentParser) -> None:
-    """``-o/--output FILE`` for a verb that prints its report: :func:`ltlkit.cli.main`
-    collects what the verb prints and writes it to FILE whole, only if the verb ends
-    without an error (see :mod:`ltlkit.cli._atomic`)."""
-    parser.add_argument(
-        "-o", "--output", metavar="FILE", default=None, help="write the output to FILE"
+#: Where a verb's options are added: ``argparse``'s container, or one of its groups.
+Options = argparse._ActionsContainer
+
+#: The date the old option spellings became hidden aliases (their warnings give it).
+DEPRECATED_SINCE = "2026-12-23"
+
+
+@dataclass(frozen=True)
+class OptionGroups:
+    """A verb's option groups, in the order of Spot's command-line tools: what it
+    reads, how it processes, what it writes.  :func:`ltlkit.cli.build_parser` puts
+    the miscellaneous options (``--help``, ``--debug``) after them."""
+
+    input: argparse._ArgumentGroup
+    processing: argparse._ArgumentGroup
+    output: argparse._ArgumentGroup
+
+
+def option_groups(parser: argparse.ArgumentParser) -> OptionGroups:
+    """The three groups of ``parser`` (empty groups are not shown in ``--help``)."""
+    return OptionGroups(
+        parser.add_argument_group("input options"),
+        parser.add_argument_group("processing options"),
+        parser.add_argument_group("output options"),
     )
-    parser.set_defaults(capture_output=True)
 
 
-def add_parallel_options(parser: argparse.ArgumentParser, *, workers_default: str) -> None:
+def warn(prog: str, text: str) -> None:
+    """One warning line on standard error (a closed stderr is ignored)."""
+    try:
+        print(f"{prog}: warning: {text}", file=sys.stderr, flush=True)
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+class DeprecatedAlias(argparse.Action):
+    """An old spelling of an option, hidden from ``--help``: it stores (or, with
+    ``append=True``, appends) its value under the new option's ``dest`` and warns
+    on standard error that ``new`` replaces it."""
+
+    def __init__(
+        self,
+        option_strings: list[str],
+        dest: str,
+        *,
+        new: str,
+        append: bool = False,
+        **kwargs: object,
+    ) -> None:
+        kwargs.setdefault("default", argparse.SUPPRESS)
+        kwargs["help"] = argparse.SUPPRESS
+        super().__init__(option_strings, dest, **kwargs)  # type: ignore[arg-type]
+        self.new = new
+        self.append = append
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: object,
+        option_string: str | None = None,
+    ) -> None:
+        warn(parser.prog, f"{option_string} is deprecated since {DEPRECATED_SINCE}: "
+             f"use {self.new}")
+        if self.append:
+            values = [*(getattr(namespace, self.dest, None) or []), values]
+        setattr(namespace, self.dest, values)
+
+
+def add_output_option(group: Options, *, captured: bool = True) -> None:
+    """``-o/--output FILE``, the one definition of ``-o``: the verb's report (or, for
+    ``translate``, the automaton) goes to FILE instead of standard output, written
+    whole or not at all (:mod:`ltlkit.cli._atomic`).
+
+    ``captured``: :func:`ltlkit.cli.main` collects what the verb prints and writes
+    FILE only if the verb ends without an error; otherwise the verb writes FILE
+    itself (with :func:`write_output`)."""
+    group.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        default=None,
+        help="write the output to FILE instead of standard output ('-': standard output)",
+    )
+    group.set_defaults(capture_output=captured)
+
+
+def add_output_dir_option(group: Options, what: str) -> None:
+    """``--output-dir DIR``: the folder of a verb that writes several files."""
+    group.add_argument(
+        "--output-dir", metavar="DIR", default=None, help=f"write {what} into the folder DIR"
+    )
+
+
+def add_format_option(
+    group: Options, choices: tuple[str, ...] = ("text", "json"), default: str = "text"
+) -> None:
+    """``--format FMT``: the report as text (the default) or JSON."""
+    group.add_argument(
+        "--format",
+        choices=choices,
+        default=default,
+        help=f"output format: {', '.join(choices)} (default {default})",
+    )
+
+
+def add_db_option(group: Options, *, records: bool) -> None:
+    """``--db FILE``: the reputation ledger.  A verb that ``records`` outcomes creates
+    FILE if it is missing; a reading verb only reads (``--create-db`` creates)."""
+    if records:
+        help_text = (
+            "a reputation ledger (SQLite) to start from and record the outcomes in, "
+            "created if missing (default: none; every run starts from the spec's state)"
+        )
+    else:
+        help_text = (
+            "the reputation ledger (SQLite) to read (default: SPEC.ledger.sqlite beside "
+            "SPEC if there is one, else the spec's initial state); nothing is written"
+        )
+    group.add_argument("--db", metavar="FILE", default=None, help=help_text)
+    if not records:
+        group.add_argument(
+            "--create-db",
+            action="store_true",
+            help="when there is no ledger (at --db FILE, or beside SPEC), create it from "
+            "the spec's initial state",
+        )
+
+
+def add_parallel_options(group: Options, *, workers_default: str) -> None:
     """``--workers/-j K`` and ``--scheduler ADDRESS``: where many independent jobs run
     (:func:`ltlkit.parallel.run_many`); ``workers_default`` says what no ``-j`` means."""
-    parser.add_argument(
+    group.add_argument(
         "--workers",
         "-j",
         metavar="K",
@@ -57,7 +183,7 @@ def add_parallel_options(parser: argparse.ArgumentParser, *, workers_default: st
         default=None,
         help=f"local worker processes (default: {workers_default}; 1 runs in this process)",
     )
-    parser.add_argument(
+    group.add_argument(
         "--scheduler",
         metavar="ADDRESS",
         default=None,
@@ -82,15 +208,20 @@ def method_names(values: list[str]) -> list[str] | None:
 
 
 def check_command_line(args: argparse.Namespace) -> None:
-    """Checks of option values shared by several verbs, before the verb runs."""
+    """Checks of option values shared by several verbs, before the verb runs; then
+    the verb's own ``prepare(args)``, if it sets one (it may settle ``args.output``
+    before :func:`ltlkit.cli.main` decides where the output goes)."""
     method = getattr(args, "method", None)
     if isinstance(method, str):
         method_name(method)
+    prepare = getattr(args, "prepare", None)
+    if prepare is not None:
+        prepare(args)
 
 
-def add_method_option(parser: argparse.ArgumentParser) -> None:
+def add_method_option(group: Options) -> None:
     """``--method``/``-m M``: one allocation method, by default the spec's."""
-    parser.add_argument(
+    group.add_argument(
         "--method",
         "-m",
         metavar="M",
@@ -107,13 +238,13 @@ class FormulaInput:
     origin: str
 
 
-def add_formula_options(parser: argparse.ArgumentParser) -> None:
+def add_formula_options(group: Options) -> None:
     """Spot's input options: positional formulas, ``-f FORMULA``, ``-F FILE``."""
-    parser.add_argument("formulas", nargs="*", metavar="FORMULA", help="LTL formula(s)")
-    parser.add_argument(
+    group.add_argument("formulas", nargs="*", metavar="FORMULA", help="LTL formula(s)")
+    group.add_argument(
         "-f", "--formula", action="append", default=[], metavar="FORMULA", help="an LTL formula"
     )
-    parser.add_argument(
+    group.add_argument(
         "-F",
         "--file",
         action="append",

@@ -6,7 +6,15 @@ import argparse
 import json
 from typing import TYPE_CHECKING
 
-from ltlkit.cli._common import add_output_option, iter_nonempty, report
+from ltlkit.cli._common import (
+    DeprecatedAlias,
+    OptionGroups,
+    add_format_option,
+    add_output_option,
+    iter_nonempty,
+    option_groups,
+    report,
+)
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:
@@ -15,17 +23,26 @@ if TYPE_CHECKING:
 __all__ = ["register", "add_task_options", "load_input"]
 
 
-def add_task_options(p: argparse.ArgumentParser) -> None:
-    """Options shared by ``check`` and ``draw`` for task files."""
-    p.add_argument(
-        "--local",
+def add_task_options(groups: OptionGroups) -> None:
+    """Options shared by ``check`` and ``draw`` for task files: ``--robot-events``
+    (``--local`` is its old spelling, hidden) and the checker's processing options."""
+    groups.input.add_argument(
+        "--robot-events",
         action="append",
         default=[],
         metavar="E1,E2,...",
-        help="a robot's local event set (repeat once per robot); required for HOA files, "
-        "overrides the spec's otherwise",
+        help="a robot's event set (repeat once per robot, in order); required for HOA "
+        "files, overrides the spec's otherwise",
     )
-    p.add_argument(
+    groups.input.add_argument(
+        "--local",
+        dest="robot_events",
+        action=DeprecatedAlias,
+        new="--robot-events",
+        append=True,
+        metavar="E1,E2,...",
+    )
+    groups.processing.add_argument(
         "--projection",
         choices=("observer", "nondeterministic"),
         default="observer",
@@ -33,7 +50,7 @@ def add_task_options(p: argparse.ArgumentParser) -> None:
         "determinised observer P_i (default) or the ε-closure projection with DC4 "
         "(docs/decomposition.md); the report shows both",
     )
-    p.add_argument(
+    groups.processing.add_argument(
         "--max-states",
         type=int,
         default=None,
@@ -47,7 +64,7 @@ def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-
     """The task and local event sets of one file."""
     from ltlkit.formats.taskfile import load_task
 
-    local = [list(iter_nonempty([item])) for item in args.local] or None
+    local = [list(iter_nonempty([item])) for item in args.robot_events] or None
     return load_task(path, local=local)
 
 
@@ -69,7 +86,7 @@ def limits(args: argparse.Namespace, item: TaskInput | None = None) -> dict[str,
 def _inputs(path: str, args: argparse.Namespace) -> list[tuple[str | None, TaskInput]]:
     """The tasks of one file: one, or for a planning mission whose global task binds its
     events to places (docs/planning-team.md), one per group of the split task."""
-    if path.endswith(".toml") and not args.local:
+    if path.endswith(".toml") and not args.robot_events:
         from ltlkit.spec import load_mission
 
         mission = load_mission(path)
@@ -191,20 +208,26 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         description="Check the four decomposition conditions DC1-DC4 and the marking of a task "
         "automaton A_S over the robots' local event sets, and independently whether A_S is "
         "bisimilar to the parallel composition of its projections.  Inputs: TOML mission specs, "
-        "JSON automata, HOA files (with --local).  Several files: one line each and a summary.",
+        "JSON automata, HOA files (with --robot-events).  Several files: one line each and "
+        "a summary.",
         epilog="here 0 means every task decomposable, 1 some task not decomposable.",
     )
-    p.add_argument("inputs", nargs="+", metavar="SPEC", help="mission spec, JSON or HOA file(s)")
-    add_task_options(p)
-    p.add_argument("--format", choices=("text", "json"), default="text")
-    p.add_argument("--verbose", action="store_true", help="full report for every file")
-    add_output_option(p)
-    p.add_argument(
+    groups = option_groups(p)
+    groups.input.add_argument(
+        "inputs", nargs="+", metavar="SPEC", help="mission spec, JSON or HOA file(s)"
+    )
+    add_task_options(groups)
+    groups.processing.add_argument(
         "--repair",
         action="store_true",
         help="propose the fewest (event, robot) additions that make the task decomposable",
     )
-    p.add_argument(
+    add_format_option(groups.output)
+    groups.output.add_argument(
+        "--verbose", action="store_true", help="full report for every file"
+    )
+    add_output_option(groups.output)
+    groups.processing.add_argument(
         "--max-additions", type=int, default=3, metavar="K", help="repair search depth (default 3)"
     )
     p.set_defaults(func=_run)

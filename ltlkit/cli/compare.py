@@ -18,9 +18,12 @@ from ltlkit.cli import EXIT_STATUS_HELP
 from ltlkit.cli._atomic import replacing
 from ltlkit.cli._common import (
     METHODS_TEXT,
+    add_format_option,
+    add_output_option,
     add_parallel_options,
     iter_nonempty,
     method_names,
+    option_groups,
     write_output,
 )
 from ltlkit.errors import LtlkitError
@@ -28,8 +31,8 @@ from ltlkit.errors import LtlkitError
 __all__ = ["register", "run"]
 
 
-
-def register(subparsers: argparse._SubParsersAction) -> None:
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add the ``compare`` verb."""
     p = subparsers.add_parser(
         "compare",
         help="compare allocation methods over many seeded simulations",
@@ -56,8 +59,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         ),
         epilog=EXIT_STATUS_HELP,
     )
-    p.add_argument("spec", metavar="SPEC", nargs="?", help="mission spec file (TOML)")
-    p.add_argument(
+    groups = option_groups(p)
+    groups.input.add_argument(
+        "spec", metavar="SPEC", nargs="?", help="mission spec file (TOML)"
+    )
+    g = groups.processing
+    g.add_argument(
         "--experiment",
         "-x",
         choices=("b", "c", "learning"),
@@ -65,21 +72,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="run the seed paper's scenario b (§4.1) or c (§4.2) by its protocol, or "
         "the learning experiment",
     )
-    p.add_argument(
+    g.add_argument(
         "--rounds",
         metavar="R",
         type=int,
         default=20,
         help="rounds per run of --experiment learning (default 20)",
     )
-    p.add_argument(
+    g.add_argument(
         "--priors",
         choices=("spec", "unrelated"),
         default="spec",
         help="with --experiment b: 'unrelated' permutes the hidden reliabilities against "
         "the robots' initial reputations (a variant reported beside the paper's protocol)",
     )
-    p.add_argument(
+    g.add_argument(
         "--runs",
         "-n",
         metavar="N",
@@ -87,7 +94,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default=None,
         help="seeded runs per method (default 30; 10 for --experiment learning)",
     )
-    p.add_argument(
+    g.add_argument(
         "--method",
         "--methods",
         "-m",
@@ -98,26 +105,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help=f"methods to compare, among {METHODS_TEXT} (default: the scenario's, or all "
         "that apply: auction only with a bid matrix)",
     )
-    p.add_argument(
+    g.add_argument(
         "--tasks",
         metavar="N,...",
         default=None,
         help="generate N tasks from the spec's one template box (with --experiment c: "
         "the task counts, default 9,33,180)",
     )
-    p.add_argument(
+    g.add_argument(
         "--protocol",
         choices=("mean", "trimmed"),
         default="mean",
         help="statistic of the improvement without --experiment: the mean, or the "
         "paper's §4.2 trimmed mean (drop the max and the min)",
     )
-    p.add_argument("--seed", metavar="S", type=int, default=0, help="first seed (default 0)")
-    add_parallel_options(p, workers_default="the CPUs")
-    p.add_argument("--plot", metavar="FILE", default=None, help="write the bar chart (.png, .svg)")
-    p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
-    p.add_argument("-o", "--output", metavar="FILE", default=None, help="write the report to FILE")
-    p.add_argument(
+    g.add_argument("--seed", metavar="S", type=int, default=0, help="first seed (default 0)")
+    add_parallel_options(g, workers_default="the CPUs")
+    add_format_option(groups.output)
+    add_output_option(groups.output, captured=False)
+    groups.output.add_argument(
+        "--plot", metavar="FILE", default=None, help="write the bar chart (.png, .svg)"
+    )
+    groups.output.add_argument(
         "--no-progress", dest="progress", action="store_false", help="draw no progress bar"
     )
     p.set_defaults(func=run)

@@ -3,28 +3,43 @@
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import shutil
 from pathlib import Path
+from typing import Any
 
-from ltlkit.cli._common import read_formulas, report, write_output
+from ltlkit.cli._common import (
+    DEPRECATED_SINCE,
+    add_format_option,
+    add_output_dir_option,
+    add_output_option,
+    option_groups,
+    read_formulas,
+    report,
+    warn,
+    write_output,
+)
 from ltlkit.cli.check import add_task_options
 from ltlkit.cli.translate import add_translation_options, translate_input
 from ltlkit.errors import LtlkitError
 
 __all__ = ["register"]
 
+#: What one drawn input gives: its report line and its JSON record.
+Drawn = tuple[str, dict[str, Any]]
+
 
 def _slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "formula"
 
 
-def _draw_formulas(args: argparse.Namespace) -> int:
+def _draw_formulas(args: argparse.Namespace, drawn: list[Drawn]) -> int:
     from ltlkit import formats
 
     ns = argparse.Namespace(formulas=[], formula=[], file=list(args.inputs))
     inputs, bad = read_formulas(ns, "draw")
-    out_dir = Path(args.output)
+    out_dir = Path(args.output_dir)
     can_render = shutil.which("dot") is not None and not args.dot_only
     for item in inputs:
         try:
@@ -41,19 +56,19 @@ def _draw_formulas(args: argparse.Namespace) -> int:
             write_output(formats.render(dot, "svg"), str(out_dir / f"{stem}.svg"))
             written.append(f"{stem}.svg")
         stats = formats.format_stats(aut, "%s states, %e edges, %a sets")
-        print(f"{item.origin}: {item.formula}  [{stats}]  -> {', '.join(written)}")
-    if not can_render and not args.dot_only:
-        print(
-            "note: Graphviz 'dot' is not installed, so only DOT files were written "
-            "(Debian: apt-get install graphviz)"
-        )
+        line = f"{item.origin}: {item.formula}  [{stats}]  -> {', '.join(written)}"
+        record = {"input": item.origin, "formula": str(item.formula), "files": written}
+        drawn.append((line, record))
+    if not can_render and not args.dot_only and inputs:
+        warn("ltlkit draw", "Graphviz 'dot' is not installed, so only DOT files were written "
+             "(Debian: apt-get install graphviz)")
     return 2 if bad else 0
 
 
 _FORMULA_FILES = (".ltl", ".txt")
 
 
-def _draw_task(path: str, args: argparse.Namespace) -> None:
+def _draw_task(path: str, args: argparse.Namespace) -> Drawn:
     """A_S, each P_i and their composition, with a failing witness in colour."""
     from ltlkit import formats
     from ltlkit.cli.check import limits, load_input
@@ -65,7 +80,7 @@ def _draw_task(path: str, args: argparse.Namespace) -> None:
         **limits(args, item),
     )
     marks = witness_highlights(report)
-    out_dir = Path(args.output)
+    out_dir = Path(args.output_dir)
     can_render = shutil.which("dot") is not None and not args.dot_only
     stem = _slug(Path(path).stem)
     diagrams = [("task", "A_S", report.task)]
@@ -86,19 +101,20 @@ def _draw_task(path: str, args: argparse.Namespace) -> None:
             write_output(formats.render(dot, "svg"), str(out_dir / f"{name}.svg"))
             written.append(f"{name}.svg")
     verdict = "decomposable" if report.decomposable else "NOT decomposable"
-    print(f"{path}: {verdict}  -> {', '.join(written)}")
+    record = {"input": path, "decomposable": report.decomposable, "files": written}
+    return f"{path}: {verdict}  -> {', '.join(written)}", record
 
 
-def _draw_plan(path: str, args: argparse.Namespace) -> bool:
-    """A planning mission's workspace with each robot's plan; False if SPEC has no
+def _draw_plan(path: str, args: argparse.Namespace) -> Drawn | None:
+    """A planning mission's workspace with each robot's plan; None if SPEC has no
     workspace (then it is a task file)."""
     if not path.endswith(".toml"):
-        return False
+        return None
     from ltlkit.spec import load_mission
 
     mission = load_mission(path)
     if mission.workspace is None:
-        return False
+        return None
     from ltlkit.planning.drawing import draw_plan
     from ltlkit.planning.mission import plan
     from ltlkit.planning.workspace_read import workspace_from_mission
@@ -106,26 +122,40 @@ def _draw_plan(path: str, args: argparse.Namespace) -> bool:
     result = plan(mission)
     workspace = workspace_from_mission(mission)
     assert workspace is not None
-    out_dir = Path(args.output)
+    out_dir = Path(args.output_dir)
     name = f"{_slug(Path(path).stem)}-plan.png"
     from ltlkit.cli._atomic import replacing
 
     with replacing(str(out_dir / name), "the picture", default_suffix=".png") as temp:
         draw_plan(workspace, result, temp, title=f"{mission.name}: plans")
     planned = sum(p.ok for p in result.robots.values())
-    print(f"{path}: {planned} of {len(result.robots)} robots planned  -> {name}")
-    return True
+    record = {"input": path, "planned": planned, "robots": len(result.robots), "files": [name]}
+    return f"{path}: {planned} of {len(result.robots)} robots planned  -> {name}", record
+
+
+def _prepare(args: argparse.Namespace) -> None:
+    """Before the output is set up: the old ``-o DIR`` (a folder) still works, with a
+    warning; without any folder, a clear error."""
+    if args.output_dir is not None:
+        return
+    if args.output is None:
+        raise LtlkitError(
+            "draw writes its diagrams into a folder: give --output-dir DIR", file="command line"
+        )
+    warn("ltlkit draw", f"-o DIR for the diagrams' folder is deprecated since "
+         f"{DEPRECATED_SINCE}: use --output-dir DIR (-o FILE names the report's file)")
+    args.output_dir, args.output = args.output, None
 
 
 def _run(args: argparse.Namespace) -> int:
     formula_files = [p for p in args.inputs if Path(p).suffix in _FORMULA_FILES]
     bad = 0
+    drawn: list[Drawn] = []
     for path in args.inputs:
         if path in formula_files:
             continue
         try:
-            if not _draw_plan(path, args):
-                _draw_task(path, args)
+            drawn.append(_draw_plan(path, args) or _draw_task(path, args))
         except LtlkitError as exc:
             if exc.file is None:
                 exc.file = path
@@ -133,7 +163,12 @@ def _run(args: argparse.Namespace) -> int:
             bad += 1
     if formula_files:
         args.inputs = formula_files
-        bad += _draw_formulas(args) == 2
+        bad += _draw_formulas(args, drawn) == 2
+    if args.format == "json":
+        print(json.dumps([record for _, record in drawn], indent=2, ensure_ascii=False))
+    else:
+        for line, _ in drawn:
+            print(line)
     return 2 if bad else 0
 
 
@@ -152,14 +187,19 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "when Graphviz's 'dot' is installed.",
         epilog=EXIT_STATUS_HELP,
     )
-    p.add_argument(
+    groups = option_groups(p)
+    groups.input.add_argument(
         "inputs",
         nargs="+",
         metavar="FILE",
         help="formula files (.ltl: one formula a line) or task files (.toml spec, .json, .hoa)",
     )
-    add_translation_options(p)
-    add_task_options(p)
-    p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--dot-only", action="store_true", help="write DOT only, never SVG")
-    p.set_defaults(func=_run)
+    add_task_options(groups)
+    add_translation_options(groups.processing)
+    add_output_dir_option(groups.output, "the diagrams (required)")
+    groups.output.add_argument(
+        "--dot-only", action="store_true", help="write DOT only, never SVG"
+    )
+    add_format_option(groups.output)
+    add_output_option(groups.output)
+    p.set_defaults(func=_run, prepare=_prepare)

@@ -3,9 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import json
 from typing import TYPE_CHECKING
 
-from ltlkit.cli._common import add_formula_options, add_output_option, read_formulas
+from ltlkit.cli._common import (
+    add_format_option,
+    add_formula_options,
+    add_output_option,
+    option_groups,
+    read_formulas,
+)
 
 if TYPE_CHECKING:
     from ltlkit.ltl.formula import Formula
@@ -29,13 +36,19 @@ def _run(args: argparse.Namespace) -> int:
 
     inputs, bad = read_formulas(args, "parse")
     show = to_unicode if args.unicode else to_spot
+    records = []
     for item in inputs:
         f = item.formula
         if args.nnf:
             f = nnf(f)
         if args.simplify:
             f = simplify(nnf(f) if args.nnf else f)
-        print(tree_text(f) if args.tree else show(f))
+        if args.format == "json":
+            records.append({"origin": item.origin, "formula": show(f)})
+        else:
+            print(tree_text(f) if args.tree else show(f))
+    if args.format == "json":
+        print(json.dumps(records, indent=2, ensure_ascii=False))
     return 2 if bad else 0
 
 
@@ -50,10 +63,18 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "back in Spot syntax, after optional rewriting.",
         epilog=EXIT_STATUS_HELP,
     )
-    add_formula_options(p)
-    p.add_argument("--nnf", action="store_true", help="negation normal form")
-    p.add_argument("--simplify", action="store_true", help="apply the simplification rules")
-    p.add_argument("--unicode", action="store_true", help="print with Unicode operators")
-    p.add_argument("--tree", action="store_true", help="print the syntax tree")
-    add_output_option(p)
+    groups = option_groups(p)
+    add_formula_options(groups.input)
+    groups.processing.add_argument("--nnf", action="store_true", help="negation normal form")
+    groups.processing.add_argument(
+        "--simplify", action="store_true", help="apply the simplification rules"
+    )
+    add_format_option(groups.output)
+    groups.output.add_argument(
+        "--unicode", action="store_true", help="print with Unicode operators"
+    )
+    groups.output.add_argument(
+        "--tree", action="store_true", help="print the syntax tree (text format)"
+    )
+    add_output_option(groups.output)
     p.set_defaults(func=_run)

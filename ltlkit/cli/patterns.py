@@ -11,7 +11,7 @@ import json
 from typing import TYPE_CHECKING, Any
 
 from ltlkit.cli import EXIT_STATUS_HELP
-from ltlkit.cli._common import add_output_option
+from ltlkit.cli._common import add_format_option, add_output_option, option_groups
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:  # the library is imported by the sub-verbs, not by --help
@@ -38,9 +38,12 @@ def register(subparsers: Any) -> None:
         description="List every pattern: name, family, parameters and template.",
         epilog=EXIT_STATUS_HELP,
     )
-    p_list.add_argument("--family", help="only the patterns of this family")
-    p_list.add_argument("--format", choices=("text", "json"), default="text")
-    add_output_option(p_list)
+    groups = option_groups(p_list)
+    groups.processing.add_argument(
+        "--family", metavar="FAMILY", help="only the patterns of this family"
+    )
+    add_format_option(groups.output)
+    add_output_option(groups.output)
     p_list.set_defaults(func=_list)
 
     p_show = sub.add_parser(
@@ -49,9 +52,10 @@ def register(subparsers: Any) -> None:
         description="Show one pattern: description, parameters, template, an example.",
         epilog=EXIT_STATUS_HELP,
     )
-    p_show.add_argument("name", metavar="NAME")
-    p_show.add_argument("--format", choices=("text", "json"), default="text")
-    add_output_option(p_show)
+    groups = option_groups(p_show)
+    groups.input.add_argument("name", metavar="NAME", help="the pattern's name")
+    add_format_option(groups.output)
+    add_output_option(groups.output)
     p_show.set_defaults(func=_show)
 
     p_inst = sub.add_parser(
@@ -63,14 +67,20 @@ def register(subparsers: Any) -> None:
         "'ltlkit patterns instantiate sequenced_visit kitchen office'.",
         epilog=EXIT_STATUS_HELP,
     )
-    p_inst.add_argument("name", metavar="NAME")
-    p_inst.add_argument("values", nargs="*", metavar="VALUE|KEY=VALUE")
-    p_inst.add_argument(
+    groups = option_groups(p_inst)
+    groups.input.add_argument("name", metavar="NAME", help="the pattern's name")
+    groups.input.add_argument(
+        "values", nargs="*", metavar="VALUE|KEY=VALUE", help="the parameters' values"
+    )
+    groups.input.add_argument(
         "-p", "--param", action="append", default=[], metavar="KEY=VALUE",
         help="a parameter by name (repeatable)",
     )
-    p_inst.add_argument("--unicode", action="store_true", help="print with Unicode operators")
-    add_output_option(p_inst)
+    add_format_option(groups.output)
+    groups.output.add_argument(
+        "--unicode", action="store_true", help="print with Unicode operators"
+    )
+    add_output_option(groups.output)
     p_inst.set_defaults(func=_instantiate)
 
 
@@ -165,5 +175,9 @@ def _instantiate(args: argparse.Namespace) -> int:
             raise LtlkitError(f"parameter {key!r} is given twice")
         named[key] = value
     formula = p.instantiate(*bare, **named)
-    print(to_unicode(formula) if args.unicode else to_spot(formula))
+    text = to_unicode(formula) if args.unicode else to_spot(formula)
+    if args.format == "json":
+        print(json.dumps({"pattern": p.name, "formula": text}, indent=2, ensure_ascii=False))
+    else:
+        print(text)
     return 0

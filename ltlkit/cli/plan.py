@@ -11,7 +11,12 @@ import math
 import sys
 
 from ltlkit.cli import EXIT_STATUS_HELP
-from ltlkit.cli._common import add_output_option, add_parallel_options
+from ltlkit.cli._common import (
+    add_format_option,
+    add_output_option,
+    add_parallel_options,
+    option_groups,
+)
 
 __all__ = ["register"]
 
@@ -31,8 +36,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         ),
         epilog=EXIT_STATUS_HELP,
     )
-    p.add_argument("spec", metavar="SPEC", help="mission spec file (TOML)")
-    p.add_argument(
+    groups = option_groups(p)
+    groups.input.add_argument("spec", metavar="SPEC", help="mission spec file (TOML)")
+    groups.processing.add_argument(
         "--max-states",
         metavar="N",
         type=int,
@@ -40,7 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="bound on each product's states (default: the spec's [plan] max_states, "
         "else 2,000,000)",
     )
-    p.add_argument(
+    groups.processing.add_argument(
         "--suffix-weight",
         metavar="B",
         type=float,
@@ -48,9 +54,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="β, the weight of the suffix's cost (default: the spec's [plan] suffix_weight, "
         "else 1)",
     )
-    add_parallel_options(p, workers_default="the CPUs from 8 robots on")
-    p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
-    add_output_option(p)
+    add_parallel_options(groups.processing, workers_default="the CPUs from 8 robots on")
+    add_format_option(groups.output)
+    add_output_option(groups.output)
     p.set_defaults(func=run)
 
 

@@ -8,47 +8,35 @@ import json
 
 from ltlkit.cli import EXIT_STATUS_HELP
 from ltlkit.cli._atomic import replacing, replacing_dir
-from ltlkit.cli._common import add_method_option, write_output
+from ltlkit.cli._common import (
+    add_db_option,
+    add_format_option,
+    add_method_option,
+    add_output_option,
+    option_groups,
+    write_output,
+)
 
 __all__ = ["register"]
 
+
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("spec", metavar="SPEC", help="mission spec file (TOML)")
-    add_method_option(p)
-    p.add_argument("--seed", metavar="S", type=int, default=0, help="the run's seed (default 0)")
-    p.add_argument(
+    """The options of ``simulate`` and ``run``."""
+    groups = option_groups(p)
+    groups.input.add_argument("spec", metavar="SPEC", help="mission spec file (TOML)")
+    add_db_option(groups.input, records=True)
+    add_method_option(groups.processing)
+    groups.processing.add_argument(
+        "--seed", metavar="S", type=int, default=0, help="the run's seed (default 0)"
+    )
+    groups.processing.add_argument(
         "--failures",
         action=argparse.BooleanOptionalAction,
         default=None,
         help="draw breakdowns from the robots' hidden reliabilities "
         "(default: the spec's [simulation] failures, true unless it says otherwise)",
     )
-    p.add_argument(
-        "--db",
-        metavar="FILE",
-        default=None,
-        help="a reputation ledger (SQLite) to start from and record the outcomes in "
-        "(default: none; every run starts from the spec's state)",
-    )
-    p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
-    p.add_argument("-o", "--output", metavar="FILE", default=None, help="write the report here")
-    p.add_argument("--frames", metavar="DIR", default=None, help="write PNG frames of the run")
-    p.add_argument("--gif", metavar="FILE", default=None, help="write the run as a GIF")
-    p.add_argument(
-        "--frame-interval",
-        metavar="S",
-        type=float,
-        default=0.5,
-        help="simulated seconds between recorded frames (default 0.5)",
-    )
-    p.add_argument(
-        "--max-frames",
-        metavar="N",
-        type=int,
-        default=300,
-        help="at most N pictures, evenly spaced (default 300)",
-    )
-    p.add_argument(
+    groups.processing.add_argument(
         "--turns",
         metavar="N",
         type=int,
@@ -56,9 +44,32 @@ def _common(p: argparse.ArgumentParser) -> None:
         help="planning missions (a spec with a [workspace]): turns of each robot's suffix "
         "to drive (default: the spec's [simulation] turns, else 2)",
     )
+    add_format_option(groups.output)
+    add_output_option(groups.output, captured=False)
+    groups.output.add_argument(
+        "--frames", metavar="DIR", default=None, help="write PNG frames of the run into DIR"
+    )
+    groups.output.add_argument(
+        "--gif", metavar="FILE", default=None, help="write the run as a GIF"
+    )
+    groups.output.add_argument(
+        "--frame-interval",
+        metavar="S",
+        type=float,
+        default=0.5,
+        help="simulated seconds between recorded frames (default 0.5)",
+    )
+    groups.output.add_argument(
+        "--max-frames",
+        metavar="N",
+        type=int,
+        default=300,
+        help="at most N pictures, evenly spaced (default 300)",
+    )
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add the ``simulate`` and ``run`` verbs."""
     p = subparsers.add_parser(
         "simulate",
         help="run a mission once in the pymunk world",

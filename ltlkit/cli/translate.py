@@ -7,11 +7,17 @@ import time
 from pathlib import Path
 
 from ltlkit.cli._common import (
+    DEPRECATED_SINCE,
     FormulaInput,
+    Options,
     add_formula_options,
+    add_output_dir_option,
+    add_output_option,
     iter_nonempty,
+    option_groups,
     read_formulas,
     report,
+    warn,
     write_output,
 )
 from ltlkit.errors import LimitError, LtlkitError
@@ -23,12 +29,14 @@ MAX_STATES = 50_000
 
 __all__ = ["register", "add_translation_options", "translate_input"]
 
-FORMATS = ("hoa", "never", "dot", "svg", "png", "stats", "text")
+#: The automaton's formats; ``stats`` is the old spelling of ``--stats``, hidden.
+FORMATS = ("hoa", "never", "dot", "svg", "png", "text")
 _DEFAULT_STATS = "\0default"
+_PROG = "ltlkit translate"
 
 
-def add_translation_options(p: argparse.ArgumentParser) -> None:
-    """Options shared by ``translate`` and ``draw``."""
+def add_translation_options(p: Options) -> None:
+    """Processing options shared by ``translate`` and ``draw``."""
     p.add_argument(
         "--alphabet",
         choices=("propositional", "events"),
@@ -52,7 +60,7 @@ def add_translation_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-simplify", action="store_true", help="do not rewrite the formula first")
 
 
-def add_max_states_option(p: argparse.ArgumentParser) -> None:
+def add_max_states_option(p: Options) -> None:
     """``--max-states N`` of ``translate`` (``draw`` has the checker's, which bounds its
     translations too)."""
     p.add_argument(
@@ -137,13 +145,49 @@ def _render(aut, fmt: str, stats_format: str | None, seconds: float):  # type: i
     return formats.to_text(aut)
 
 
+def _output_dir(args: argparse.Namespace, fmt: str, count: int) -> str | None:
+    """The folder of one file per formula, if the command line asks for one (the old
+    ``-o DIR`` of images too, with a warning); bad combinations are errors."""
+    out_dir = args.output_dir
+    if out_dir is None and fmt in ("svg", "png") and args.output and Path(args.output).is_dir():
+        warn(_PROG, f"-o DIR for a folder of images is deprecated since {DEPRECATED_SINCE}: "
+             "use --output-dir DIR (-o names one file)")
+        out_dir, args.output = args.output, None
+    if out_dir is not None and args.output is not None:
+        raise LtlkitError("give -o FILE or --output-dir DIR, not both", file="command line")
+    if out_dir is not None and fmt == "stats":
+        raise LtlkitError(
+            "--stats prints one line per formula: use -o FILE, not --output-dir",
+            file="command line",
+        )
+    if fmt in ("svg", "png") and out_dir is None:
+        if args.output is None:
+            raise LtlkitError(
+                f"--format {fmt} writes binary images: give -o FILE or --output-dir DIR",
+                file="command line",
+            )
+        if count > 1:
+            raise LtlkitError(
+                f"{count} formulas make {count} images: give --output-dir DIR, not -o FILE",
+                file="command line",
+            )
+    return out_dir
+
+
 def _run(args: argparse.Namespace) -> int:
+    if args.format == "stats":
+        warn(_PROG, f"--format stats is deprecated since {DEPRECATED_SINCE}: use --stats[=FMT]")
+        args.format = "hoa"
+        if args.stats is None:
+            args.stats = _DEFAULT_STATS
     fmt = "stats" if args.stats is not None else args.format
     stats_format = None if args.stats in (None, _DEFAULT_STATS) else args.stats
     if fmt == "never" and args.kind != "ba":
         args.kind = "ba"  # a never claim is a state-based Büchi automaton
     inputs, bad = read_formulas(args, "translate")
+    out_dir = _output_dir(args, fmt, len(inputs))
     outputs: list[str | bytes] = []
+    done: list[FormulaInput] = []
     with ProgressBar(
         len(inputs), label="translate", enabled=len(inputs) > 1, erase=True
     ) as progress:
@@ -151,19 +195,19 @@ def _run(args: argparse.Namespace) -> int:
             try:
                 aut, seconds = translate_input(item, args, progress=len(inputs) == 1)
                 outputs.append(_render(aut, fmt, stats_format, seconds))
+                done.append(item)
             except LtlkitError as exc:
                 report(exc, "translate")
                 bad += 1
             progress.advance()
-    if fmt in ("svg", "png"):
-        if args.output is None:
-            raise LtlkitError(f"--format {fmt} writes binary images: give -o FILE (or a folder)")
-        if len(outputs) == 1 and not Path(args.output).is_dir():
+    if out_dir is not None:
+        suffix = "txt" if fmt == "text" else fmt
+        for item, data in zip(done, outputs, strict=True):
+            name = item.origin.replace(":", "-").replace(" ", "-").replace("/", "_")
+            write_output(data, str(Path(out_dir) / f"{name}.{suffix}"))
+    elif fmt in ("svg", "png"):
+        if outputs:
             write_output(outputs[0], args.output)
-        else:
-            for item, data in zip(inputs, outputs, strict=False):
-                name = item.origin.replace(":", "-").replace(" ", "-").replace("/", "_")
-                write_output(data, str(Path(args.output) / f"{name}.{fmt}"))
     elif outputs:
         texts = [o if isinstance(o, str) else o.decode() for o in outputs]
         write_output("\n".join(t.rstrip("\n") for t in texts), args.output)
@@ -184,17 +228,27 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "%d deterministic, %p complete, %c SCCs, %n nondeterministic states, %f formula, "
         "%r seconds.\n" + EXIT_STATUS_HELP,
     )
-    add_formula_options(p)
-    add_translation_options(p)
-    add_max_states_option(p)
-    p.add_argument("--format", choices=FORMATS, default="hoa", help="output format (default hoa)")
-    p.add_argument(
+    groups = option_groups(p)
+    add_formula_options(groups.input)
+    add_translation_options(groups.processing)
+    add_max_states_option(groups.processing)
+    groups.output.add_argument(
+        "--format",
+        choices=(*FORMATS, "stats"),
+        metavar="FMT",
+        default="hoa",
+        help=f"the automaton's format: {', '.join(FORMATS)} (default hoa)",
+    )
+    groups.output.add_argument(
         "--stats",
         metavar="FMT",
         nargs="?",
         const=_DEFAULT_STATS,
         default=None,
-        help="print a printf-style statistics line instead of the automaton",
+        help="print a printf-style statistics line per formula instead of the automaton "
+        "(FMT: the codes below; default: states, edges, transitions, sets, deterministic, "
+        "complete)",
     )
-    p.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of stdout")
+    add_output_option(groups.output, captured=False)
+    add_output_dir_option(groups.output, "one file per formula (FORMULA-ORIGIN.FMT)")
     p.set_defaults(func=_run)

@@ -322,7 +322,7 @@ def _load_hoa(path: Path, text: str, local: Sequence[Sequence[str]] | None) -> T
 
     if not local:
         raise SpecError(
-            "a HOA task needs the local event sets: give --local E1,E2,... once per robot",
+            "a HOA task needs the local event sets: give --robot-events E1,E2,... once per robot",
             file=str(path),
         )
     aut = from_hoa(text, source=str(path), semantics="events")

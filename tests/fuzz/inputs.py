@@ -393,21 +393,27 @@ KINDS: tuple[Kind, ...] = (
         HOA,
         ".hoa",
         (
-            ("check", "{}", "--local", "a,b", "--local", "b,c"),
-            ("check", "{}", "--local", "a,b,c", "--projection", "nondeterministic", "--repair"),
+            ("check", "{}", "--robot-events", "a,b", "--robot-events", "b,c"),
+            (
+                "check", "{}", "--robot-events", "a,b,c", "--projection", "nondeterministic",
+                "--repair",
+            ),
         ),
     ),
     Kind(
         "toml",
         SPECS,
         ".toml",
-        (("check", "{}"), ("allocate", "{}", "--db", "{dir}/ledger.sqlite")),
+        (("check", "{}"), ("allocate", "{}", "--db", "{dir}/ledger.sqlite", "--create-db")),
     ),
     Kind(
         "json",
         JSON_TASKS,
         ".json",
-        (("check", "{}", "--format", "json"), ("draw", "{}", "-o", "{dir}/out", "--dot-only")),
+        (
+            ("check", "{}", "--format", "json"),
+            ("draw", "{}", "--output-dir", "{dir}/out", "--dot-only"),
+        ),
     ),
     Kind("simulate", SIM_SPECS, ".toml", (("simulate", "{}", "--no-failures"),)),
 )
