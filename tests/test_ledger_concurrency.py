@@ -213,8 +213,8 @@ CREATE TABLE outcome (id INTEGER PRIMARY KEY AUTOINCREMENT, round INTEGER NOT NU
 """
 
 
-def test_a_version_1_ledger_is_upgraded_in_place(tmp_path):
-    path = tmp_path / "v1.sqlite"
+def _v1_ledger(path):
+    """A ledger of schema version 1 at ``path``: robots A and B, three rounds."""
     db = sqlite3.connect(path)
     db.executescript(V1_SCHEMA)
     db.execute("INSERT INTO meta VALUES ('format', 'ltlkit reputation ledger')")
@@ -238,11 +238,29 @@ def test_a_version_1_ledger_is_upgraded_in_place(tmp_path):
     db.execute("PRAGMA user_version = 1")
     db.commit()
     db.close()
+
+
+def test_a_version_1_ledger_is_upgraded_in_place(tmp_path):
+    path = tmp_path / "v1.sqlite"
+    _v1_ledger(path)
     with Ledger(path) as ledger:
         assert ledger.schema_version == SCHEMA_VERSION
         state = ledger.load_state()
     assert state is not None and state.rounds == 3 and state.clock == 12.0
     assert np.array_equal(state.prior, [0.7, 0.4]) and np.isnan(state.opinion).all()
+
+
+def test_a_version_1_ledger_read_only_is_upgraded_in_memory_only(tmp_path):
+    path = tmp_path / "v1.sqlite"
+    _v1_ledger(path)
+    data = path.read_bytes()
+    with Ledger(path, read_only=True) as ledger:
+        assert ledger.schema_version == SCHEMA_VERSION
+        state = ledger.load_state()
+        with pytest.raises(LedgerError, match="read-only"):
+            ledger.save_state(state)
+    assert state is not None and state.rounds == 3 and np.array_equal(state.prior, [0.7, 0.4])
+    assert path.read_bytes() == data and sorted(tmp_path.iterdir()) == [path]
 
 
 class _DeferredLedger(Ledger):
