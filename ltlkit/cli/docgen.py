@@ -85,7 +85,8 @@ def _verb_section(parser: argparse.ArgumentParser, summary: str) -> list[str]:
         ]
         if not shown:
             continue
-        lines += [f"{group.title[0].upper()}{group.title[1:]}:", ""]
+        title = group.title or "options"
+        lines += [f"{title[0].upper()}{title[1:]}:", ""]
         for action in shown:
             help_text = _help(parser, action)
             lines.append(f"- {_invocation(action)}" + (f": {help_text}" if help_text else ""))
