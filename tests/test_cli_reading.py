@@ -67,3 +67,18 @@ def test_create_db_is_the_one_way_to_write(spec: Path, capsys: pytest.CaptureFix
     before = _listing(spec.parent)
     assert main(["allocate", str(spec), "--db", str(db), "--create-db"]) == 0  # there: read
     assert _listing(spec.parent) == before
+
+
+@pytest.mark.parametrize("verb", ["simulate", "run"])
+def test_a_run_records_only_with_db(
+    verb: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec = tmp_path / "box_pushing.toml"
+    shutil.copy(SPECS / "box_pushing.toml", spec)
+    before = _listing(tmp_path)
+    assert main([verb, str(spec), "--format", "json"]) == 0
+    assert _listing(tmp_path) == before
+    db = tmp_path / "runs.sqlite"
+    assert main([verb, str(spec), "--db", str(db), "--format", "json"]) == 0
+    with Ledger(db) as ledger:
+        assert ledger.outcomes()  # the run's outcomes were recorded
