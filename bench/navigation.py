@@ -8,7 +8,9 @@ The plans are made first (``ltlkit.planning.mission.plan``, worker processes), t
 driven with failures off, ``--turns`` turns of each suffix, physics step ``--dt``.  The
 figure is simulated seconds per wall second of the simulation (target ≥ 100× real time
 on one core); the monitor's time is shown apart.  Prints a table; never asserts.
-Run: ``python bench/navigation.py [--robots N] [--turns N] [--dt S] [--seeds N]``.
+Run: ``python bench/navigation.py [--robots N] [--turns N] [--dt S] [--seeds N]``;
+``run(robots, turns, dt, seed)`` returns one row's figures as a dict (for a caller such
+as ``bench/sim.py``).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import sys
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -31,6 +34,30 @@ from sim.navigation.monitor import monitor  # noqa: E402
 from sim.navigation.settings import NavSettings  # noqa: E402
 
 
+def run(robots: int = 100, turns: int = 2, dt: float = 0.05, seed: int = 0) -> dict[str, Any]:
+    """One row: plan and drive the ``robots``-robot grid fleet of ``seed``; its figures
+    (times in s, ``real_time`` simulated per wall second, ``closest_mm`` the closest
+    approach of two discs, negative when they overlapped)."""
+    mission = parse_mission(grid_fleet(random.Random(seed), robots=robots))
+    t0 = time.perf_counter()
+    plans = plan(mission)
+    planned = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    result = simulate_plan(mission, plans, NavSettings(dt=dt, turns=turns), seed=seed)
+    wall = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    result = replace(result, verdict=monitor(mission, result))
+    checked = time.perf_counter() - t2
+    return {
+        "seed": seed, "robots": robots, "turns": turns, "dt": dt, "plan_s": planned,
+        "simulated_s": result.end_time, "wall_s": wall, "real_time": result.end_time / wall,
+        "steps": result.steps, "steps_per_s": result.steps / wall,
+        "contacts": result.contacts, "yields": sum(r.count("yield") for r in result.robots),
+        "closest_mm": result.min_gap * 1000, "completed": result.completed,
+        "accepted": result.accepted, "monitor_s": checked,
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", type=int, default=100)
@@ -40,24 +67,13 @@ def main() -> None:
     args = ap.parse_args()
     rows = []
     for seed in range(args.seeds):
-        mission = parse_mission(grid_fleet(random.Random(seed), robots=args.robots))
-        t0 = time.perf_counter()
-        plans = plan(mission)
-        planned = time.perf_counter() - t0
-        settings = NavSettings(dt=args.dt, turns=args.turns)
-        t1 = time.perf_counter()
-        result = simulate_plan(mission, plans, settings, seed=seed)
-        wall = time.perf_counter() - t1
-        t2 = time.perf_counter()
-        result = replace(result, verdict=monitor(mission, result))
-        checked = time.perf_counter() - t2
-        yields = sum(r.count("yield") for r in result.robots)
+        x = run(args.robots, args.turns, args.dt, seed)
         rows.append([
-            str(seed), str(args.robots), f"{planned:.1f}", f"{result.end_time:.1f}", f"{wall:.2f}",
-            f"{result.end_time / wall:.0f}×", f"{result.steps:,}",
-            f"{result.steps / wall:,.0f}", str(result.contacts), str(yields),
-            f"{result.min_gap * 1000:+.0f}", "yes" if result.completed else "NO",
-            str(result.accepted), f"{checked:.2f}",
+            str(seed), str(args.robots), f"{x['plan_s']:.1f}", f"{x['simulated_s']:.1f}",
+            f"{x['wall_s']:.2f}", f"{x['real_time']:.0f}×", f"{x['steps']:,}",
+            f"{x['steps_per_s']:,.0f}", str(x["contacts"]), str(x["yields"]),
+            f"{x['closest_mm']:+.0f}", "yes" if x["completed"] else "NO", str(x["accepted"]),
+            f"{x['monitor_s']:.2f}",
         ])
     print(f"grid 25 × 40 (1,000 regions), dt {args.dt} s, {args.turns} turns, failures off")
     print(format_table(

@@ -21,8 +21,8 @@ from sim.navigation.report import format_summary, result_dict
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 BUNDLED = sorted(p for p in (SPECS / "plans").glob("*.toml") if p.name != "impossible.toml")
-#: m two discs may overlap: about one physics step of travel (docs/navigation.md)
-OVERLAP = 0.08
+#: m two discs may overlap (docs/navigation.md, "Measured": -22 mm over 200 seeds)
+OVERLAP = 0.04
 
 CROSSING = """
 name = "crossing"

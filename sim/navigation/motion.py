@@ -14,7 +14,7 @@ from sim.navigation.phases import arrive
 from sim.navigation.replan import replan
 from sim.navigation.result import Incident
 from sim.navigation.state import RunState, Walker, lane_of
-from sim.navigation.traffic import steer
+from sim.navigation.traffic import brake, steer
 
 __all__ = ["drive", "PROGRESS"]
 
@@ -83,6 +83,11 @@ def _drive_one(st: RunState, w: Walker) -> None:
     elif t - w.progress_at > setup.settings.wait_timeout:
         _stuck(st, w)
         return
+    if w.index in world.near:
+        parts = world.parts[w.index]
+        vx, vy = brake(vx, vy, here, world.radius, setup.settings.dt,
+                       parts.pivot.max_force / parts.body.mass, world.near[w.index],
+                       world.position)
     world.command(w.index, vx, vy)
     if w.index in world.near:
         w.check_at = t

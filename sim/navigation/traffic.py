@@ -22,11 +22,16 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable
 
-__all__ = ["steer", "MARGIN"]
+__all__ = ["steer", "brake", "MARGIN"]
 
 Point = tuple[float, float]
 #: m added to two radii for the width of the corridor ahead
 MARGIN = 0.05
+#: m of gap :func:`brake` keeps in hand for the drive's lag (a step to slow down)
+SLACK = 0.01
+#: m/s a robot may always close in on another: robots in contact still push one another
+#: aside (at most ``CRAWL × dt`` into each other per step)
+CRAWL = 0.5
 
 
 def steer(
@@ -74,3 +79,29 @@ def steer(
     vx, vy = (1 - w) * ux + w * tx, (1 - w) * uy + w * ty
     norm = math.hypot(vx, vy) or 1.0
     return vx / norm * speed, vy / norm * speed, None
+
+
+def brake(
+    vx: float, vy: float, here: Point, radius: float, dt: float, accel: float,
+    others: Iterable[int], where: Callable[[int], Point],
+) -> tuple[float, float]:
+    """``(vx, vy)`` without the part that closes in on a robot near it faster than it
+    could stop (two steps at that speed, since pymunk moves a body by the velocity of
+    the step before, then braking at ``accel``) within half the gap
+    (the other robot may close the other half), but never below :data:`CRAWL`: the
+    robot slides along its neighbours instead of driving into them.  pymunk finds a
+    contact only once the discs overlap, so without this a robot at speed ran up to a
+    step of travel into another (55 mm overlaps measured on 2026-12-23)."""
+    for j in others:
+        px, py = where(j)
+        rx, ry = px - here[0], py - here[1]
+        dist = math.hypot(rx, ry)
+        if dist < 1e-9:
+            continue
+        ux, uy = rx / dist, ry / dist
+        approach = vx * ux + vy * uy
+        half = max(0.0, dist - 2 * radius - SLACK) / 2
+        limit = max(CRAWL, accel * (math.sqrt(4 * dt * dt + 2 * half / accel) - 2 * dt))
+        if approach > limit:
+            vx, vy = vx - (approach - limit) * ux, vy - (approach - limit) * uy
+    return vx, vy
