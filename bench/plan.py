@@ -46,7 +46,7 @@ from ltlkit.planning.search import Frontier, forward  # noqa: E402
 from ltlkit.planning.single import NoWalk, Walk, optimal_walk  # noqa: E402
 from ltlkit.planning.workspace import Move, Region, Workspace  # noqa: E402
 from ltlkit.planning.workspace_read import grid_workspace  # noqa: E402
-from ltlkit.translation.tableau import translate  # noqa: E402
+from ltlkit.translation.translator import translate  # noqa: E402
 
 TASKS = ("GF p1 & GF p2", "GF p5 & GF p1 & GF p4", "F(p1 & F p2)", "GF p3 & G !p4")
 

@@ -246,10 +246,10 @@ def print_targets(results: dict[str, list[Row]], max_n: int) -> None:
 
 def _translator() -> Callable[..., object]:
     try:
-        from ltlkit.translation.tableau import translate
+        from ltlkit.translation.translator import translate
     except ImportError as exc:
         print(
-            f"bench/translate.py: cannot import ltlkit.translation.tableau.translate ({exc}); "
+            f"bench/translate.py: cannot import ltlkit.translation.translator.translate ({exc}); "
             "the translator is not installed in this tree yet",
             file=sys.stderr,
         )
@@ -393,7 +393,7 @@ def section_labels(args: argparse.Namespace) -> None:
     number of atoms, the translation of the classic families in each backend, and the
     issue's three formulas (target: 1 s each, as a TGBA and as a BA)."""
     from ltlkit.automata.alphabet import MAX_TABLE_ATOMS, TABLE_ATOMS
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     number = 2000 if args.quick else 20000
     print("\n== labels: truth tables (int, 2**k bits) against BDDs (dd, pure Python)")

@@ -27,9 +27,9 @@ if TYPE_CHECKING:
     from ltlkit.planning.workspace import Workspace as Workspace
     from ltlkit.spec import Mission as Mission
     from ltlkit.spec import load_mission as load_mission
-    from ltlkit.translation.tableau import translate as translate
     from ltlkit.translation.task import TaskAutomaton as TaskAutomaton
     from ltlkit.translation.task import task_automaton as task_automaton
+    from ltlkit.translation.translator import translate as translate
 
 __version__ = "0.1.0"
 
@@ -41,7 +41,7 @@ _EXPORTS = {
     "LtlkitError": "ltlkit.errors",
     "LtlSyntaxError": "ltlkit.errors",
     "parse": "ltlkit.ltl.parser",
-    "translate": "ltlkit.translation.tableau",
+    "translate": "ltlkit.translation.translator",
     "to_hoa": "ltlkit.formats.hoa",
     "from_hoa": "ltlkit.formats.hoa",
     "Mission": "ltlkit.spec",

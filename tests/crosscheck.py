@@ -22,7 +22,7 @@ from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import accepting_lasso, is_empty
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.semantics import Lasso, satisfies
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.never_reader import read_never
 
 

@@ -47,7 +47,7 @@ def test_check_of_a_mission_without_a_task_names_the_key() -> None:
 def test_the_root_translate_stays_a_function_after_its_module_is_imported() -> None:
     import importlib
 
-    importlib.import_module("ltlkit.translation.tableau")
+    importlib.import_module("ltlkit.translation.translator")
     importlib.import_module("ltlkit.decomposition")
     assert callable(ltlkit.translate) and callable(ltlkit.check)
     assert ltlkit.translate("GFa").num_states == 1

@@ -10,23 +10,22 @@ at one step is unsatisfiable.
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Alphabet, Events, Propositional
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.ltl.formula import FALSE, TRUE, Formula
+from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
-from ltlkit.ltl.simplify import nnf, simplify
+from ltlkit.ltl.simplify import simplify
 from ltlkit.translation.containment import (
     PROBE_WORDS,
     probe_words,
     simplify_by_containment,
-    unsatisfiable_over,
 )
-from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.translator import translate_tgba, unsatisfiable_over
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(max_examples=settings().max_examples // 2)

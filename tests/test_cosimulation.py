@@ -10,7 +10,6 @@ product with the automaton of the negation), for TGBAs and BAs in both alphabets
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -29,9 +28,9 @@ from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import mutual_classes
 from ltlkit.automata.trim import reachable_part
 from ltlkit.ltl.formula import Formula, Not
-from ltlkit.ltl.simplify import nnf
+from ltlkit.ltl.nnf import nnf
 from ltlkit.translation.degeneralize import degeneralize
-from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.translator import translate_tgba
 from tests.automaton_strategies import automata, made_deterministic
 from tests.formula_strategies import lassos, nested_formulas
 

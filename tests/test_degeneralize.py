@@ -21,10 +21,10 @@ from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
-from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.degeneralize import degeneralize, degeneralize_tba, permute_sets
-from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.translator import translate_tgba
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(max_examples=settings().max_examples // 2)

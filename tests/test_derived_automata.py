@@ -25,7 +25,7 @@ from ltlkit.automata.reduce import (
 from ltlkit.automata.trim import TRIMMED, _scc_info, scc_info, trim
 from ltlkit.errors import AutomatonError
 from ltlkit.ltl.formula import Formula
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import formulas
 

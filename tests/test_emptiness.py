@@ -21,7 +21,7 @@ from ltlkit.automata.emptiness import (
 from ltlkit.errors import AutomatonError
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.semantics import Lasso
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import formulas, lassos
 

@@ -493,7 +493,7 @@ def test_mutated_hoa_parses_or_raises_format_error(text: str, semantics) -> None
 @pytest.mark.parametrize("alphabet", ["propositional", "events"])
 @pytest.mark.parametrize("kind", ["tgba", "ba"])
 def test_translated_automata_round_trip(formula: str, alphabet: str, kind: str) -> None:
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     aut = translate(formula, alphabet=alphabet, kind=kind)
     assert same_automaton(round_trip(aut), aut)

@@ -17,16 +17,16 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Alphabet, Propositional, label_of_formula
-from ltlkit.automata.bdd_labels import BddLabel
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import accepting_lasso, is_empty
 from ltlkit.errors import LimitError
 from ltlkit.formats.hoa import from_hoa, to_hoa
 from ltlkit.formats.never import to_never
+from ltlkit.labels.bdd import BddLabel
 from ltlkit.ltl.formula import FALSE, TRUE, And, Formula, Not, Or, Xor, ap
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import Lasso, satisfies
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import FIVE_ATOMS, nested_formulas
 from tests.never_reader import read_never

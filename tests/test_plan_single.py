@@ -25,7 +25,7 @@ from ltlkit.patterns.library import load_library
 from ltlkit.planning.lasso import lasso_costs, primitive_period, recut
 from ltlkit.planning.single import NoWalk, Walk, optimal_walk
 from ltlkit.planning.workspace import Move, Region, Workspace
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from ltlkit.translation.wdba import equivalent, minimize_wdba
 from tests.formula_strategies import formulas
 from tests.plan_brute import least_lasso

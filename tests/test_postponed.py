@@ -1,4 +1,4 @@
-"""Postponed suspendable obligations (ltlkit.translation.tableau._postponed) against the semantics.
+"""Postponed suspendable obligations (translation.alternating.postponed) against the semantics.
 
 A state made of a suspendable ``F u`` and of ``F p`` obligations with Boolean ``p``
 lets ``F u`` wait until the ``F p`` are fulfilled.  Checked on random formulas of
@@ -9,13 +9,12 @@ lasso words), and on the Somenzi & Bloem formula that motivated it.
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.ltl.formula import And, F, Formula, G, Not, Or, ap
 from ltlkit.ltl.parser import parse
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import nested_formulas
 

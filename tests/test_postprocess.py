@@ -8,7 +8,6 @@ a TGBA no larger than that BA, and it passes the ltlcross-style self-check.
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -17,7 +16,7 @@ from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.ltl.formula import Formula
 from ltlkit.ltl.parser import parse
 from ltlkit.translation.postprocess import _as_tgba
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import lassos, nested_formulas
 

@@ -9,9 +9,10 @@ from hypothesis import strategies as st
 from ltlkit.automata.alphabet import Propositional
 from ltlkit.ltl.eventual import is_eventual, is_suspendable, is_universal
 from ltlkit.ltl.formula import F, Formula, G, Not, Op
+from ltlkit.ltl.nnf import negation_nnf, nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
-from ltlkit.ltl.simplify import negation_nnf, nnf, simplify
+from ltlkit.ltl.simplify import simplify
 from tests.formula_strategies import formulas, lassos
 
 SIGMA = Propositional(("a", "b", "c", "d"))
@@ -99,7 +100,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("a R (G b | X G c)", "G b | X G c"),
         ("G(F a R G b)", "G b"),
         ("F(a U (F b & G F c))", "F b & G F c"),
-        # folded by syntactic implication (ltlkit.ltl.implied)
+        # folded by syntactic implication (ltlkit.ltl.implication_rules)
         ("G a & F a", "G a"),
         ("F a | G a", "F a"),
         ("G a & (F !a | X b)", "G a & X b"),

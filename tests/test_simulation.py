@@ -10,7 +10,6 @@ state-based BAs, in both alphabets; and it is never larger.
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -29,10 +28,10 @@ from ltlkit.automata.simulation import (
     simulation_reduce,
 )
 from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.semantics import Lasso
-from ltlkit.ltl.simplify import nnf
 from ltlkit.translation.degeneralize import degeneralize
-from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.translator import translate_tgba
 from tests.automaton_strategies import automata, made_deterministic
 from tests.formula_strategies import lassos, nested_formulas
 

@@ -29,7 +29,7 @@ from ltlkit.ltl.parser import parse, parse_many
 from ltlkit.ltl.printer import to_spin
 from ltlkit.ltl.semantics import Lasso
 from ltlkit.patterns.paper import coverage, reach_avoid, recurrence, sequence
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.crosscheck import crosscheck
 from tests.formula_strategies import FIVE_ATOMS, nested_formulas
 from tests.never_reader import read_never

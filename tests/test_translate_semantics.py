@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -10,7 +9,7 @@ from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.semantics import satisfies
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 from tests.formula_strategies import ATOMS, formulas, lassos
 
 SETTINGS = settings()

@@ -11,7 +11,6 @@ refused.
 
 from __future__ import annotations
 
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -19,9 +18,9 @@ from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
+from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
-from ltlkit.ltl.simplify import nnf
-from ltlkit.translation.tableau import translate_tgba
+from ltlkit.translation.translator import translate_tgba
 from ltlkit.translation.wdba import equivalent, minimize_wdba, powerset, refuted_by_cycles
 from tests.formula_strategies import lassos, nested_formulas
 

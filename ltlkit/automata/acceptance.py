@@ -49,7 +49,8 @@ def accepts(aut: Automaton, word: Lasso) -> bool:
         out = succ[number[(q, i)]]
         letter, j = letters[i], after[i]
         for _, label, dst, marks in out_of[q]:
-            if (label >> letter & 1) if bitsets else contains(label, letter):
+            held = (label >> letter & 1) if bitsets else contains(label, letter)  # type: ignore[operator]
+            if held:
                 there = node(dst, j)
                 out[there] = out.get(there, 0) | marks | state_marks[q]
     want = (1 << aut.num_sets) - 1

@@ -162,7 +162,7 @@ def _bitset_signature_classes(aut: Automaton, stride: int) -> list[int]:
     count = len(first)
     outs: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
     for src, label, dst, marks in aut.edges:
-        outs[src].append((dst, (marks | sm[src]) * width, label))
+        outs[src].append((dst, (marks | sm[src]) * width, label))  # type: ignore[arg-type]
     while True:
         sigs: dict[tuple[int, int], int] = {}
         new = []

@@ -17,7 +17,7 @@ deterministic one, so that inclusions reduce to emptiness:
 
 Examples
 --------
->>> from ltlkit.translation.tableau import translate
+>>> from ltlkit.translation.translator import translate
 >>> a = translate("GFa", alphabet="events", events=["a", "b"])
 >>> w = accepting_lasso(a)
 >>> w.text(a.alphabet)

@@ -115,11 +115,11 @@ def _split_labels(edges: Sequence[Edge], num_events: int) -> tuple[IntArray, Int
     for e in edges:
         bits_left = e.label
         while bits_left:
-            low = bits_left & -bits_left
+            low = bits_left & -bits_left  # type: ignore[operator]
             s.append(e.src)
             ev.append(low.bit_length() - 1)
             d.append(e.dst)
-            bits_left ^= low
+            bits_left ^= low  # type: ignore[operator]
     return (np.asarray(s, dtype=np.int64), np.asarray(ev, dtype=np.int64),
             np.asarray(d, dtype=np.int64))
 

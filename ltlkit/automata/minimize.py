@@ -34,8 +34,8 @@ def nondeterminism(aut: Automaton) -> str | None:
         for e in edges:
             label = e.label
             while label:
-                low = label & -label
-                label ^= low
+                low = label & -label  # type: ignore[operator]
+                label ^= low  # type: ignore[operator]
                 if seen.get(low, e.dst) != e.dst:
                     ev = aut.alphabet.letter_text(low.bit_length() - 1)
                     return (

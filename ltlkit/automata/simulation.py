@@ -25,6 +25,7 @@ Two reductions follow, both language preserving for direct simulation:
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Sequence
 
 from ltlkit.automata.alphabet import Label, bits
 from ltlkit.automata.automaton import Automaton, Edge, new_edge
@@ -53,13 +54,13 @@ def direct_simulation(aut: Automaton) -> list[int]:
     return _signature_simulation(aut)
 
 
-def _first_approximation(aut: Automaton, enabled: list[Label]) -> list[int]:
+def _first_approximation(aut: Automaton, enabled: Sequence[Label]) -> list[int]:
     """``q`` above ``p`` when it has at least ``p``'s state marks and letters
     (``enabled``).  States are grouped by the two, so the check runs once per pair
     of groups."""
     sigma = aut.alphabet
     sm = aut.state_marks
-    groups: dict[tuple[int, object], int] = {}
+    groups: dict[tuple[int, Label], int] = {}
     for p in range(aut.num_states):
         key = (sm[p], enabled[p])
         groups[key] = groups.get(key, 0) | 1 << p
@@ -113,8 +114,8 @@ def _signature_simulation(aut: Automaton) -> list[int]:
         if shifts is None:
             shifts = shifts_of[m] = _submask_shifts(m, width)
         out[src].setdefault(shifts, []).append((label, dst))
-        enabled[src] |= label
-        req[src] |= label << (dst * stride + m * width)
+        enabled[src] |= label  # type: ignore[operator]
+        req[src] |= label << (dst * stride + m * width)  # type: ignore[operator]
         preds[dst] |= 1 << src
     sim = _first_approximation(aut, enabled)
     spread = [0] * n  # spread[d]: bit r*stride for each state r that d simulates
@@ -133,7 +134,8 @@ def _signature_simulation(aut: Automaton) -> list[int]:
             for shifts, edges in out[q].items():  # the edges visiting the same sets
                 block = 0
                 for label, d in edges:
-                    block |= label * spread[d]  # label copied into the block of each r
+                    # the label copied into the block of each r
+                    block |= label * spread[d]  # type: ignore[operator]
                 for shift in shifts:
                     s |= block << shift
             missing[q] = ~s

@@ -94,7 +94,7 @@ def validate_task(task: Automaton, local_event_sets: Sequence[Sequence[str]]) ->
         for q, edges in enumerate(task.out):
             target: dict[int, int] = {}
             for e in edges:
-                for ev in bits(e.label):
+                for ev in bits(e.label):  # type: ignore[arg-type]
                     if target.setdefault(ev, e.dst) != e.dst:
                         raise AutomatonError(
                             f"the task automaton is not deterministic: state "

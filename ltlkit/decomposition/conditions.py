@@ -64,7 +64,7 @@ class Condition:
 
 def _successor(aut: Automaton, q: int, event: int) -> int | None:
     for e in aut.out[q]:
-        if e.label >> event & 1:
+        if e.label >> event & 1:  # type: ignore[operator]
             return e.dst
     return None
 
@@ -72,7 +72,7 @@ def _successor(aut: Automaton, q: int, event: int) -> int | None:
 def _enabled(aut: Automaton, q: int) -> list[int]:
     label = 0
     for e in aut.out[q]:
-        label |= e.label
+        label |= e.label  # type: ignore[operator]
     return list(bits(label))
 
 

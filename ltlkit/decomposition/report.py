@@ -24,7 +24,7 @@ PROJECTIONS: tuple[Projection, ...] = ("observer", "nondeterministic")
 
 
 def _transitions(aut: Automaton) -> int:
-    return sum(e.label.bit_count() for e in aut.edges)
+    return sum(e.label.bit_count() for e in aut.edges)  # type: ignore[union-attr, misc]
 
 
 @dataclass(frozen=True)

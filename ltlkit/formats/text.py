@@ -10,7 +10,7 @@ __all__ = ["to_text"]
 def to_text(aut: Automaton) -> str:
     """One header line, then each state with its marks and edges.
 
-    >>> from ltlkit.translation.tableau import translate
+    >>> from ltlkit.translation.translator import translate
     >>> print(to_text(translate("F a")))  # doctest: +NORMALIZE_WHITESPACE
     Fa: 2 states, 3 edges, acceptance Inf(0), propositional alphabet a
     state 0 (initial) Fa

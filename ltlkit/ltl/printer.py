@@ -253,17 +253,11 @@ def to_spin(f: Formula) -> str:
     ``b V (a || b)``, ``a M b`` as ``b U (a && b)``, ``a xor b`` as ``!(a <-> b)``),
     so the text is equivalent to ``f``, not always identical when read back.
 
-    >>> to_spin(parse_spot("G(a -> F b) & (c W d)"))
+    >>> from ltlkit.ltl.parser import parse
+    >>> to_spin(parse("G(a -> F b) & (c W d)"))
     '[](a -> <>b) && (d V (c || d))'
     """
     return _render(_spin_operators(f), SPIN)
-
-
-def parse_spot(text: str) -> Formula:
-    """Parse ``text`` (for this module's examples)."""
-    from ltlkit.ltl.parser import parse
-
-    return parse(text)
 
 
 def to_unicode(f: Formula) -> str:

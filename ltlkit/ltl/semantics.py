@@ -9,12 +9,21 @@ automaton's alphabet (see :mod:`ltlkit.automata.alphabet`).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from ltlkit.ltl.formula import Formula, Op
 
-if TYPE_CHECKING:
-    from ltlkit.automata.alphabet import Alphabet
+
+class Letters(Protocol):
+    """What the semantics needs of an alphabet (:class:`ltlkit.automata.alphabet.Alphabet`)."""
+
+    def holds(self, name: str, letter: int) -> bool:
+        """Is atom ``name`` true at ``letter``?"""
+        ...
+
+    def letter_text(self, letter: int) -> str:
+        """A letter for people."""
+        ...
 
 __all__ = ["Lasso", "satisfies"]
 
@@ -42,14 +51,14 @@ class Lasso:
         """The position after ``i`` in the folded word."""
         return i + 1 if i + 1 < len(self) else len(self.prefix)
 
-    def text(self, alphabet: Alphabet) -> str:
+    def text(self, alphabet: Letters) -> str:
         """``a; b; (c; d)^ω`` for people."""
         pre = "; ".join(alphabet.letter_text(x) for x in self.prefix)
         cyc = "; ".join(alphabet.letter_text(x) for x in self.cycle)
         return (pre + "; " if pre else "") + "(" + cyc + ")^ω"
 
 
-def satisfies(f: Formula, word: Lasso, alphabet: Alphabet) -> bool:
+def satisfies(f: Formula, word: Lasso, alphabet: Letters) -> bool:
     """Does ``word`` satisfy ``f`` (standard LTL semantics on infinite words)?
 
     Each subformula is evaluated at every position of the folded word; U and M are
@@ -63,7 +72,7 @@ def _values(
     f: Formula,
     letters: tuple[int, ...],
     succ: list[int],
-    alphabet: Alphabet,
+    alphabet: Letters,
     memo: dict[Formula, list[bool]],
 ) -> list[bool]:
     """The truth of ``f`` at each position of the folded word (``letters[i]`` read at

@@ -71,7 +71,7 @@ class RobotJob:
 
 def plan_robot(job: RobotJob) -> RobotPlan | NoPlan:
     """The least-cost certified plan of one robot, or why there is none."""
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     ws = job.workspace
     try:

@@ -2,7 +2,7 @@
 
 Each temporal subformula is a state; a transition is ``(label, targets, fulfilled)``,
 targets and fulfilled eventualities as bitsets over the states (Gastin & Oddoux,
-*Fast LTL to Büchi automata translation*, CAV 2001).  :mod:`ltlkit.translation.tableau`
+*Fast LTL to Büchi automata translation*, CAV 2001).  :mod:`ltlkit.translation.translator`
 builds the TGBA from products of these transitions; ``docs/translator.md`` explains
 the refinements (``G F p`` obligations, pruning of dominated transitions, suspension).
 """
@@ -15,9 +15,9 @@ from dataclasses import dataclass, field
 from ltlkit.automata.alphabet import Alphabet, Label, bits, label_of_formula
 from ltlkit.ltl.eventual import is_suspendable
 from ltlkit.ltl.formula import TRUE, Formula, Op
-from ltlkit.ltl.implication import Implication
 from ltlkit.ltl.printer import conjunction_text
 from ltlkit.ltl.simplify import is_gf
+from ltlkit.ltl.syntactic_implication import Implication
 
 __all__ = ["Alternating", "Trans", "MAX_CROSSED_GF", "product_of", "one_at_a_time", "minimal",
            "prune_alternating", "postponed", "fulfil"]

@@ -19,7 +19,8 @@ from ltlkit.automata.simulation import direct_simulation
 from ltlkit.automata.trim import useful_states
 from ltlkit.errors import LimitError
 from ltlkit.ltl.formula import Formula, Not, Op
-from ltlkit.ltl.simplify import nnf, simplify
+from ltlkit.ltl.nnf import nnf
+from ltlkit.ltl.simplify import simplify
 from ltlkit.translation.cosafe import complete_dfa, good_prefix_dfa, never_marked, translated
 from ltlkit.translation.degeneralize import degeneralize
 

@@ -1,6 +1,6 @@
 """Formula rewriting by language containment, decided with the translator itself.
 
-Syntactic implication (:mod:`ltlkit.ltl.implied`) misses implications such as the
+Syntactic implication (:mod:`ltlkit.ltl.implication_rules`) misses implications such as the
 validity of ``(X a U b) | !X(a U (a & b))``.  Spot's simplifier checks them on
 automata (its "containment checks", Duret-Lutz, *Manipulating LTL formulas
 using Spot 1.0*, ATVA 2013, after Somenzi & Bloem, CAV 2000): ``f -> g`` holds
@@ -12,7 +12,8 @@ unsatisfiable is ``false`` (pairwise implications between operands were tried
 as well and gained nothing on the benchmark families, at twice the cost).
 
 Each check first evaluates the formula on a few fixed words (a model found is
-the answer), and only then translates it (no recursion into this module), over
+the answer), and only then translates it
+(:func:`ltlkit.translation.translator.unsatisfiable_over`; no recursion into this module), over
 the alphabet of the formula being translated, so implications true of single events
 count under the event alphabet.  Subformulas larger than :data:`MAX_SIZE` nodes
 are not checked.
@@ -25,12 +26,11 @@ from functools import lru_cache
 
 from ltlkit.automata.alphabet import Alphabet
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op, rebuild
-from ltlkit.ltl.implication import Implication
-from ltlkit.ltl.semantics import Lasso, satisfies
+from ltlkit.ltl.nnf import negation_nnf
+from ltlkit.ltl.semantics import Lasso
 
 __all__ = [
     "simplify_by_containment",
-    "unsatisfiable_over",
     "probe_words",
     "MAX_SIZE",
     "CHECK_MAX_STATES",
@@ -73,37 +73,6 @@ def _probe_words(letters: int, count: int) -> tuple[Lasso, ...]:
     return tuple(words)
 
 
-def unsatisfiable_over(
-    sigma: Alphabet, implication: Implication | None = None
-) -> Callable[[Formula], bool]:
-    """A test of unsatisfiability of NNF formulas over ``sigma`` by the translator's
-    own automata (False when the automaton grows beyond :data:`CHECK_MAX_STATES`),
-    sharing the translator's ``implication`` checker when given."""
-    from ltlkit.automata.emptiness import is_empty
-    from ltlkit.errors import LimitError
-    from ltlkit.ltl.simplify import simplify
-    from ltlkit.translation.tableau import translate_tgba  # translate imports this module
-
-    words = probe_words(sigma)
-
-    def empty(g: Formula) -> bool:
-        if any(satisfies(g, word, sigma) for word in words):
-            return False  # a model: no automaton needed
-        try:
-            aut = translate_tgba(
-                simplify(g),
-                sigma,
-                max_states=CHECK_MAX_STATES,
-                names=False,
-                implication=implication,
-            )
-        except LimitError:
-            return False
-        return is_empty(aut)
-
-    return empty
-
-
 def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> Formula:
     """``f`` (in NNF) with the rewritings of this module applied bottom-up.
 
@@ -126,17 +95,12 @@ def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> For
         if g.op not in (Op.AND, Op.OR) or g.size > MAX_SIZE:
             return g
         if sum(not a.is_boolean for a in g.args) < 2:
-            return g  # one temporal operand: left to the rules of ltlkit.ltl.implied
+            return g  # one temporal operand: left to the rules of ltlkit.ltl.implication_rules
         if g.op is Op.AND and unsat(g):
             return FALSE
-        if g.op is Op.OR and unsat(_neg(g)):
+        if g.op is Op.OR and unsat(negation_nnf(g)):
             return TRUE
         return g
 
     return walk(f)
 
-
-def _neg(f: Formula) -> Formula:
-    from ltlkit.ltl.simplify import negation_nnf
-
-    return negation_nnf(f)

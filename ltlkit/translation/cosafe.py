@@ -20,7 +20,7 @@ from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.printer import to_spot
 from ltlkit.ltl.semantics import Lasso
-from ltlkit.translation.tableau import translate
+from ltlkit.translation.translator import translate
 
 __all__ = [
     "good_prefixes",

@@ -1,7 +1,7 @@
 """After the translation: the smallest TGBA or BA the reductions find, deterministic when free.
 
 Given the TGBA of a formula (already trimmed and reduced by simulation), this
-module picks what :func:`ltlkit.translation.tableau.translate` returns (see
+module picks what :func:`ltlkit.translation.translator.translate` returns (see
 ``docs/translator.md``):
 
 * for a BA, the smallest degeneralisation over the orders of the acceptance sets

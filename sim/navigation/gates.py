@@ -59,7 +59,7 @@ class AtomGate:
 
 def atom_gate(formula: Formula, workspace: Workspace) -> AtomGate:
     """The gate of ``formula`` over ``workspace``'s regions."""
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     aut = buchi_of(translate(formula))
     product = Product(workspace, aut, 0)

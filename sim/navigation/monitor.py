@@ -60,7 +60,7 @@ def check_walk(
 def _dead_end(formula: Formula, walk: Sequence[tuple[float, str]], letter) -> str:  # type: ignore[no-untyped-def]
     """Where the task's automaton is left with no state that can still accept."""
     from ltlkit.planning.product import buchi_of
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     aut = buchi_of(translate(formula))
     sigma = aut.alphabet

@@ -1,14 +1,15 @@
 """The label algebra on BDDs: labels of propositional alphabets with many atoms.
 
-Above :data:`~ltlkit.automata.alphabet.TABLE_ATOMS` atoms (or when asked to), a
-:class:`~ltlkit.automata.alphabet.Propositional` alphabet builds one
-:class:`BddAlgebra` and takes the methods named in :data:`SYMBOLIC_METHODS` from
-it, in place of its bitset ones.  A label is then a :class:`BddLabel`, a node of
-the algebra's reduced ordered BDD (the pure-Python ``dd`` package).
+Above :data:`~ltlkit.labels.algebra.TABLE_ATOMS` atoms (or when asked to), a
+propositional alphabet's labels are :class:`BddLabel`, nodes of one
+:class:`BddAlgebra`'s reduced ordered BDD (the pure-Python ``dd`` package).  Its
+covers are Minato–Morreale on BDD nodes (Minato, "Fast generation of
+prime-irredundant covers from binary decision diagrams", IEICE 1993), splitting on
+the highest atom first as :class:`~ltlkit.labels.tables.TruthTables` does, so a
+label gets the same cover, hence the same HOA text, in both backends.
 
-The alphabet imports this module only when it builds such an algebra, and the
-algebra imports ``dd`` only when it is built: the start-up of
-``ltlkit translate a`` loads neither (``tests/test_cli_startup.py``).
+The algebra imports ``dd`` only when it is built: the start-up of
+``ltlkit translate a`` does not load it (``tests/test_cli_startup.py``).
 """
 
 from __future__ import annotations
@@ -16,21 +17,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
-from ltlkit.automata.label_cover import bdd_cover
+from ltlkit.labels.bitset import Cube
 
 if TYPE_CHECKING:
     from dd.bdd import BDD
 
-    from ltlkit.automata.alphabet import Cube
-
-__all__ = ["BddLabel", "BddAlgebra", "SYMBOLIC_METHODS"]
-
-#: The methods of the label algebra that :class:`BddAlgebra` provides for a symbolic alphabet.
-SYMBOLIC_METHODS = (
-    "true", "false", "conj", "disj", "diff", "xor", "negate", "implies", "overlaps", "is_false",
-    "is_label", "is_edge_label", "conj_all", "disj_all", "contains", "pick", "letters_of",
-    "count", "cubes",
-)
+__all__ = ["BddLabel", "BddAlgebra"]
 
 
 class BddLabel:
@@ -185,4 +177,36 @@ class BddAlgebra:
         return int(self.bdd.count(self._ref(label), nvars=self.k))
 
     def cubes(self, label: BddLabel) -> list[Cube]:
-        return bdd_cover(self, self._ref(label))
+        memo: dict[tuple[int, int], tuple[list[Cube], int]] = {}
+        return self._isop(self._ref(label), self._ref(label), memo)[0]
+
+    def _isop(
+        self, lower: int, upper: int, memo: dict[tuple[int, int], tuple[list[Cube], int]]
+    ) -> tuple[list[Cube], int]:
+        """Minato–Morreale on nodes (as on truth tables in :mod:`ltlkit.labels.tables`):
+        a cover of some f with lower <= f <= upper, and f."""
+        if lower == -1:
+            return [], -1
+        if upper == 1:
+            return [(0, 0)], 1
+        found = memo.get((lower, upper))
+        if found is not None:
+            return found
+        apply = self._apply
+        top_l, l0, l1 = self.top(lower)
+        top_u, u0, u1 = self.top(upper)
+        level = min(top_l, top_u)
+        if top_l != level:
+            l0 = l1 = lower
+        if top_u != level:
+            u0 = u1 = upper
+        c0, f0 = self._isop(apply("and", l0, -u1), u0, memo)
+        c1, f1 = self._isop(apply("and", l1, -u0), u1, memo)
+        rest = apply("or", apply("and", l0, -f0), apply("and", l1, -f1))
+        cd, fd = self._isop(rest, apply("and", u0, u1), memo)
+        bit = 1 << (self.k - 1 - level)
+        x = self.atoms[self.k - 1 - level].ref
+        cover = [(p, n | bit) for p, n in c0] + [(p | bit, n) for p, n in c1] + cd
+        result = apply("or", apply("or", apply("and", f0, -x), apply("and", f1, x)), fd)
+        memo[(lower, upper)] = (cover, result)
+        return cover, result

@@ -3,7 +3,7 @@
 ``implies(f, g)`` returning True guarantees that every word satisfying ``f``
 satisfies ``g``; False means "not shown".  The rules are those of Somenzi &
 Bloem (*Efficient Büchi automata from LTL formulae*, CAV 2000, Table 1) with the
-Boolean case decided exactly on the labels of an alphabet, so that under event
+Boolean case decided exactly on the labels of an alphabet's label algebra, so that under event
 semantics ``a -> !b`` is known to hold for two different events.  The translator
 uses it to drop edges towards obligations that are stronger than those of
 another edge (Gastin & Oddoux's simplification, with implication in place of
@@ -13,8 +13,9 @@ inclusion of obligation sets).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
-from ltlkit.automata.alphabet import Alphabet, label_of_formula
+from ltlkit.ltl.boolean_labels import BooleanLabels
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op
 
 __all__ = ["Implication"]
@@ -22,9 +23,10 @@ __all__ = ["Implication"]
 
 @dataclass
 class Implication:
-    """A memoised syntactic implication checker over one alphabet."""
+    """A memoised syntactic implication checker; Boolean formulas are compared by their
+    ``labels``."""
 
-    alphabet: Alphabet
+    labels: BooleanLabels[Any]
     memo: dict[tuple[Formula, Formula], bool] = field(default_factory=dict)
 
     def implies(self, f: Formula, g: Formula) -> bool:
@@ -41,9 +43,8 @@ class Implication:
         if f is g or g is TRUE or f is FALSE:
             return True
         if f.is_boolean and g.is_boolean:
-            lf = label_of_formula(self.alphabet, f)
-            lg = label_of_formula(self.alphabet, g)
-            return self.alphabet.implies(lf, lg)
+            labels = self.labels
+            return labels.algebra.implies(labels(f), labels(g))
         imp = self.implies
         fo, go = f.op, g.op
         # Connectives first: these rules are complete for their shape.

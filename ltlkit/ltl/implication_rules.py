@@ -1,6 +1,6 @@
 """Rewriting rules folded by syntactic implication (Somenzi & Bloem, CAV 2000, §3).
 
-When :class:`~ltlkit.ltl.implication.Implication` shows ``a -> b`` the following are
+When :class:`~ltlkit.ltl.syntactic_implication.Implication` shows ``a -> b`` the following are
 equivalences of LTL, each making the formula smaller:
 
 * ``a & b = a`` and ``a | b = b``;
@@ -10,7 +10,7 @@ equivalences of LTL, each making the formula smaller:
   when ``b -> a``; ``a U b = F b`` (and ``a W b = true``) when ``!a -> b``;
   ``a R b = G b`` (and ``a M b = false``) when ``b -> !a``.
 
-Implications are decided over the propositional alphabet of the formula's atoms,
+Implications are decided over the valuations of the formula's atoms,
 which makes them valid for the event alphabet as well (every event letter is a
 valuation).  Formulas with more than :data:`MAX_ATOMS` atoms are left alone.
 """
@@ -19,9 +19,11 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ltlkit.automata.alphabet import Propositional
+from ltlkit.labels.algebra import propositional_algebra
+from ltlkit.ltl.boolean_labels import BooleanLabels
 from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or
-from ltlkit.ltl.implication import Implication
+from ltlkit.ltl.nnf import negation_nnf
+from ltlkit.ltl.syntactic_implication import Implication
 
 __all__ = ["IMPLIED_RULES"]
 
@@ -35,17 +37,12 @@ MAX_ATOMS = 16
 
 @lru_cache(maxsize=64)
 def _checker(atoms: tuple[str, ...]) -> Implication:
-    return Implication(Propositional(atoms))
+    algebra = propositional_algebra(len(atoms))
+    return Implication(BooleanLabels(algebra, dict(zip(atoms, algebra.atoms, strict=True)).__getitem__))
 
 
 def _implies(a: Formula, b: Formula, atoms: tuple[str, ...]) -> bool:
     return _checker(atoms).implies(a, b)
-
-
-def _negation(f: Formula) -> Formula:
-    from ltlkit.ltl.simplify import negation_nnf
-
-    return negation_nnf(f)
 
 
 def _atoms(f: Formula) -> tuple[str, ...] | None:
@@ -86,14 +83,14 @@ def _in_context(a: Formula, b: Formula, conj: bool, atoms: tuple[str, ...]) -> F
     if conj:
         parts = list(b.args)
         for k, c in enumerate(parts):
-            if _implies(a, _negation(c), atoms):  # a & (c | d) = a & d when a -> !c
+            if _implies(a, negation_nnf(c), atoms):  # a & (c | d) = a & d when a -> !c
                 return Or(*(x for m, x in enumerate(parts) if m != k))
             if c.op is Op.AND:  # a & ((c1 & c2) | d) = a & (c2 | d) when a -> c1
                 kept = [x for x in c.args if not _implies(a, x, atoms)]
                 if len(kept) < len(c.args):
                     return Or(*(And(*kept) if m == k else x for m, x in enumerate(parts)))
         return None
-    na = _negation(a)
+    na = negation_nnf(a)
     parts = list(b.args)
     for k, c in enumerate(parts):
         if _implies(na, c, atoms):  # a | (c & d) = a | d when !a -> c
@@ -112,12 +109,12 @@ def _binary(f: Formula) -> Formula | None:
     if f.op in (Op.U, Op.W):
         if _implies(a, b, atoms):
             return b
-        if _implies(_negation(a), b, atoms):
+        if _implies(negation_nnf(a), b, atoms):
             return F(b) if f.op is Op.U else TRUE
         return None
     if _implies(b, a, atoms):
         return b
-    if _implies(b, _negation(a), atoms):
+    if _implies(b, negation_nnf(a), atoms):
         return G(b) if f.op is Op.R else FALSE
     return None
 

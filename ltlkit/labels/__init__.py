@@ -1,0 +1,4 @@
+"""The label algebra: sets of letters as truth tables, event sets or BDDs.
+
+See docs/translator.md, "Labels".
+"""
