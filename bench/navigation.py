@@ -10,7 +10,8 @@ figure is simulated seconds per wall second of the simulation (target ≥ 100× 
 on one core); the monitor's time is shown apart.  Prints a table; never asserts.
 Run: ``python bench/navigation.py [--robots N] [--turns N] [--dt S] [--seeds N]``;
 ``run(robots, turns, dt, seed)`` returns one row's figures as a dict (for a caller such
-as ``bench/sim.py``).
+as ``bench/sim.py``).  ``--random N`` instead runs the guarantee of
+``tests/test_navigation.py`` on N seeded random missions (``random_runs``).
 """
 
 from __future__ import annotations
@@ -58,13 +59,50 @@ def run(robots: int = 100, turns: int = 2, dt: float = 0.05, seed: int = 0) -> d
     }
 
 
+def random_runs(seeds: int = 200) -> dict[str, Any]:
+    """The guarantee of tests/test_navigation.py on ``seeds`` seeded random planning
+    missions (half over atoms, half global with a rendezvous; 2–5 robots; failures on):
+    how many completed, were accepted, were rejected; failures, replans, closest mm."""
+    from sim.navigation.cli import run_mission
+    from sim.navigation.examples import random_global_mission, random_mission
+
+    out = {"seeds": seeds, "completed": 0, "accepted": 0, "rejected": 0, "failures": 0,
+           "replans": 0, "closest_mm": float("inf"), "not_completed": []}
+    t0 = time.perf_counter()
+    for seed in range(seeds):
+        rng = random.Random(seed)
+        text = random_mission(rng) if seed % 2 == 0 else random_global_mission(rng)
+        _, result = run_mission(parse_mission(text), seed=seed, failures=True)
+        out["failures"] += sum(r.count("breakdown") + r.count("blocked") for r in result.robots)
+        out["replans"] += sum(r.count("replan") for r in result.robots)
+        if result.completed:
+            out["completed"] += 1
+            out["accepted" if result.accepted else "rejected"] += 1
+            out["closest_mm"] = min(out["closest_mm"], result.min_gap * 1000)
+        else:
+            out["not_completed"].append((seed, result.reason))
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", type=int, default=100)
     ap.add_argument("--turns", type=int, default=2)
     ap.add_argument("--dt", type=float, default=0.05)
     ap.add_argument("--seeds", type=int, default=1, help="missions (grids) to run")
+    ap.add_argument("--random", type=int, default=0, metavar="N",
+                    help="instead: the guarantee on N seeded random missions")
     args = ap.parse_args()
+    if args.random:
+        x = random_runs(args.random)
+        print(f"{x['seeds']} random missions, failures on: {x['completed']} completed, "
+              f"{x['accepted']} accepted, {x['rejected']} rejected; {x['failures']} "
+              f"breakdowns and blocked lanes, {x['replans']} replans; closest approach "
+              f"{x['closest_mm']:+.0f} mm; {x['wall_s']:.0f} s")
+        for seed, reason in x["not_completed"]:
+            print(f"  seed {seed}: DID NOT COMPLETE: {reason}")
+        return
     rows = []
     for seed in range(args.seeds):
         x = run(args.robots, args.turns, args.dt, seed)

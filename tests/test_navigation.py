@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 import random
 from pathlib import Path
 
@@ -99,19 +100,25 @@ def _random(seed: int) -> str:
     return random_mission(rng) if seed % 2 == 0 else random_global_mission(rng)
 
 
+#: random missions run by the guarantee test: 200 with LTLKIT_NAV_SEEDS=200 (the figure of
+#: docs/navigation.md, "Measured", printed by ``python bench/navigation.py --random 200``)
+SEEDS = int(os.environ.get("LTLKIT_NAV_SEEDS", "24"))
+
+
 def test_random_missions_with_failures_complete_and_are_accepted() -> None:
     completed, failures = 0, 0
-    for seed in range(200):
+    for seed in range(SEEDS):
         _, result = run_mission(parse_mission(_random(seed)), seed=seed, failures=True)
         failures += sum(r.count("breakdown") + r.count("blocked") for r in result.robots)
         if result.completed:
             completed += 1
-            assert result.accepted, (seed, result.verdict)
+            assert result.accepted, (seed, result.verdict)  # A_S, each P_i, each φ_i
             assert result.min_gap > -OVERLAP, seed
-        else:
-            assert result.verdict is None and result.reason
-    assert completed >= 198
-    assert failures > 200  # the failures did happen
+        else:  # never judged, never a rejected trace
+            assert result.verdict is None and result.reason, seed
+            assert "DID NOT COMPLETE" in format_summary(result)
+    assert completed >= 0.99 * SEEDS
+    assert failures > SEEDS  # the failures did happen
 
 
 def test_a_run_that_cannot_complete_says_why() -> None:

@@ -43,11 +43,11 @@ def _robot(name: str, cell: tuple[int, int], rng: random.Random, task: str | Non
 
 
 def random_mission(rng: random.Random) -> str:
-    """2–3 robots on a small grid, each with a task of :data:`ATOM_TASKS`."""
+    """2–5 robots on a small grid, each with a task of :data:`ATOM_TASKS`."""
     rows, cols = rng.randint(3, 4), rng.randint(3, 5)
     cells = _cells(rng, rows, cols, 6)
     atoms = {"a": cells[0:2], "b": cells[2:3], "c": cells[3:4]}
-    robots = rng.randint(2, 3)
+    robots = rng.randint(2, 5)
     starts = [rng.choice(cells[4:]) for _ in range(robots)]
     text = 'name = "random"\n\n'
     for i in range(robots):
@@ -56,10 +56,10 @@ def random_mission(rng: random.Random) -> str:
 
 
 def random_global_mission(rng: random.Random) -> str:
-    """2–3 robots of one global task: each picks at its own place, R1 and R2 meet
+    """2–5 robots of one global task: each picks at its own place, R1 and R2 meet
     after their picks (a rendezvous), and R2 drops after the meeting."""
-    rows, cols = rng.randint(3, 4), rng.randint(3, 5)
-    robots = rng.randint(2, 3)
+    robots = rng.randint(2, 5)
+    rows, cols = rng.randint(3, 4), rng.randint(3 if robots <= 3 else 4, 5)
     cells = _cells(rng, rows, cols, robots + 2 + robots)
     text = 'name = "random-global"\n\n'
     for i in range(robots):

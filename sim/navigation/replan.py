@@ -9,11 +9,13 @@ replanning").
   take its remaining shared events in the order it had promised its partners
   (:func:`ltlkit.planning.team_plans.sequenced`), so the rendezvous still match and
   their times adjust at run time.  A robot of a group planned on the team product
-  shares the group's A_S state and does not replan: it waits for its lane.
+  shares the group's A_S state: the whole team plans again on the team product from its
+  joint state (its A_S state, where each member stands or is driving to).
 """
 
 from __future__ import annotations
 
+import heapq
 from dataclasses import replace
 
 from ltlkit.automata.alphabet import Propositional
@@ -110,7 +112,7 @@ def _event_replan(st: RunState, w: Walker, ws: Workspace) -> str | None:
     assert task is not None
     gate = task.gates[w.name]
     if gate.shared:
-        return "its group shares one A_S state (planned on the team product)"
+        return _team_replan(st, w, ws)
     aut = gate.automaton.replace(initial=(w.q,))
     if task.groups[gate.group].kind == "deterministic-büchi":
         done = w.turns()
@@ -136,4 +138,44 @@ def _event_replan(st: RunState, w: Walker, ws: Workspace) -> str | None:
     w.path, w.events_at = route.regions, route_agenda(route.regions, route.events)
     w.cycle_from, w.suffix = len(route.regions) - 1, route.regions[-1:]
     w.k, w.taken = 0, 0
+    return None
+
+
+def _team_replan(st: RunState, w: Walker, ws: Workspace) -> str | None:
+    """A team-product group plans again from its joint state: its A_S state and where
+    each member stands (a member driving on goes on to its target first; ``w`` plans
+    from its own region)."""
+    from ltlkit.planning.team_product import team_route
+
+    setup = st.setup
+    task = setup.task
+    assert task is not None
+    g = task.gates[w.name].group
+    group = task.groups[g]
+    index = {name: i for i, name in enumerate(setup.names)}
+    members = [st.robots[index[r]] for r in group.robots]
+    q = st.group_q.get(g, task.gates[w.name].initial)
+    onward = {m.name: m.mode == "drive" and not m.returning and m.target >= 0 and m is not w
+              for m in members}
+    starts = {m.name: m.target if onward[m.name] else m.region for m in members}
+    team = team_route(ws, group.automaton.replace(initial=(q,)), group.robots, starts,
+                      task.bindings, max_states=REPLAN_STATES)
+    if team is None:
+        return "its team's product reaches no marked state of A_S from here"
+    for m in members:
+        route = team.routes[m.name]
+        path, at = route.regions, route_agenda(route.regions, route.events)
+        if onward[m.name]:
+            path, at = (m.region, *path), ((), *at)
+        for e in set(task.bindings.local[m.name]):
+            st.ready.get(e, {}).pop(m.index, None)
+        m.path, m.events_at = path, at
+        m.cycle_from, m.suffix = len(path) - 1, path[-1:]
+        m.k, m.taken = 0, 0
+        if m is not w and m.mode in ("partner", "gate", "done"):
+            m.mode, m.until = "idle", st.t
+            heapq.heappush(st.pending, (st.t, m.index))
+        if m is not w:
+            m.incidents.append(Incident(st.t, m.name, "replan", f"its team planned again "
+                                        f"after {w.name}'s failure"))
     return None
