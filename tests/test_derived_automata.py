@@ -1,7 +1,7 @@
-"""Automata built with ``Automaton.derive`` (not validated at run time) are valid.
+"""Automata built with ``Automaton.replace_unchecked`` (not validated at run time) are valid.
 
-The reductions build their results with :meth:`Automaton.derive`, which skips the
-edge checks of the constructor.  Here ``derive`` is replaced by the validating
+The reductions build their results with :meth:`Automaton.replace_unchecked`, which skips the
+edge checks of the constructor.  Here ``replace_unchecked`` is replaced by the validating
 :meth:`Automaton.replace`, and the translator and the reductions run on random
 formulas and automata: any state, label or mark out of range raises.
 """
@@ -41,7 +41,7 @@ def _fields(a: Automaton) -> dict[str, object]:
 
 @pytest.fixture
 def validating(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(Automaton, "derive", Automaton.replace)
+    monkeypatch.setattr(Automaton, "replace_unchecked", Automaton.replace)
 
 
 @PATCHED
@@ -66,15 +66,15 @@ def test_the_reductions_derive_valid_automata(validating: None, a: Automaton) ->
 @given(automata(max_states=4, num_sets=None, state_based=None))
 def test_derive_gives_the_fields_replace_gives(a: Automaton) -> None:
     changes = {"edges": a.edges[:1], "name": "x"}
-    assert _fields(a.derive(**changes)) == _fields(a.replace(**changes))
+    assert _fields(a.replace_unchecked(**changes)) == _fields(a.replace(**changes))
 
 
 def test_derive_still_checks_the_counts() -> None:
     a = reduce_automaton(translate("F a"))
     with pytest.raises(AutomatonError):
-        a.derive(num_states=a.num_states + 1)
+        a.replace_unchecked(num_states=a.num_states + 1)
     # ...but not the edges (that is replace's job).
-    bad = a.derive(edges=(Edge(0, a.alphabet.true, 7),))
+    bad = a.replace_unchecked(edges=(Edge(0, a.alphabet.true, 7),))
     with pytest.raises(AutomatonError):
         bad.replace()
 

@@ -220,7 +220,7 @@ class Automaton:
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
-    def derive(self, **changes: Any) -> Automaton:
+    def replace_unchecked(self, **changes: Any) -> Automaton:
         """A copy with some fields changed, its edges *not* validated again.
 
         For ltlkit's own reductions (trimming, quotients, mark normalisation), whose
@@ -235,7 +235,9 @@ class Automaton:
         if len(values["state_marks"]) != n or (
             values["state_names"] is not None and len(values["state_names"]) != n
         ):
-            raise AutomatonError(f"derive(): state marks or names do not match {n} states")
+            raise AutomatonError(
+                f"replace_unchecked(): state marks or names do not match {n} states"
+            )
         new = object.__new__(Automaton)
         new.__dict__.update(values)  # the fields of a frozen dataclass, set once
         return new
@@ -264,7 +266,7 @@ def renumber(aut: Automaton, keep: Sequence[int]) -> Automaton:
         if src in new and dst in new
     )
     names = tuple(aut.state_label(q) for q in keep) if aut.state_names is not None else None
-    return aut.derive(
+    return aut.replace_unchecked(
         num_states=len(keep),
         initial=tuple(new[q] for q in aut.initial if q in new),
         edges=edges,

@@ -192,7 +192,7 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
         key = (cls[src], cls[dst], marks)
         found = edges.get(key)
         edges[key] = label if found is None else disj(found, label)
-    return aut.derive(
+    return aut.replace_unchecked(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in edges.items()),

@@ -30,7 +30,7 @@ def cosimulation(aut: Automaton) -> list[int]:
     """For each state ``p`` the bitset of the states that co-simulate it."""
     flag = 1 << aut.num_sets
     init = set(aut.initial)
-    reverse = aut.derive(
+    reverse = aut.replace_unchecked(
         initial=tuple(range(min(1, aut.num_states))),
         edges=tuple(new_edge((dst, label, src, marks)) for src, label, dst, marks in aut.edges),
         num_sets=aut.num_sets + 1,
@@ -63,7 +63,7 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
         key = (cls[src], cls[dst], marks)
         found = grouped.get(key)
         grouped[key] = label if found is None else disj(found, label)
-    return aut.derive(
+    return aut.replace_unchecked(
         num_states=len(reps),
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in grouped.items()),

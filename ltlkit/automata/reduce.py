@@ -58,7 +58,7 @@ def normalize_transient_marks(
         edges.append(e)
     if not changed:
         return aut
-    return _same_sccs(aut, aut.derive(edges=tuple(edges)))
+    return _same_sccs(aut, aut.replace_unchecked(edges=tuple(edges)))
 
 
 def _keeping(aut: Automaton, changed: Automaton, facts: tuple[str, ...]) -> Automaton:
@@ -90,7 +90,7 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
         joined[key] = label if found is None else disj(found, label)
     edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
     # The same graph, and the same signature of each state: these facts still hold.
-    return _keeping(aut, aut.derive(edges=edges), ("scc_info", REDUCED, TRIMMED))
+    return _keeping(aut, aut.replace_unchecked(edges=edges), ("scc_info", REDUCED, TRIMMED))
 
 
 def drop_redundant_sets(aut: Automaton) -> Automaton:
@@ -138,7 +138,7 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
     # A dropped set is implied by a kept one or on every cycle: every SCC accepts as before.
     return _same_sccs(
         aut,
-        aut.derive(
+        aut.replace_unchecked(
             num_sets=len(keep),
             edges=tuple(Edge(e.src, e.label, e.dst, project(e.marks)) for e in aut.edges),
             state_marks=tuple(project(m) for m in aut.state_marks),

@@ -265,7 +265,7 @@ def simulation_quotient(aut: Automaton) -> Automaton:
                 edges.append(new_edge((s, label, d, m & ~sm[reps[s]])))
     if k == n and not pruned and len(edges) == len(aut.edges):
         return aut  # nothing merged, nothing pruned
-    return aut.derive(
+    return aut.replace_unchecked(
         num_states=k,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(edges),

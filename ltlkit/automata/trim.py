@@ -110,7 +110,7 @@ def useful_part(aut: Automaton) -> Automaton:
     keep = [q for q in range(aut.num_states) if useful[q]]
     if not keep:
         init = aut.initial[:1]
-        return aut.derive(
+        return aut.replace_unchecked(
             num_states=len(init),
             initial=tuple(range(len(init))),
             edges=(),

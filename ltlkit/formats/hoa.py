@@ -58,7 +58,7 @@ from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import FormatError
 
 if TYPE_CHECKING:  # the reader (and lark) is imported by from_hoa, not by to_hoa
-    from ltlkit.formats._hoa_read import Semantics
+    from ltlkit.formats._hoa_build import Semantics
 
 __all__ = ["to_hoa", "from_hoa", "from_hoa_many", "hoa_string", "cube_order"]
 
@@ -150,7 +150,7 @@ def to_hoa(aut: Automaton) -> str:
     if not finite and alphabet.kind == "propositional" and aut.is_complete:
         props.append("complete")
     if aut.properties:
-        from ltlkit.formats._hoa_read import STRUCTURAL_PROPERTIES
+        from ltlkit.formats._hoa_build import STRUCTURAL_PROPERTIES
 
         props += sorted(p for p in aut.properties
                         if _IDENTIFIER.match(p) and p not in STRUCTURAL_PROPERTIES)
@@ -207,7 +207,7 @@ def from_hoa_many(text: str, *, source: str | None = None,
         line and column.
     """
     _check_semantics(semantics)
-    from ltlkit.formats._hoa_read import build
+    from ltlkit.formats._hoa_build import build
     from ltlkit.formats._hoa_syntax import parse_automata
 
     return [build(tree, source=source, semantics=semantics)
@@ -223,7 +223,7 @@ def from_hoa(text: str, *, source: str | None = None, semantics: Semantics = Non
         Also when the text holds no automaton or more than one.
     """
     _check_semantics(semantics)
-    from ltlkit.formats._hoa_read import build
+    from ltlkit.formats._hoa_build import build
     from ltlkit.formats._hoa_syntax import parse_automata
 
     trees = parse_automata(text, source)

@@ -43,7 +43,7 @@ def degeneralize(aut: Automaton) -> Automaton:
     k = aut.num_sets
     if k == 0:
         # Every infinite run accepts: every state is accepting.
-        return aut.derive(
+        return aut.replace_unchecked(
             num_sets=1,
             edges=tuple(Edge(e.src, e.label, e.dst) for e in aut.edges),
             state_marks=(1,) * aut.num_states,
@@ -147,7 +147,7 @@ def _counter_automaton(
         [q for q, _ in order], scc_of, [number[s] for s in dict.fromkeys(start)], edges
     )
     return reachable_part(
-        aut.derive(
+        aut.replace_unchecked(
             num_states=len(order),
             initial=tuple(initial),
             edges=tuple(edges),
@@ -192,7 +192,7 @@ def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
                 out |= 1 << new
         return out
 
-    return aut.derive(
+    return aut.replace_unchecked(
         edges=tuple(Edge(e.src, e.label, e.dst, rename(e.marks)) for e in aut.edges),
         state_marks=tuple(rename(m) for m in aut.state_marks),
     )

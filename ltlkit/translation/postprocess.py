@@ -65,7 +65,7 @@ def _reduce_ba(ba: Automaton) -> Automaton:
 def _as_tgba(ba: Automaton) -> Automaton:
     """A state-based BA as a one-set TGBA (the edges leaving accepting states marked),
     reduced as TGBAs are."""
-    marked = ba.derive(
+    marked = ba.replace_unchecked(
         edges=tuple(Edge(e.src, e.label, e.dst, ba.state_marks[e.src] & 1) for e in ba.edges),
         state_marks=(0,) * ba.num_states,
     )

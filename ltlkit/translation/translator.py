@@ -377,7 +377,7 @@ def translate(
                 )
             )
 
-        return finish(nnf(f), tgba, kind, negation, max_states).derive(name=to_spot(f))
+        return finish(nnf(f), tgba, kind, negation, max_states).replace_unchecked(name=to_spot(f))
     except RecursionError:
         raise LimitError(
             f"the formula is nested too deeply to translate ({f.size} nodes); "

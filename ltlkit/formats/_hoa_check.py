@@ -1,7 +1,7 @@
-"""The first pass of the HOA reader: a parse tree's header and body, checked.
+"""The HOA reader's checks on a parse tree: its header and body, checked.
 
 Counts, indices and duplicate header items are checked here (what the grammar
-cannot); labels stay unevaluated trees until :mod:`ltlkit.formats._hoa_read`
+cannot); labels stay unevaluated trees until :mod:`ltlkit.formats._hoa_build`
 knows the alphabet.  Every problem is a :class:`~ltlkit.errors.FormatError`
 naming its line and column.
 """

@@ -1,6 +1,9 @@
-"""One HOA parse tree to an :class:`~ltlkit.automata.automaton.Automaton`.
+"""The last pass of the HOA reader: one checked parse tree to an
+:class:`~ltlkit.automata.automaton.Automaton`.
 
-Checks what the grammar cannot (counts, indices, duplicate header items),
+The passes are :mod:`ltlkit.formats._hoa_syntax` (text to parse trees),
+:mod:`ltlkit.formats._hoa_check` (what the grammar cannot check: counts, indices,
+duplicate header items) and this module, which
 evaluates labels over the chosen alphabet, maps the acceptance condition to
 generalized Büchi sets and decodes ltlkit's finite-word encoding (see
 :mod:`ltlkit.formats.hoa`).  Every problem is a
@@ -14,14 +17,14 @@ from lark import Token, Tree
 from ltlkit.automata.alphabet import Alphabet, Events, Label, Propositional
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.errors import LtlkitError
-from ltlkit.formats._hoa_finite import decode_finite
-from ltlkit.formats._hoa_raw import (
+from ltlkit.formats._hoa_check import (
     MAX_STATES,
     STRUCTURAL_PROPERTIES,
     Raw,
     Reader,
     Semantics,
 )
+from ltlkit.formats._hoa_finite import decode_finite
 
 __all__ = ["build", "MAX_STATES", "STRUCTURAL_PROPERTIES", "Semantics"]
 
