@@ -18,7 +18,7 @@ def test_root_exports_the_main_flows() -> None:
 
 
 def test_check_takes_a_path_a_mission_or_a_task_input() -> None:
-    from ltlkit.formats.taskfile import load_task
+    from ltlkit.decomposition.task_input import load_task
 
     path = SPECS / "box_pushing.toml"
     by_path = ltlkit.check(path)

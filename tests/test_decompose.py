@@ -11,8 +11,8 @@ from hypothesis import strategies as st
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.decomposition import decompose
+from ltlkit.decomposition.task_input import load_task
 from ltlkit.errors import AutomatonError
-from ltlkit.formats.taskfile import load_task
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ltlkit import formats
 from ltlkit.decomposition import decompose
-from ltlkit.formats.taskfile import load_task
+from ltlkit.decomposition.task_input import load_task
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 

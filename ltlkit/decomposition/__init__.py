@@ -8,7 +8,7 @@ from ltlkit.decomposition.checker import check, decompose, validate_task
 from ltlkit.decomposition.conditions import Condition
 from ltlkit.decomposition.highlight import Highlight, path_of, witness_highlights
 from ltlkit.decomposition.repair import RepairProposal, propose_repair
-from ltlkit.decomposition.report import PROJECTIONS, DecompositionReport, Projection, Subtask
+from ltlkit.decomposition.verdict import PROJECTIONS, DecompositionReport, Projection, Subtask
 from ltlkit.decomposition.witnesses import (
     ChoiceWitness,
     InterleavingWitness,

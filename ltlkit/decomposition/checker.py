@@ -34,11 +34,11 @@ from ltlkit.decomposition.conditions import (
     check_marking,
     epsilon_view,
 )
-from ltlkit.decomposition.report import PROJECTIONS, DecompositionReport, Projection, Subtask
+from ltlkit.decomposition.verdict import PROJECTIONS, DecompositionReport, Projection, Subtask
 from ltlkit.errors import AutomatonError, LimitError
 
 if TYPE_CHECKING:
-    from ltlkit.formats.taskfile import TaskInput
+    from ltlkit.decomposition.task_input import TaskInput
     from ltlkit.spec import Mission
 
 __all__ = ["check", "decompose", "validate_task", "MAX_STATES", "EPSILON_FACTOR"]
@@ -220,7 +220,7 @@ def check(
     max_states: int | None = None,
 ) -> DecompositionReport:
     """Decompose a mission: a spec, JSON or HOA file's path, a loaded
-    :class:`~ltlkit.spec.Mission`, or a :class:`~ltlkit.formats.taskfile.TaskInput`.
+    :class:`~ltlkit.spec.Mission`, or a :class:`~ltlkit.decomposition.task_input.TaskInput`.
 
     The robots' local event sets and names come with the mission; the options are
     :func:`decompose`'s (``max_states`` by default the spec's ``[task] max_states``,
@@ -232,8 +232,8 @@ def check(
         A file that does not load (naming it), a mission without a ``[task]``, or
         any error of :func:`decompose`.
     """
+    from ltlkit.decomposition.task_input import TaskInput, load_task, task_from_mission
     from ltlkit.errors import SpecError
-    from ltlkit.formats.taskfile import TaskInput, load_task, task_from_mission
     from ltlkit.spec import Mission
 
     if isinstance(source, TaskInput):

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.decomposition.report import DecompositionReport
+from ltlkit.decomposition.verdict import DecompositionReport
 from ltlkit.decomposition.witnesses import (
     ChoiceWitness,
     LocalDeterminismWitness,

@@ -18,7 +18,7 @@ from typing import Any
 
 from ltlkit.automata.automaton import Automaton
 from ltlkit.decomposition.checker import decompose
-from ltlkit.decomposition.report import DecompositionReport, Projection
+from ltlkit.decomposition.verdict import DecompositionReport, Projection
 
 __all__ = ["RepairProposal", "propose_repair"]
 

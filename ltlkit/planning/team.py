@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING
 from ltlkit.automata.automaton import Automaton
 from ltlkit.decomposition.checker import MAX_STATES as CHECKER_STATES
 from ltlkit.decomposition.checker import decompose
-from ltlkit.decomposition.report import DecompositionReport, Projection
+from ltlkit.decomposition.verdict import DecompositionReport, Projection
 from ltlkit.errors import LimitError, SpecError
 from ltlkit.planning.bindings import Bindings, bind_events
 from ltlkit.planning.event_search import Route, cosafe_route, lasso_route
@@ -310,7 +310,7 @@ def global_task(
         bindings = bind_events(mission, workspace, formula.atoms())
         groups, notes = task_groups(formula, bindings, robots)
         return bindings, groups, notes
-    from ltlkit.formats.taskfile import automaton_from_table
+    from ltlkit.decomposition.task_input import automaton_from_table
 
     table = task["automaton"]
     if not isinstance(table, Mapping):

@@ -212,8 +212,8 @@ class TaskMonitor:
 
 def task_of(mission: Mission) -> tuple[Automaton, tuple[tuple[str, ...], ...]] | None:
     """A_S and the local event sets of a mission with a ``[task]`` table (None without);
-    see :func:`ltlkit.formats.taskfile.task_from_mission`."""
-    from ltlkit.formats.taskfile import task_from_mission
+    see :func:`ltlkit.decomposition.task_input.task_from_mission`."""
+    from ltlkit.decomposition.task_input import task_from_mission
 
     found = task_from_mission(mission)
     if found is None:
