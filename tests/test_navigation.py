@@ -22,7 +22,7 @@ from sim.navigation.report import format_summary, result_dict
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 BUNDLED = sorted(p for p in (SPECS / "plans").glob("*.toml") if p.name != "impossible.toml")
-#: m two discs may overlap (docs/navigation.md, "Measured": -22 mm over 200 seeds)
+#: m two discs may overlap (docs/navigation.md, "Measured": -25 mm over 200 seeds)
 OVERLAP = 0.04
 
 CROSSING = """
