@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shlex
 from pathlib import Path
 
@@ -35,3 +36,11 @@ def test_each_example_is_the_instance_its_command_prints(family: str) -> None:
         bare = [a for a in args if "=" not in a]
         named = dict(a.split("=", 1) for a in args if "=" in a)
         assert library[name].instantiate(*bare, **named) is parse(formula)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_the_files_an_example_cites_exist(family: str) -> None:
+    text = (EXAMPLES / f"{family}.ltl").read_text(encoding="utf-8")
+    cited = re.findall(r"\b(?:ltlkit|tests|docs|specs)/[\w/.-]+\.\w+", text)
+    assert cited
+    assert [p for p in cited if not (EXAMPLES.parent.parent / p).is_file()] == []

@@ -1,7 +1,7 @@
 """The pattern library: the robotic mission specification patterns, and the paper's four.
 
 The library of Menghi et al.'s 22 robotic mission specification patterns, with the
-paper's four (:mod:`ltlkit.patterns.paper`) alongside as family ``paper``, is data:
+paper's four (family ``paper``, built by :mod:`ltlkit.patterns.paper`), is data:
 ``ltlkit/patterns/patterns.toml``, one entry per pattern with its parameters and an
 LTL template in the language of :mod:`ltlkit.patterns.template`.
 

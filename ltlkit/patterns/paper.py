@@ -1,6 +1,8 @@
 """The seed paper's four task patterns over n events (§3.1 of the seed paper).
 
-Reachability while avoiding, sequence, coverage and recurrence, as constructors.
+Reachability while avoiding, sequence, coverage and recurrence, as constructors of
+the library's family ``paper`` (``ltlkit/patterns/patterns.toml`` holds the
+templates; these functions check their events and instantiate them).
 
 >>> str(sequence(["a", "b", "c"]))
 'F(a & F(b & Fc))'
@@ -9,18 +11,26 @@ Reachability while avoiding, sequence, coverage and recurrence, as constructors.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import cache
 
 from ltlkit.errors import LtlkitError
-from ltlkit.ltl.formula import And, F, Formula, G, Not, Or, U, ap
+from ltlkit.ltl.formula import Formula
+from ltlkit.patterns.library import Pattern, load_library
 
 __all__ = ["reach_avoid", "sequence", "coverage", "recurrence"]
 
-def _events(events: Sequence[str], what: str) -> list[Formula]:
+@cache
+def _paper() -> dict[str, Pattern]:
+    """The library's four patterns of family ``paper`` (read once)."""
+    return {name: p for name, p in load_library().items() if p.family == "paper"}
+
+
+def _events(events: Sequence[str], what: str) -> list[str]:
     if isinstance(events, str):
         raise LtlkitError(f"{what} takes a sequence of event names, not one string")
     if not events:
         raise LtlkitError(f"{what} needs at least one event")
-    return [ap(_atom_name(e, what)) for e in events]
+    return [_atom_name(e, what) for e in events]
 
 
 def _atom_name(value: object, what: str) -> str:
@@ -37,24 +47,20 @@ def reach_avoid(avoid: Sequence[str], target: str) -> Formula:
     """
     if isinstance(avoid, str):
         raise LtlkitError("reach_avoid takes a sequence of events to avoid, not one string")
-    bad = [ap(_atom_name(e, "reach_avoid")) for e in avoid]
-    return U(Not(Or(*bad)), ap(_atom_name(target, "reach_avoid")))
+    events = [_atom_name(e, "reach_avoid") for e in avoid] + [_atom_name(target, "reach_avoid")]
+    return _paper()["reach_avoid"].instantiate(e=events)
 
 
 def sequence(events: Sequence[str]) -> Formula:
     """Sequence: ``F(e1 & F(e2 & ... F en))``.  Seed paper §3.1."""
-    atoms = _events(events, "sequence")
-    f = F(atoms[-1])
-    for a in reversed(atoms[:-1]):
-        f = F(And(a, f))
-    return f
+    return _paper()["sequence"].instantiate(e=_events(events, "sequence"))
 
 
 def coverage(events: Sequence[str]) -> Formula:
     """Coverage: ``F e1 & F e2 & ... & F en``.  Seed paper §3.1."""
-    return And(*(F(a) for a in _events(events, "coverage")))
+    return _paper()["coverage"].instantiate(e=_events(events, "coverage"))
 
 
 def recurrence(events: Sequence[str]) -> Formula:
     """Recurrence: ``G(F e1 & F e2 & ... & F en)``.  Seed paper §3.1."""
-    return G(And(*(F(a) for a in _events(events, "recurrence"))))
+    return _paper()["recurrence"].instantiate(e=_events(events, "recurrence"))
