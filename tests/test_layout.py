@@ -48,6 +48,12 @@ COMPATIBILITY = {
 }
 
 
+#: The packages whose ``__init__.py`` re-exports (docs/architecture.md), and those with
+#: code of their own there; every other package's ``__init__.py`` is a docstring.
+RE_EXPORTING = {"__init__", "spec", "decomposition", "formats"}
+OWN_CODE = {"cli", "grammars"}
+
+
 def _module_names() -> dict[str, Path]:
     """Every module of ltlkit, by its name relative to ``ltlkit`` (a package by its folder)."""
     names = {}
@@ -202,3 +208,19 @@ def test_the_circle_finder_finds_circles(
 def test_a_circle_through_a_function_level_import_is_seen() -> None:
     source = "def f():\n    from ltlkit.ltl.printer import to_spot\n"
     assert "ltlkit.ltl.printer" in _imports_in(source)
+
+
+def test_only_the_front_doors_re_export() -> None:
+    others = [
+        path
+        for path in sorted(PACKAGE.glob("*/__init__.py"))
+        if path.parent.name not in RE_EXPORTING | OWN_CODE
+    ]
+    assert others
+    not_bare = [
+        str(path.relative_to(PACKAGE))
+        for path in others
+        if [type(n).__name__ for n in ast.parse(path.read_text(encoding="utf-8")).body]
+        != ["Expr"]
+    ]
+    assert not_bare == []
