@@ -38,7 +38,8 @@ MAX_ATOMS = 16
 @lru_cache(maxsize=64)
 def _checker(atoms: tuple[str, ...]) -> Implication:
     algebra = propositional_algebra(len(atoms))
-    return Implication(BooleanLabels(algebra, dict(zip(atoms, algebra.atoms, strict=True)).__getitem__))
+    label_of_atom = dict(zip(atoms, algebra.atoms, strict=True))
+    return Implication(BooleanLabels(algebra, label_of_atom.__getitem__))
 
 
 def _implies(a: Formula, b: Formula, atoms: tuple[str, ...]) -> bool:
