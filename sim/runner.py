@@ -54,14 +54,20 @@ def approach_estimates(layout: Layout) -> tuple[float, ...]:
             x, y = px, py
         return total
 
+    # the way back depends on the box only through its goal (its lane's): one
+    # length per goal and home, computed once and added home by home
+    back_from: dict[tuple[tuple[float, float], int], float] = {}
     out = []
     for k, (sx, sy) in enumerate(layout.spots):
         place = (sx - back, sy)
         goal = layout.goal(k)
         total = 0.0
-        for home in layout.homes:
+        for h, home in enumerate(layout.homes):
             total += length(home, layout.route(home, place, lane=layout.lane_of[k]))
-            total += length(goal, layout.route(goal, home, lane=None))
+            way_back = back_from.get((goal, h))
+            if way_back is None:
+                way_back = back_from[goal, h] = length(goal, layout.route(goal, home, lane=None))
+            total += way_back
         out.append(total / max(1, len(layout.homes)))
     return tuple(out)
 

@@ -24,6 +24,8 @@ from sim.physics.behaviours import Stand, Travel
 if TYPE_CHECKING:
     from sim.executor.executor import Executor
 
+_TRAVEL = Phase.TRAVEL
+
 __all__ = ["PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
 
 #: m/s under which a robot holding still (standing, or arrived at its place) is parked:
@@ -47,12 +49,13 @@ def drive_movers(ex: Executor) -> None:
         behaviour = robots[i].behaviour
         if isinstance(behaviour, Travel) and behaviour.until == until:
             coasting.discard(i)
+    drive = world.drive
     for i in [i for i in motion.movers if i not in coasting] if coasting else motion.movers:
         behaviour = robots[i].behaviour
         vx, vy = behaviour.velocity(world, i)
         if (
-            world.drive(i, vx, vy, behaviour.effort)
-            and isinstance(behaviour, Travel)
+            drive(i, vx, vy, behaviour.effort)
+            and type(behaviour) is Travel
             and behaviour.ahead > 0.0
             and world.free(i)
         ):
@@ -81,28 +84,35 @@ def after_step(ex: Executor) -> None:
     housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
     world = ex.world
     present = world.present
+    asleep = world.asleep
     step = ex.clock.step_count
     for attempt in list(ex.attempts):
-        if attempt.phase is Phase.TRAVEL:
+        if attempt.phase is _TRAVEL:
             k = attempt.job.box
-            if not present[k] or (attempt.idle_until > step and world.asleep(k)):
+            if not present[k] or (attempt.idle_until > step and asleep(k)):
                 continue
         advance(ex, attempt)
-    watch_boxes(ex)
+    if world.touched or ex.boxes.watch:
+        watch_boxes(ex)
     robots = ex.robots
-    coasting = ex.motion.coasting  # cruising: neither arrived nor holding
-    for i in [i for i in ex.motion.movers if i not in coasting]:
+    motion = ex.motion
+    coasting = motion.coasting  # cruising: neither arrived nor holding
+    robot_speed = world.robot_speed
+    for i in [i for i in motion.movers if i not in coasting]:
         robot = robots[i]
         behaviour = robot.behaviour
-        if robot.going_home and isinstance(behaviour, Travel) and behaviour.arrived:
-            robot.going_home = False
-            robot.at_home = True
-            behaviour = Stand()
-            ex.motion.follow(robot, behaviour)
-            ex.clock.dirty = True
-        holding = isinstance(behaviour, Stand) or (
-            isinstance(behaviour, Travel) and behaviour.arrived
-        )
-        if holding and world.robot_speed(robot.index) < PARK_SPEED:
-            world.park(robot.index)
-            ex.motion.park(robot.index)
+        kind = type(behaviour)
+        if kind is Travel:
+            if not behaviour.arrived:
+                continue
+            if robot.going_home:
+                robot.going_home = False
+                robot.at_home = True
+                behaviour = Stand()
+                motion.follow(robot, behaviour)
+                ex.clock.dirty = True
+        elif kind is not Stand:
+            continue
+        if robot_speed(i) < PARK_SPEED:  # holding still: standing, or arrived
+            world.park(i)
+            motion.park(i)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from math import copysign, hypot
 
 from sim.physics.drive import NO_OP
 from sim.physics.layout import Layout
@@ -253,21 +254,29 @@ class Push:
         self._goal = self.layout.goal(self.box)
 
     def velocity(self, world: World, i: int) -> Point:
-        # frame() and _lateral() written out (the same arithmetic): every pushing
-        # robot asks this every step
+        # frame(), aim() and _lateral() written out (the same arithmetic): every
+        # pushing robot asks this every step
         if self.dead:
             return (0.0, 0.0)
-        self.effort = min(1.0, self.effort + self.lean)
+        effort = self.effort + self.lean
+        self.effort = effort if effort < 1.0 else 1.0
         box = self.box
         bx, by = world.box_position(box) if world.present[box] else self.layout.spots[box]
         gx, gy = self._goal
-        dx, dy = aim(bx, by, gx, gy)
-        d = math.hypot(dx, dy) or 1.0
-        ux, uy = dx / d, dy / d
+        dx = gx - bx
+        dy = gy - by
+        if dx > 0.0 and abs(dy) > MAX_TURN * dx:
+            dy = copysign(MAX_TURN * dx, dy)
+        d = hypot(dx, dy) or 1.0
+        ux = dx / d
+        uy = dy / d
         px, py = world.robot_position(i)
         side = (px - bx) * -uy + (py - by) * ux
         speed = self.speed
-        v = max(-speed / 2, min(speed / 2, LATERAL_GAIN * (self.offset - side)))
+        half = speed / 2
+        v = LATERAL_GAIN * (self.offset - side)
+        v = v if v < half else half  # min(half, v)
+        v = v if v > -half else -half  # max(-half, v)
         return (ux * speed + -uy * v, uy * speed + ux * v)
 
 

@@ -12,8 +12,7 @@ and it is at rest.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Callable, Sequence
 
 import pymunk
 
@@ -48,19 +47,8 @@ class BodyState:
         self._box_at: list[int] = [-1] * len(boxes)
         #: the bodies' order may have changed: rebuild the index at the next refresh
         self._reindex = True
-        self._batch: tuple[Any, Any, Any] | None = None
-        try:
-            import pymunk.batch as batch
-
-            fields = (
-                batch.BodyFields.BODY_ID
-                | batch.BodyFields.ANGLE
-                | batch.BodyFields.POSITION
-                | batch.BodyFields.VELOCITY
-            )
-            self._batch = (batch, fields, batch.Buffer())
-        except ImportError:  # pragma: no cover - pymunk < 6.6 has no batch API
-            pass
+        #: reads every body's state into pymunk's batch buffer (None: no batch API)
+        self._read: Callable[[], tuple[Sequence[float], bytes]] | None = _batch_reader(space)
 
     # -- which boxes are read from the solver
 
@@ -89,14 +77,11 @@ class BodyState:
     def refresh(self) -> None:
         """Read every body's angle, position and velocity: one batch call per step,
         kept as a view of pymunk's buffer (floats are made only where they are read)."""
-        if self._batch is None:  # the same layout, read body by body
+        read = self._read
+        if read is None:  # the same layout, read body by body
             self._read_bodies()
             return
-        batch, fields, buffer = self._batch
-        buffer.clear()
-        batch.get_space_bodies(self.space, fields, buffer)
-        self._state = memoryview(buffer.float_buf()).cast("d")
-        ids = bytes(buffer.int_buf())
+        self._state, ids = read()
         if self._reindex or ids != self._ids:  # bodies added, removed, asleep or woken
             self._ids = ids
             self._sleeping.clear()
@@ -157,3 +142,50 @@ class BodyState:
         if at < 0:
             return 0.0
         return math.hypot(self._state[at + 3], self._state[at + 4])
+
+
+def _batch_reader(space: pymunk.Space) -> Callable[[], tuple[Sequence[float], bytes]] | None:
+    """A call that reads every body's (angle, x, y, vx, vy) and id with pymunk's batch
+    API into one reused buffer: the floats as a view of it, the ids as bytes.  The
+    iteration's arguments are built once (what ``pymunk.batch.get_space_bodies``
+    builds at each call); None without the batch API (pymunk < 6.6)."""
+    try:
+        import pymunk.batch as batch
+        from pymunk._chipmunk_cffi import ffi, lib
+    except ImportError:  # pragma: no cover - pymunk < 6.6 has no batch API
+        return None
+    fields = (
+        batch.BodyFields.BODY_ID
+        | batch.BodyFields.ANGLE
+        | batch.BodyFields.POSITION
+        | batch.BodyFields.VELOCITY
+    )
+    buffer = batch.Buffer()
+    try:
+        floats, ints = buffer._float_arr, buffer._int_arr
+        data = ffi.new("pmBatchedData *")
+        data.fields = fields.value
+        data.floatArray = floats
+        data.intArray = ints
+        each_body = lib.cpSpaceEachBody
+        handle = space._space
+        iterator = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+        float_size, int_size = ffi.sizeof("cpFloat"), ffi.sizeof("uintptr_t")
+        as_bytes = ffi.buffer
+    except AttributeError:  # pragma: no cover - another layout of pymunk's batch module
+
+        def read_public() -> tuple[Sequence[float], bytes]:
+            buffer.clear()
+            batch.get_space_bodies(space, fields, buffer)
+            return memoryview(buffer.float_buf()).cast("d"), bytes(buffer.int_buf())
+
+        return read_public
+
+    def read() -> tuple[Sequence[float], bytes]:
+        floats.num = 0
+        ints.num = 0
+        each_body(handle, iterator, data)
+        state = memoryview(as_bytes(floats.arr, float_size * floats.num)).cast("d")
+        return state, as_bytes(ints.arr, int_size * ints.num)[:]
+
+    return read

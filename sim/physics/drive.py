@@ -11,8 +11,9 @@ to sleep (docs/simulation.md, "Speed"); driving it again unparks it.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
+from math import hypot
+from typing import Any
 
 import pymunk
 
@@ -28,12 +29,30 @@ NO_OP = 1e-9
 
 Point = tuple[float, float]
 
-# The setters of the two properties written every step, taken from pymunk's classes
-# (a plain call, without pymunk's attribute hook: the drive's hot path).
-_SET_VELOCITY: Callable[[pymunk.Body, Point], None] = vars(pymunk.Body)["velocity"].fset
-_SET_MAX_FORCE: Callable[[pymunk.Constraint, float], None] = vars(pymunk.Constraint)[
-    "max_force"
-].fset
+# The two writes of every step, as the calls pymunk's ``Body.velocity`` and
+# ``Constraint.max_force`` setters make (on the Chipmunk handles: the drive's hot
+# path); pymunk's own setters where its binding is not at hand.
+try:
+    from pymunk._chipmunk_cffi import lib as _lib
+
+    _SET_VELOCITY: Callable[[Any, Point], None] = _lib.cpBodySetVelocity
+    _SET_MAX_FORCE: Callable[[Any, float], None] = _lib.cpConstraintSetMaxForce
+
+    def _handle(body: pymunk.Body) -> Any:
+        return body._body
+
+    def _constraint_handle(joint: pymunk.Constraint) -> Any:
+        return joint._constraint
+
+except (ImportError, AttributeError):  # pragma: no cover - another pymunk binding
+    _SET_VELOCITY = vars(pymunk.Body)["velocity"].fset
+    _SET_MAX_FORCE = vars(pymunk.Constraint)["max_force"].fset
+
+    def _handle(body: pymunk.Body) -> Any:
+        return body
+
+    def _constraint_handle(joint: pymunk.Constraint) -> Any:
+        return joint
 
 
 class Drive(BodyState):
@@ -56,6 +75,9 @@ class Drive(BodyState):
         self.command: list[list[float]] = [[0.0, 0.0] for _ in thrusts]
         self.controls: list[pymunk.Body] = [parts.control for parts in robots]
         self.drives: list[pymunk.PivotJoint] = [parts.pivot for parts in robots]
+        #: the handles the two writes of :meth:`drive` take
+        self._control_handles = [_handle(parts.control) for parts in robots]
+        self._drive_handles = [_constraint_handle(parts.pivot) for parts in robots]
         self._drive_parts: list[tuple[pymunk.Body, pymunk.Constraint, pymunk.Constraint]] = [
             (parts.control, parts.pivot, parts.gear) for parts in robots
         ]
@@ -79,27 +101,32 @@ class Drive(BodyState):
             self._unpark(i)
             unchanged = False
         speed = self.speed[i]
-        norm = math.hypot(vx, vy)
+        norm = hypot(vx, vy)
         if norm > speed:
             vx, vy = vx * speed / norm, vy * speed / norm
         at = self._robot_at[i]
         state = self._state
-        rx, ry = state[at + 3], state[at + 4]
-        dx, dy = vx - rx, vy - ry
-        step = math.hypot(dx, dy)
+        rx = state[at + 3]
+        ry = state[at + 4]
+        dx = vx - rx
+        dy = vy - ry
+        step = hypot(dx, dy)
         limit = self.dv[i]
         if step > limit:
             dx, dy = dx * limit / step, dy * limit / step
         command = self.command[i]
-        cx, cy = rx + dx, ry + dy
+        cx = rx + dx
+        cy = ry + dy
         if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:  # skip no-op writes
-            command[0], command[1] = cx, cy
-            _SET_VELOCITY(self.controls[i], (cx, cy))
+            command[0] = cx
+            command[1] = cy
+            _SET_VELOCITY(self._control_handles[i], (cx, cy))
             unchanged = False
-        force = effort * self.thrust[i] * max(0.0, 1.0 - math.hypot(rx, ry) / self.no_load[i])
+        line = 1.0 - hypot(rx, ry) / self.no_load[i]
+        force = effort * self.thrust[i] * (line if line > 0.0 else 0.0)
         if abs(force - self.force[i]) > NO_OP * self.thrust[i]:
             self.force[i] = force
-            _SET_MAX_FORCE(self.drives[i], force)
+            _SET_MAX_FORCE(self._drive_handles[i], force)
             unchanged = False
         return unchanged
 
