@@ -64,6 +64,7 @@ from ltlkit.translation.containment import (
     simplify_by_containment,
 )
 from ltlkit.translation.postprocess import finish
+from ltlkit.translation.split import translate_split
 
 __all__ = [
     "translate",
@@ -359,6 +360,22 @@ def translate(
     implication = Implication(sigma.formula_labels)
     try:
         g = nnf(f)
+        if isinstance(sigma, Propositional):
+            # Conjuncts over disjoint atoms, many of them: apart, then their product.
+            split = translate_split(
+                g,
+                sigma,
+                kind,
+                lambda part: translate(
+                    part,
+                    simplify_formula=simplify_formula,
+                    max_states=max_states,
+                    progress=progress,
+                ),
+                max_states=max_states,
+            )
+            if split is not None:
+                return split.replace_unchecked(name=to_spot(f))
         if simplify_formula:
             empty = unsatisfiable_over(sigma, implication)
             g = simplify(simplify_by_containment(simplify(g), empty))
