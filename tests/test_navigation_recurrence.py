@@ -53,6 +53,28 @@ def test_a_recurrence_group_replans_after_failures_and_stays_accepted() -> None:
     assert replans > 0
 
 
+TWO_PATROLS = PATROL.replace(
+    """[task]""",
+    """[[robots]]
+name = "R2"
+start = "r2c3"
+
+[task]""",
+).replace(
+    """formula = 'GF "R1 at r2c2" & GF "R1 at r0c3"'""",
+    """formula = 'GF "R1 at r2c2" & GF "R1 at r0c3" & GF "R2 at r2c0" & GF "R2 at r0c1"'""",
+)
+
+
+@pytest.mark.parametrize("failures", [False, True])
+def test_two_robots_patrol_as_two_groups_and_are_accepted(failures: bool) -> None:
+    for seed in range(3 if failures else 1):
+        plans, result = run_mission(parse_mission(TWO_PATROLS), seed=seed, turns=2, failures=failures)
+        assert sorted(plans.extra["groups"]) == [("R1",), ("R2",)]
+        assert result.completed and result.accepted, (seed, result.reason, result.verdict)
+        assert result.robot("R1").turns == 2 and result.robot("R2").turns == 2
+
+
 def test_the_recurrence_check_wants_a_cycle_through_an_accepting_state() -> None:
     aut = task_automaton(parse('GF "R1 at a" & GF "R1 at b"'), ["R1 at a", "R1 at b"]).automaton
     a, b = "R1 at a", "R1 at b"

@@ -221,6 +221,29 @@ def test_recurrence_for_one_robot() -> None:
     assert {e.event for e in p.events} == {"R1 at p0", "R1 at p2"}
 
 
+def test_recurrence_groups_of_several_robots_are_split_and_planned() -> None:
+    ws = line(4)
+    text = mission(
+        [("R1", 1.0), ("R2", 1.0), ("R3", 1.0)],
+        'GF "R1 at p0" & GF "R1 at p1" & GF "R2 at p3" & GF "R2 at p2" & F "R3 at p3"',
+    )
+    plan = plan_global(
+        parse_mission(text, file="x.toml"), ws, starts={"R1": "p1", "R2": "p2", "R3": "p0"}
+    )
+    assert plan.ok and sorted(plan.extra["groups"]) == [("R1",), ("R2",), ("R3",)]
+    for name, there in (("R1", {"p0", "p1"}), ("R2", {"p2", "p3"})):
+        p = plan.robots[name]
+        assert isinstance(p, RobotPlan) and there <= set(p.suffix) and p.suffix_cost > 0
+
+
+def test_a_recurrence_that_reads_the_next_event_is_not_split() -> None:
+    ws = line(3)
+    text = mission([("R1", 1.0), ("R2", 1.0)], 'GF("R1 at p0" & X "R1 at p1") & GF "R2 at p2"')
+    plan = plan_global(parse_mission(text, file="x.toml"), ws, starts={"R1": "p0", "R2": "p2"})
+    assert plan.extra["groups"] == (("R1", "R2"),)
+    assert any("not split" in n for n in plan.notes)
+
+
 # --------------------------------------------------------------------------- bindings
 
 

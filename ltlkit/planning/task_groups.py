@@ -8,16 +8,19 @@ idle steps and foreign events never matter, and τ is simply dropped.  Otherwise
 co-safe A_S keeps the events' edges, a state marked when τ alone leads it to a
 marked state (the formula reads the sequence of the task's events; ``"R1 at a"``
 alone means "the first of them is R1 at a"); a recurrence task is built over its
-events alone.
+events alone, and it ignores τ when it agrees with its reading on the projection
+onto its events (:mod:`ltlkit.planning.foreign_events`).
 
 A_S of a conjunction over many robots cannot be built as one automaton (the
 product of a hundred 4-state parts has 4^100 states).  So the task's top-level
 conjunction is split: two conjuncts are joined when they share an event or a
 robot (a robot that an event of each is bound to), and each connected group gets
 its own A_S, decomposition check, plan and re-check.  The split is exact when τ
-loops on every state of each group's A_S: then a word is a good prefix of the
-conjunction iff its projection onto each group's events is one of the group's
-(for recurrence groups: for words with infinitely many of each group's events).
+loops on every state of each group's A_S, or, for a recurrence group, when its
+formula ignores τ on words with infinitely many own events: then a word is a good
+prefix of the conjunction iff its projection onto each group's events is one of
+the group's (for recurrence groups: for words with infinitely many of each group's
+events, as every group's lasso plan has).
 When some group fails that check the whole task is one group.
 """
 
@@ -30,6 +33,7 @@ from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton
 from ltlkit.ltl.formula import And, Formula, Op
 from ltlkit.planning.bindings import Bindings
+from ltlkit.planning.foreign_events import ignores_foreign_events
 from ltlkit.translation.task import TaskKind, task_automaton
 
 __all__ = [
@@ -145,7 +149,7 @@ def group_automaton(formula: Formula, events: Sequence[str]) -> tuple[Automaton,
     if built.kind == "co-safe":
         return idle_closure(built.automaton, other), built.kind, False
     plain = task_automaton(formula, events)
-    return plain.automaton, plain.kind, False
+    return plain.automaton, plain.kind, ignores_foreign_events(formula, events, other)
 
 
 def task_groups(
