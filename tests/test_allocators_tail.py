@@ -110,3 +110,50 @@ def test_every_capable_task_is_placed_once(method, rel, needs, seed):
         assert sum(fleet[names.index(r)].thrust for r in a.robots) > tasks[int(a.task[1:])].need
     again = make_allocator(method).allocate(Problem(tasks=tasks, robots=fleet), state, seed=seed)
     assert again == plan
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.lists(st.floats(0.1, 1.0), min_size=2, max_size=6),
+    st.lists(st.sampled_from([0.0, 10.0, 40.0, 90.0, 200.0]), min_size=6, max_size=6),
+)
+def test_a_coalition_goes_to_the_team_of_least_expected_completion(rel, free):
+    """Brute force over every pair and every start time: the clairvoyant rule places a
+    box no robot moves alone on the pair of least s + d + (1/(p_a·p_b) − 1)·(R + d)
+    (alike robots, so every minimal coalition is a pair and d is the same)."""
+    fleet = tuple(
+        Robot(name=f"R{k + 1}", thrust=5.0, speed=0.5, available=free[k], reliability=r)
+        for k, r in enumerate(rel)
+    )
+    task = Task(name="D", need=7.0, distance=20.0)
+    plan = make_allocator("clairvoyant", interval=30.0).allocate(
+        Problem(tasks=(task,), robots=fleet, window=30.0), None
+    )
+    (a,) = plan.assignments
+    d, delay = task.way / 0.5, 30.0
+
+    def cost(i, j):
+        return max(free[i], free[j]) + d + (1.0 / (rel[i] * rel[j]) - 1.0) * (delay + d)
+
+    best = min(cost(i, j) for i in range(len(rel)) for j in range(i + 1, len(rel)))
+    i, j = (int(name[1:]) - 1 for name in a.robots)
+    assert cost(i, j) == pytest.approx(best)
+    assert a.start == pytest.approx(max(free[i], free[j]))
+
+
+def test_a_coalition_waits_for_a_reliable_pair_when_it_pays():
+    """R1, R2 (0.9 each) free at 40 s, R3, R4 (0.3) free now: the coalition waits
+    (40 + 40 + (1/0.81 − 1)·70 ≈ 96 s expected against 0 + 40 + (1/0.09 − 1)·70 ≈ 748 s);
+    the earliest free pair, the rule before 2026-12-23, took R3 + R4."""
+    names = ["R1", "R2", "R3", "R4"]
+    state = _state(names, [9, 9, 1, 1], [1, 1, 9, 9])
+    fleet = tuple(
+        Robot(name=n, thrust=5.0, speed=0.5, available=state.clock + f, reliability=r)
+        for n, (r, f) in zip(names, [(0.9, 40.0), (0.9, 40.0), (0.3, 0.0), (0.3, 0.0)], strict=True)
+    )
+    task = Task(name="D", need=7.0, distance=20.0)
+    for method in ("clairvoyant", "tail"):
+        plan = make_allocator(method, interval=30.0).allocate(
+            Problem(tasks=(task,), robots=fleet, window=30.0, time=state.clock), state
+        )
+        assert plan.assignments[0].robots == ("R1", "R2"), method

@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import LtlkitError
-from reputation.observers import collaboration_outcomes
 from reputation.calibration import decay_factor
+from reputation.observers import collaboration_outcomes
 from reputation.params import ReputationParams
 from reputation.queries import (
     direct,

@@ -125,16 +125,21 @@ def place_each(
     team_weights: FloatArray,
     cost: Callable[[FloatArray, float, FloatArray], FloatArray],
     name: str,
+    team: Callable[[int, float], object] | None = None,
 ) -> Plan:
     """Each task in turn to the capable robot of least ``cost(start, release, duration)``
     (arrays over the robots); a task that no robot moves alone goes to the best team by
-    ``team_weights`` (:meth:`Schedule.assign_team`)."""
+    ``team_weights`` (:meth:`Schedule.assign_team`), or is placed by ``team(k, release)``
+    when given."""
     thrust, speed, free = schedule.thrust, schedule.speed, schedule.free
     for k, task in enumerate(problem.tasks):
         release = schedule.release(k)
         capable = thrust > task.need
         if not capable.any():
-            schedule.assign_team(k, team_weights, release)
+            if team is None:
+                schedule.assign_team(k, team_weights, release)
+            else:
+                team(k, release)
             continue
         start = np.maximum(free, release)
         duration = task.way / speed

@@ -50,6 +50,7 @@ from numpy.typing import NDArray
 from ltlkit.errors import LtlkitError
 from reputation.allocators.base import Plan, Problem
 from reputation.allocators.by_reputation import fleet_index
+from reputation.allocators.coalition import minimal_coalition
 from reputation.allocators.expected import (
     P_FLOOR,
     oracle_success,
@@ -141,7 +142,60 @@ class TailAllocator:
             finish = start + duration
             return finish + (1.0 - p) * np.maximum(0.0, finish + delay + duration - end)
 
-        return place_each(problem, schedule, p, np.log(p), cost, self.name)
+        return place_each(
+            problem,
+            schedule,
+            p,
+            np.log(p),
+            cost,
+            self.name,
+            team=lambda k, release: place_team(schedule, k, p, delay, release),
+        )
+
+
+def place_team(schedule: Schedule, k: int, p: FloatArray, delay: float, release: float) -> None:
+    """Task k, which no robot moves alone, to the minimal coalition T of least expected
+    completion s_T + d_T + (1/P_T − 1)·(R + d_T), P_T = Π_{j∈T} p_j (every member must
+    succeed), s_T the time its members are free, d_T = way / the slowest member's speed.
+
+    A coalition's retries are again coalitions, and with P_T as low as the product of
+    two middling robots the chain of retries, not one retry, sets the task's end: the
+    expected-completion rule of :mod:`.expected` on teams.  The candidates: for each
+    time s at which another robot becomes free, the minimal coalition of highest P
+    among the robots free by s (:func:`minimal_coalition`, by the mean of log p),
+    re-sought only when a robot of higher p than the current best team's weakest
+    member joins, until s + d alone exceeds the best cost found."""
+    problem = schedule.problem
+    task = problem.tasks[k]
+    logp = np.log(p)
+    start = np.maximum(schedule.free, release)
+    order = np.argsort(start, kind="stable")
+    fastest = task.way / float(schedule.speed.max())
+    best: tuple[float, tuple[int, ...], float] | None = None
+    weakest = -np.inf
+    for pos, j in enumerate(order):
+        s = float(start[j])
+        if best is not None and s + fastest >= best[0]:
+            break
+        if pos + 1 < len(order) and float(start[order[pos + 1]]) == s:
+            continue  # all robots free at s join at once
+        if best is not None and logp[start == s].max() <= weakest:
+            continue  # no robot joining at s can raise the best team's P
+        team = minimal_coalition(schedule.thrust, task.need, logp, start <= s)
+        if team is None:
+            continue
+        members = list(team)
+        d = task.way / float(schedule.speed[members].min())
+        chance = float(np.prod(p[members]))
+        cost = s + d + (1.0 / chance - 1.0) * (delay + d)  # expected completion
+        if best is None or cost < best[0]:
+            best = (cost, team, s)
+            weakest = float(logp[members].min())
+    if best is None:
+        schedule.unassigned.append(k)
+        return
+    _, team, s = best
+    schedule.place(k, team, s, float(np.mean(logp[list(team)])))
 
 
 def TailRuleAllocator(reallocation_delay: float | None = None) -> TailAllocator:  # noqa: N802
