@@ -21,10 +21,11 @@ from reputation.allocators import METHODS, Assignment, Plan, Problem, make_alloc
 from reputation.fleet import params_from_mission, problem_from_mission, state_from_mission
 from reputation.ledger import Ledger
 from reputation.state import ReputationState
-from sim.executor.executor import Executor
+from sim.executor.executor import execute, start
 from sim.executor.gating import Gate
 from sim.executor.monitor import task_monitor, task_of
 from sim.executor.result import SimulationResult
+from sim.executor.run import RunState
 from sim.physics.layout import Layout, make_layout
 from sim.settings import SimSettings, settings_from_mission
 
@@ -123,20 +124,22 @@ def simulate(
 
     The parameters are those of :func:`prepare`, which builds the run; this runs it.
     """
-    return prepare(
-        mission,
-        method=method,
-        seed=seed,
-        state=state,
-        ledger=ledger,
-        failures=failures,
-        max_time=max_time,
-        frame_interval=frame_interval,
-        monitor=monitor,
-        settings=settings,
-        plan=plan,
-        check=check,
-    ).run()
+    return execute(
+        prepare(
+            mission,
+            method=method,
+            seed=seed,
+            state=state,
+            ledger=ledger,
+            failures=failures,
+            max_time=max_time,
+            frame_interval=frame_interval,
+            monitor=monitor,
+            settings=settings,
+            plan=plan,
+            check=check,
+        )
+    )
 
 
 def prepare(
@@ -153,8 +156,9 @@ def prepare(
     settings: SimSettings | None = None,
     plan: Plan | None = None,
     check: DecompositionReport | None = None,
-) -> Executor:
-    """The run of ``mission``, allocated with ``method`` and ready to :meth:`~Executor.run`.
+) -> RunState:
+    """The run of ``mission``, allocated with ``method`` and ready to
+    :func:`~sim.executor.executor.execute`.
 
     Parameters
     ----------
@@ -233,8 +237,11 @@ def prepare(
     allocator = make_allocator(name, interval=mission.allocation.interval)
     homologous = plan is None and config.opening == "homologous"
     if plan is None:
-        plan = (homologous_plan(mission, t0, problem) if homologous
-                else allocator.allocate(problem, state, seed=seed))
+        plan = (
+            homologous_plan(mission, t0, problem)
+            if homologous
+            else allocator.allocate(problem, state, seed=seed)
+        )
     checker = None
     gate = None
     if mission.task is not None:
@@ -248,7 +255,7 @@ def prepare(
                 mission.robot_names(),
                 [b.name for b in mission.boxes],
             )
-    return Executor(
+    return start(
         mission,
         method=name,
         seed=seed,

@@ -86,23 +86,26 @@ def test_a_circular_wait_is_broken_by_reallocation() -> None:
     wait`` and reallocates it; every box is delivered."""
     from reputation.allocators import Assignment
     from sim.executor.attempts import join
+    from sim.executor.executor import execute
+    from sim.executor.forwarding import find_cycle
     from sim.executor.jobs import Source
+    from sim.executor.work import drop_job, new_job, set_box
     from sim.runner import prepare
 
-    ex = prepare(parse_mission(PAIRS, file="pairs.toml"), method="simultaneous", seed=0)
-    for job in list(ex.jobs):
-        ex.drop_job(job)
+    run = prepare(parse_mission(PAIRS, file="pairs.toml"), method="simultaneous", seed=0)
+    for job in list(run.work.jobs):
+        drop_job(run, job)
     ring = {0: (0, 1), 1: (1, 2), 2: (2, 0)}  # box: team
+    names, boxes, layout = run.setup.names, run.setup.box_names, run.setup.layout
     for k, team in ring.items():
-        names = tuple(ex.names[i] for i in team)
-        a = Assignment(task=ex.box_names[k], robots=names, start=0.0, end=1.5)
-        ex.new_job(k, team, 0.0, (1.0, 0.0, float(k)), None, Source.PLAN, a)
-        ex.world.place_box(k, ex.layout.spots[k])
-        ex.set_box(k, BoxState.PRESENT)
+        a = Assignment(task=boxes[k], robots=tuple(names[i] for i in team), start=0.0, end=1.5)
+        new_job(run, k, team, 0.0, (1.0, 0.0, float(k)), None, Source.PLAN, a)
+        run.world.place_box(k, layout.spots[k])
+        set_box(run, k, BoxState.PRESENT)
     for k, (first, _) in ring.items():
-        join(ex, ex.robots[first], ex.box_jobs[k][0])
-    assert ex.forwarding.find_cycle() is not None
-    r = ex.run()
+        join(run, run.robots[first], run.work.box_jobs[k][0])
+    assert find_cycle(run) is not None
+    r = execute(run)
     assert [(a.task, a.result) for a in r.attempts][0] == ("Z", "circular wait")
     assert r.deadlocks == 1 and r.completed and r.successes == 3
 

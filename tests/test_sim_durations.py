@@ -22,11 +22,11 @@ def test_task_way_adds_the_approach() -> None:
 
 
 def test_the_simulators_problem_counts_the_way_out_and_back() -> None:
-    ex = prepare(SPEC, method="greedy", seed=0, monitor=False)
-    for task in ex.problem.tasks:
+    setup = prepare(SPEC, method="greedy", seed=0, monitor=False).setup
+    for task in setup.problem.tasks:
         # at least out to area 2 and back from area 3: more than the moving distance
         assert task.approach > task.distance
-    speed = {r.name: r.speed for r in ex.problem.robots}
-    ways = {t.name: t.way for t in ex.problem.tasks}
-    for a in ex.plan.assignments:
+    speed = {r.name: r.speed for r in setup.problem.robots}
+    ways = {t.name: t.way for t in setup.problem.tasks}
+    for a in setup.plan.assignments:
         assert a.end - a.start == pytest.approx(ways[a.task] / speed[a.robots[0]])

@@ -102,5 +102,5 @@ def test_coasting_and_idle_attempts_change_no_run(
     fast = fingerprint(spec, method, seed)
     assert sum(coasted) > 1000  # the shortcut was taken
     monkeypatch.setattr(Travel, "cruise_steps", lambda self, world, i: 0)
-    monkeypatch.setattr(sim.executor.phases, "_idle", lambda ex, attempt: None)
+    monkeypatch.setattr(sim.executor.phases, "_idle", lambda run, attempt: None)
     assert fingerprint(spec, method, seed) == fast

@@ -13,35 +13,36 @@ import math
 from typing import TYPE_CHECKING
 
 from sim.executor.jobs import BoxState
+from sim.executor.work import set_box
 
 if TYPE_CHECKING:
-    from sim.executor.executor import Executor
+    from sim.executor.run import RunState
 
 __all__ = ["next_box", "place_boxes"]
 
 
-def next_box(ex: Executor, waiting: list[int]) -> int:
+def next_box(run: RunState, waiting: list[int]) -> int:
     """The lane's box needed first: the smallest key of its jobs (then spec order)."""
     best = waiting[0]
     best_key: tuple[float, ...] = (math.inf,)
     for k in waiting:
-        key = min((j.key for j in ex.box_jobs[k]), default=(math.inf,))
+        key = min((j.key for j in run.work.box_jobs[k]), default=(math.inf,))
         if key < best_key:
             best, best_key = k, key
     return best
 
 
-def place_boxes(ex: Executor) -> None:
+def place_boxes(run: RunState) -> None:
     """Put a box down in every clear lane."""
-    for lane, boxes in ex.boxes.lanes.items():
-        if not boxes or lane in ex.boxes.floor:  # done, or a box of it is in the world
+    for lane, boxes in run.boxes.lanes.items():
+        if not boxes or lane in run.boxes.floor:  # done, or a box of it is in the world
             continue
-        boxes[:] = [k for k in boxes if ex.boxes.state[k] is BoxState.WAITING]
+        boxes[:] = [k for k in boxes if run.boxes.state[k] is BoxState.WAITING]
         if not boxes:
             continue
-        k = next_box(ex, boxes) if ex.settings.placement == "plan" else boxes[0]
-        spot = ex.layout.spots[k]
-        if ex.clock.t == 0.0 or ex.world.spot_clear(spot):
-            ex.world.place_box(k, spot)
-            ex.set_box(k, BoxState.PRESENT)
-            ex.clock.dirty = True
+        k = next_box(run, boxes) if run.setup.settings.placement == "plan" else boxes[0]
+        spot = run.setup.layout.spots[k]
+        if run.clock.t == 0.0 or run.world.spot_clear(spot):
+            run.world.place_box(k, spot)
+            set_box(run, k, BoxState.PRESENT)
+            run.clock.dirty = True

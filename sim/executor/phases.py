@@ -27,10 +27,12 @@ from typing import TYPE_CHECKING
 from sim.executor import events as ev
 from sim.executor.attempts import end, head_for, withdraw
 from sim.executor.jobs import Attempt, BoxState, Phase, RobotState
+from sim.executor.trace import emit, rate_members, team_label
+from sim.executor.work import set_box
 from sim.physics.behaviours import Dock, Push, Stand, Travel, place
 
 if TYPE_CHECKING:
-    from sim.executor.executor import Executor
+    from sim.executor.run import RunState
 
 __all__ = ["DOCK_LIMIT", "HOLD_MARGIN", "advance", "overdue", "travel", "dock", "push"]
 
@@ -40,159 +42,159 @@ DOCK_LIMIT = 20.0
 HOLD_MARGIN = 0.05
 
 
-def advance(ex: Executor, attempt: Attempt) -> None:
+def advance(run: RunState, attempt: Attempt) -> None:
     """One step of the state machine: the delivery deadline, then the phase's step."""
-    if overdue(ex, attempt):
+    if overdue(run, attempt):
         return
     phase = attempt.phase
     if phase is Phase.TRAVEL:
-        travel(ex, attempt)
+        travel(run, attempt)
     elif phase is Phase.DOCK:
-        dock(ex, attempt)
+        dock(run, attempt)
     else:
-        push(ex, attempt)
+        push(run, attempt)
 
 
-def overdue(ex: Executor, attempt: Attempt) -> bool:
+def overdue(run: RunState, attempt: Attempt) -> bool:
     """Past its delivery deadline (and not held by the automata), the attempt ends
     ``overdue`` and its members are rated as failing: True."""
     job = attempt.job
     if attempt.deadline is None and job.deadline is not None:
         attempt.deadline = job.deadline
-    if attempt.deadline is not None and ex.clock.t > attempt.deadline + 1e-9 and not attempt.held:
-        end(ex, attempt, "overdue")
-        ex.rate(attempt, {i: False for i in job.team})
+    if attempt.deadline is not None and run.clock.t > attempt.deadline + 1e-9 and not attempt.held:
+        end(run, attempt, "overdue")
+        rate_members(run, attempt, {i: False for i in job.team})
         return True
     return False
 
 
-def travel(ex: Executor, attempt: Attempt) -> None:
+def travel(run: RunState, attempt: Attempt) -> None:
     """``TRAVEL``: withdrawn past ``pickup_by``; once the box is there and every member
     has arrived at its place (the places follow the box), ``<team> to <box>`` and
     ``DOCK``."""
-    t = ex.clock.t
-    world = ex.world
+    t = run.clock.t
+    world = run.world
     job = attempt.job
     k = job.box
     if attempt.pickup_by is not None and t > attempt.pickup_by + 1e-9:
-        withdraw(ex, job, "withdrawn")
+        withdraw(run, job, "withdrawn")
         return
     if not world.present[k]:
         return
     if not attempt.box_seen:  # the box has been put down: go to it
         attempt.box_seen = True
         for i in attempt.joined:
-            head_for(ex, ex.robots[i], job)
+            head_for(run, run.robots[i], job)
     if len(attempt.joined) < len(job.team):
         return
     arrived = True
     here = world.box_position(k)
     moved = here != attempt.placed_at
     for i in job.team:
-        robot = ex.robots[i]
+        robot = run.robots[i]
         behaviour = robot.behaviour
         if not isinstance(behaviour, Travel):
             return
         if behaviour.k == len(behaviour.points) - 1 and (moved or not behaviour.final):
             behaviour.final = True
-            ex.motion.coasting.discard(i)
-            if behaviour.retarget(place(world, ex.layout, k, attempt.offsets[i])):
-                ex.motion.start(i)
+            run.motion.coasting.discard(i)
+            if behaviour.retarget(place(world, run.setup.layout, k, attempt.offsets[i])):
+                run.motion.start(i)
         arrived = arrived and behaviour.arrived
     attempt.placed_at = here
     if not arrived:
-        _idle(ex, attempt)
+        _idle(run, attempt)
         return
-    event = ev.reached(ex.team_label(job), ex.box_names[k])
-    if not _ready(ex, attempt, event):
+    event = ev.reached(team_label(run, job), run.setup.box_names[k])
+    if not _ready(run, attempt, event):
         return  # at the places, waiting for the automata to allow the event
-    ex.emit(event)
+    emit(run, event)
     attempt.phase = Phase.DOCK
     attempt.reached = t
-    speed = min(ex.robots[i].speed for i in job.team)
+    speed = min(run.robots[i].speed for i in job.team)
     for i in job.team:
-        ex.motion.follow(ex.robots[i], Dock(ex.layout, k, attempt.offsets[i], speed))
+        run.motion.follow(run.robots[i], Dock(run.setup.layout, k, attempt.offsets[i], speed))
 
 
-def dock(ex: Executor, attempt: Attempt) -> None:
+def dock(run: RunState, attempt: Attempt) -> None:
     """``DOCK``: once every member touches the box, ``<team> on <box>`` and ``PUSH``;
     not docked within :data:`DOCK_LIMIT`, ``stalled``."""
     job = attempt.job
-    if all(_touching(ex.robots[i]) for i in job.team):
-        if _ready(ex, attempt, ev.pushing(ex.team_label(job), ex.box_names[job.box])):
-            _start_push(ex, attempt)
-    elif attempt.reached is not None and ex.clock.t - attempt.reached > DOCK_LIMIT:
-        end(ex, attempt, "stalled")
+    if all(_touching(run.robots[i]) for i in job.team):
+        if _ready(run, attempt, ev.pushing(team_label(run, job), run.setup.box_names[job.box])):
+            _start_push(run, attempt)
+    elif attempt.reached is not None and run.clock.t - attempt.reached > DOCK_LIMIT:
+        end(run, attempt, "stalled")
 
 
-def push(ex: Executor, attempt: Attempt) -> None:
+def push(run: RunState, attempt: Attempt) -> None:
     """``PUSH``: the box's centre past x3, ``delivered``; held short of x3 while the
     automata do not allow the delivery; members break down on the way as drawn; no
     ``progress`` for ``stall_time``, ``stalled`` or ``broke down``."""
-    t = ex.clock.t
+    t = run.clock.t
     job = attempt.job
-    x, y = ex.world.box_position(job.box)
-    if x >= ex.layout.x3:
-        _deliver(ex, attempt)
+    x, y = run.world.box_position(job.box)
+    if x >= run.setup.layout.x3:
+        _deliver(run, attempt)
         return
-    if ex.gate is not None and _hold_short(ex, attempt, x):
+    if run.gate is not None and _hold_short(run, attempt, x):
         return
     if attempt.breaks:
         progress = math.hypot(x - attempt.on_x, y - attempt.on_y)
         for i, at in attempt.breaks.items():
-            behaviour = ex.robots[i].behaviour
+            behaviour = run.robots[i].behaviour
             if i not in attempt.broken and progress >= at and isinstance(behaviour, Push):
                 attempt.broken.append(i)
                 behaviour.dead = True
-    if math.hypot(x - attempt.ref_x, y - attempt.ref_y) >= ex.settings.progress:
+    if math.hypot(x - attempt.ref_x, y - attempt.ref_y) >= run.setup.settings.progress:
         attempt.ref_x, attempt.ref_y, attempt.ref_t = x, y, t
         attempt.decided = True
-    elif t - attempt.ref_t >= ex.settings.stall_time:
+    elif t - attempt.ref_t >= run.setup.settings.stall_time:
         broken = bool(attempt.broken)
-        end(ex, attempt, "broke down" if broken else "stalled")
+        end(run, attempt, "broke down" if broken else "stalled")
         if broken:
-            ex.rate(attempt, {i: i not in attempt.broken for i in job.team})
+            rate_members(run, attempt, {i: i not in attempt.broken for i in job.team})
 
 
-def _start_push(ex: Executor, attempt: Attempt) -> None:
+def _start_push(run: RunState, attempt: Attempt) -> None:
     job = attempt.job
     k = job.box
-    ex.emit(ev.pushing(ex.team_label(job), ex.box_names[k]))
-    ex.boxes.last_team[k] = tuple(ex.names[i] for i in job.team)
+    emit(run, ev.pushing(team_label(run, job), run.setup.box_names[k]))
+    run.boxes.last_team[k] = tuple(run.setup.names[i] for i in job.team)
     attempt.phase = Phase.PUSH
-    attempt.pushing = ex.clock.t
-    x, y = ex.world.box_position(k)
+    attempt.pushing = run.clock.t
+    x, y = run.world.box_position(k)
     attempt.on_x, attempt.on_y = x, y
     # the stall clock starts once the push has leaned in to its full force
     attempt.ref_x, attempt.ref_y = x, y
-    attempt.ref_t = ex.clock.t + ex.settings.accel_time
+    attempt.ref_t = run.clock.t + run.setup.settings.accel_time
     if job.deadline is not None:
         attempt.deadline = job.deadline
-    elif ex.window is not None:
-        attempt.deadline = ex.clock.t + ex.window  # Table 2: r_e = r_b + 30 s
-    if ex.failures_on:
-        remaining = max(0.0, ex.layout.x3 - x)
+    elif run.setup.window is not None:
+        attempt.deadline = run.clock.t + run.setup.window  # Table 2: r_e = r_b + 30 s
+    if run.setup.settings.failures:
+        remaining = max(0.0, run.setup.layout.x3 - x)
         for i in job.team:
-            robot = ex.robots[i]
+            robot = run.robots[i]
             fails, where = robot.rng.random(), robot.rng.random()
             if fails >= robot.reliability:
                 attempt.breaks[i] = where * remaining
-    _drive(ex, attempt, min(ex.robots[i].speed for i in job.team))
+    _drive(run, attempt, min(run.robots[i].speed for i in job.team))
 
 
-def _drive(ex: Executor, attempt: Attempt, speed: float) -> None:
+def _drive(run: RunState, attempt: Attempt, speed: float) -> None:
     job = attempt.job
-    lean = ex.clock.dt / ex.settings.accel_time
+    lean = run.clock.dt / run.setup.settings.accel_time
     for i in job.team:
-        push = Push(ex.layout, job.box, attempt.offsets[i], speed, lean)
+        push = Push(run.setup.layout, job.box, attempt.offsets[i], speed, lean)
         push.dead = i in attempt.broken
-        ex.motion.follow(ex.robots[i], push)
+        run.motion.follow(run.robots[i], push)
 
 
-def _ready(ex: Executor, attempt: Attempt, event: str) -> bool:
+def _ready(run: RunState, attempt: Attempt, event: str) -> bool:
     """May ``event`` happen now (:meth:`sim.executor.gating.Gate.ready`)?  If not, the attempt
     is held: it waits where it is, and the dock limit does not run."""
-    gate = ex.gate
+    gate = run.gate
     ready = gate is None or gate.ready(event)
     attempt.held = not ready
     if not ready:
@@ -201,59 +203,62 @@ def _ready(ex: Executor, attempt: Attempt, event: str) -> bool:
     return ready
 
 
-def _hold_short(ex: Executor, attempt: Attempt, x: float) -> bool:
+def _hold_short(run: RunState, attempt: Attempt, x: float) -> bool:
     """A push whose delivery the automata do not allow yet stops short of x3 (the
     members stand; a box pushed at speed v comes to rest within v × accel_time) and
     goes on once they allow it.  True while it holds (no stall test then)."""
     job = attempt.job
-    gate = ex.gate
+    gate = run.gate
     assert gate is not None
-    event = ev.delivered(ex.box_names[job.box])
+    event = ev.delivered(run.setup.box_names[job.box])
     if not gate.owns(event):
         return False
-    speed = min(ex.robots[i].speed for i in job.team)
-    if not attempt.held and x < ex.layout.x3 - speed * ex.settings.accel_time - HOLD_MARGIN:
+    speed = min(run.robots[i].speed for i in job.team)
+    if (
+        not attempt.held
+        and x < run.setup.layout.x3 - speed * run.setup.settings.accel_time - HOLD_MARGIN
+    ):
         return False
     if gate.ready(event):
         if attempt.held:  # lean in again, the stall clock from full force
             attempt.held = False
             if attempt.deadline is not None:  # the wait is not the team's: it does not count
-                attempt.deadline += ex.clock.t - attempt.held_at
-            attempt.ref_x, attempt.ref_y = ex.world.box_position(job.box)
-            attempt.ref_t = ex.clock.t + ex.settings.accel_time
-            _drive(ex, attempt, speed)
+                attempt.deadline += run.clock.t - attempt.held_at
+            attempt.ref_x, attempt.ref_y = run.world.box_position(job.box)
+            attempt.ref_t = run.clock.t + run.setup.settings.accel_time
+            _drive(run, attempt, speed)
         return False
     if not attempt.held:
         attempt.held = True
-        attempt.held_at = ex.clock.t
+        attempt.held_at = run.clock.t
         for i in job.team:
-            ex.motion.follow(ex.robots[i], Stand())
+            run.motion.follow(run.robots[i], Stand())
     gate.waiting = True
     return True
 
 
-def _idle(ex: Executor, attempt: Attempt) -> None:
+def _idle(run: RunState, attempt: Attempt) -> None:
     """Set ``attempt.idle_until``: while its box sleeps (it cannot move) and each
     member coasts (it cannot arrive: :meth:`Travel.cruise_steps`) or holds its place,
     parked, and no deadline can pass, the travelling attempt's look changes nothing.
     A touch of a member ends this early (the executor's step loop)."""
     until = None  # the first step at which a member is asked for a velocity again
     for i in attempt.job.team:
-        robot = ex.robots[i]
+        robot = run.robots[i]
         behaviour = robot.behaviour
         if not isinstance(behaviour, Travel):
             return
-        if i in ex.motion.coasting:
+        if i in run.motion.coasting:
             if behaviour.k == len(behaviour.points) - 1 and not behaviour.final:
                 return
             until = behaviour.until if until is None else min(until, behaviour.until)
-        elif not (behaviour.arrived and not ex.motion.moving(i)):
+        elif not (behaviour.arrived and not run.motion.moving(i)):
             return
     if until is None:
         return
     for t_e in (attempt.deadline, attempt.pickup_by):
         if t_e is not None:
-            until = min(until, int(t_e / ex.clock.dt) - 1)
+            until = min(until, int(t_e / run.clock.dt) - 1)
     attempt.idle_until = until
 
 
@@ -262,13 +267,13 @@ def _touching(robot: RobotState) -> bool:
     return isinstance(behaviour, Dock) and behaviour.touching
 
 
-def _deliver(ex: Executor, attempt: Attempt) -> None:
+def _deliver(run: RunState, attempt: Attempt) -> None:
     job = attempt.job
     k = job.box
-    ex.emit(ev.delivered(ex.box_names[k]))
-    ex.world.remove_box(k)
-    ex.set_box(k, BoxState.DELIVERED)
-    ex.boxes.delivered_at[k] = ex.clock.t
-    ex.boxes.delivered_by[k] = tuple(ex.names[i] for i in job.team)
-    end(ex, attempt, "delivered")
-    ex.rate(attempt, {i: i not in attempt.broken for i in job.team})
+    emit(run, ev.delivered(run.setup.box_names[k]))
+    run.world.remove_box(k)
+    set_box(run, k, BoxState.DELIVERED)
+    run.boxes.delivered_at[k] = run.clock.t
+    run.boxes.delivered_by[k] = tuple(run.setup.names[i] for i in job.team)
+    end(run, attempt, "delivered")
+    rate_members(run, attempt, {i: i not in attempt.broken for i in job.team})

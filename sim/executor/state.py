@@ -2,21 +2,25 @@
 
 One record per concern: :class:`Clock` (the time and when housekeeping is due),
 :class:`Boxes` (the boxes' states, lanes and outcomes), :class:`Motion` (which
-robots the step loop drives), :class:`Tally` (the run's counts) and :class:`Log`
-(the trace, the attempts' records, the frames).  A robot's own record
+robots the step loop drives), :class:`Work` (the jobs and the attempts under way),
+:class:`Pending` (the tasks waiting to be forwarded), :class:`Tally` (the run's
+counts) and :class:`Log` (the trace, the attempts' records, the frames); together
+they make :class:`sim.executor.run.RunState`.  A robot's own record
 (:class:`sim.executor.jobs.RobotState`) holds no reference to the run's sets:
 whether it is driven is asked of :class:`Motion`.
 """
 
 from __future__ import annotations
 
+import math
+import random
 from dataclasses import dataclass, field
 
-from sim.executor.jobs import BoxState, RobotState
+from sim.executor.jobs import Attempt, BoxState, Job, RobotState
 from sim.executor.result import AttemptRecord, Frame
 from sim.physics.behaviours import Behaviour
 
-__all__ = ["Clock", "Boxes", "Motion", "Tally", "Log"]
+__all__ = ["Clock", "Boxes", "Motion", "Work", "Pending", "Tally", "Log"]
 
 
 @dataclass(eq=False)
@@ -65,6 +69,36 @@ class Clock:
     next_check: float = 0.0
     dirty: bool = True
     last_event: float = 0.0
+
+
+@dataclass(eq=False)
+class Work:
+    """The jobs and the attempts.  ``jobs``: every job of the run, in the order they
+    were made (dropped ones too); ``timed``: those with a deadline, in that order;
+    ``box_jobs``: each box's jobs not dropped yet; ``attempts``: the attempts under
+    way, in the order they began (the order they are advanced in)."""
+
+    jobs: list[Job]
+    timed: list[Job]
+    box_jobs: list[list[Job]]
+    attempts: list[Attempt]
+
+    @classmethod
+    def empty(cls, boxes: int) -> Work:
+        """No jobs yet for ``boxes`` boxes."""
+        return cls([], [], [[] for _ in range(boxes)], [])
+
+
+@dataclass(eq=False)
+class Pending:
+    """The allocating robot's forwards (:mod:`sim.executor.forwarding`): the jobs
+    waiting to be forwarded (``jobs``, queued since ``since``), how many batches
+    it has forwarded, and its random stream for the reallocations."""
+
+    rng: random.Random
+    jobs: list[Job] = field(default_factory=list)
+    since: float = math.inf
+    batches: int = 0
 
 
 @dataclass(eq=False)

@@ -22,7 +22,7 @@ from sim.executor.phases import advance
 from sim.physics.behaviours import Stand, Travel
 
 if TYPE_CHECKING:
-    from sim.executor.executor import Executor
+    from sim.executor.run import RunState
 
 _TRAVEL = Phase.TRAVEL
 
@@ -33,15 +33,15 @@ __all__ = ["PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
 PARK_SPEED = 1e-4
 
 
-def drive_movers(ex: Executor) -> None:
+def drive_movers(run: RunState) -> None:
     """Ask each moving robot's behaviour for a velocity and drive it.  A robot that
     travels at its speed cap in a steady state, touching nothing, *coasts*: the
     decisions that are sure to repeat (:meth:`Travel.cruise_steps`) are skipped,
     as the drive would skip their writes (docs/simulation.md, "Speed")."""
-    world = ex.world
-    robots = ex.robots
-    step = ex.clock.step_count
-    motion = ex.motion
+    world = run.world
+    robots = run.robots
+    step = run.clock.step_count
+    motion = run.motion
     coasting = motion.coasting
     wakes = motion.wakes
     while wakes and wakes[0][0] <= step:
@@ -66,43 +66,42 @@ def drive_movers(ex: Executor) -> None:
                 heapq.heappush(wakes, (behaviour.until, i))
 
 
-def notice_touches(ex: Executor) -> None:
+def notice_touches(run: RunState) -> None:
     """After a step in which robots started touching something (``world.bumped``):
     each of them that was cruising decides again, and its attempt is looked at again."""
-    world = ex.world
-    robots = ex.robots
+    world = run.world
+    robots = run.robots
     for i in world.bumped:
-        ex.motion.coasting.discard(i)
+        run.motion.coasting.discard(i)
         touched = robots[i].attempt
         if touched is not None:
             touched.idle_until = 0
     world.bumped.clear()
 
 
-def after_step(ex: Executor) -> None:
+def after_step(run: RunState) -> None:
     """After a step: advance the attempts (those waiting for their box only at
     housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
-    world = ex.world
+    world = run.world
     present = world.present
     asleep = world.asleep
-    step = ex.clock.step_count
-    for attempt in list(ex.attempts):
+    step = run.clock.step_count
+    for attempt in list(run.work.attempts):
         if attempt.phase is _TRAVEL:
             k = attempt.job.box
             if not present[k] or (attempt.idle_until > step and asleep(k)):
                 continue
-        advance(ex, attempt)
-    if world.touched or ex.boxes.watch:
-        watch_boxes(ex)
-    robots = ex.robots
-    motion = ex.motion
+        advance(run, attempt)
+    if world.touched or run.boxes.watch:
+        watch_boxes(run)
+    robots = run.robots
+    motion = run.motion
     coasting = motion.coasting  # cruising: neither arrived nor holding
     robot_speed = world.robot_speed
     for i in [i for i in motion.movers if i not in coasting]:
         robot = robots[i]
         behaviour = robot.behaviour
-        kind = type(behaviour)
-        if kind is Travel:
+        if type(behaviour) is Travel:
             if not behaviour.arrived:
                 continue
             if robot.going_home:
@@ -110,8 +109,8 @@ def after_step(ex: Executor) -> None:
                 robot.at_home = True
                 behaviour = Stand()
                 motion.follow(robot, behaviour)
-                ex.clock.dirty = True
-        elif kind is not Stand:
+                run.clock.dirty = True
+        elif type(behaviour) is not Stand:
             continue
         if robot_speed(i) < PARK_SPEED:  # holding still: standing, or arrived
             world.park(i)
