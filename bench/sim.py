@@ -13,7 +13,8 @@ The machine's CPU count and load average are printed before and after, so that a
 wall figure below the CPU figure can be read.  Then the runs of (b) go through
 ``ltlkit.parallel.run_many`` with 1 and with K local workers, to show what the pool
 gains.  It prints tables; it never asserts.
-Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]``.
+Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]
+[--sections b,large,pool]`` (``--sections large``: only the generated mission).
 """
 
 from __future__ import annotations
@@ -136,7 +137,14 @@ def main() -> None:
     )
     parser.add_argument("--workers", type=int, default=None, help="K for the pool (default CPUs)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--sections",
+        default="b,large,pool",
+        help="what to time: b (scenario (b)), large (the generated mission), pool "
+        "(run_many on (b)); default all three",
+    )
     args = parser.parse_args()
+    sections = {x.strip() for x in args.sections.split(",") if x.strip()}
 
     import sim
 
@@ -151,17 +159,20 @@ def main() -> None:
           f"{'sim/wall':>10} {'sim/cpu':>10}  target met (on CPU)")  # fmt: skip
     seven = load_mission(SPECS / "seven_robots.toml")
     seeds = range(args.seed, args.seed + args.runs)
-    for method in ("sequence", "auction", "reputation"):
-        print(
-            row("(b) seven robots, 14 boxes", method, args.runs, *time_runs(seven, method, seeds))
-        )
-    large = large_mission(args.robots, args.boxes, args.seed)
-    large_seeds = range(args.seed, args.seed + args.large_runs)
-    label = f"{args.robots} robots, {args.boxes} boxes"
-    for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
-        timed = time_runs(large, method, large_seeds)
-        print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
+    if "b" in sections:
+        for method in ("sequence", "auction", "reputation"):
+            timed = time_runs(seven, method, seeds)
+            print(row("(b) seven robots, 14 boxes", method, args.runs, *timed))
+    if "large" in sections:
+        large = large_mission(args.robots, args.boxes, args.seed)
+        large_seeds = range(args.seed, args.seed + args.large_runs)
+        label = f"{args.robots} robots, {args.boxes} boxes"
+        for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
+            timed = time_runs(large, method, large_seeds)
+            print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
     print(machine("after"))
+    if "pool" not in sections:
+        return
 
     text = (SPECS / "seven_robots.toml").read_text(encoding="utf-8")
     params = [

@@ -36,6 +36,8 @@ if TYPE_CHECKING:
 
 __all__ = ["DOCK_LIMIT", "HOLD_MARGIN", "advance", "overdue", "travel", "dock", "push"]
 
+_TRAVEL, _PUSH = Phase.TRAVEL, Phase.PUSH
+
 #: s a team may spend docking before the attempt counts as stalled.
 DOCK_LIMIT = 20.0
 #: m, besides the way a push needs to stop, by which a held push stops short of x3.
@@ -44,15 +46,17 @@ HOLD_MARGIN = 0.05
 
 def advance(run: RunState, attempt: Attempt) -> None:
     """One step of the state machine: the delivery deadline, then the phase's step."""
-    if overdue(run, attempt):
-        return
+    if (attempt.deadline is not None or attempt.job.deadline is not None) and overdue(
+        run, attempt
+    ):
+        return  # (without a deadline, overdue() has nothing to look at)
     phase = attempt.phase
-    if phase is Phase.TRAVEL:
-        travel(run, attempt)
-    elif phase is Phase.DOCK:
-        dock(run, attempt)
-    else:
+    if phase is _PUSH:
         push(run, attempt)
+    elif phase is _TRAVEL:
+        travel(run, attempt)
+    else:
+        dock(run, attempt)
 
 
 def overdue(run: RunState, attempt: Attempt) -> bool:

@@ -50,7 +50,9 @@ def drive_movers(run: RunState) -> None:
         if isinstance(behaviour, Travel) and behaviour.until == until:
             coasting.discard(i)
     drive = world.drive
-    for i in [i for i in motion.movers if i not in coasting] if coasting else motion.movers:
+    for i in motion.movers:  # not changed in this loop (coasting is)
+        if i in coasting:
+            continue
         behaviour = robots[i].behaviour
         vx, vy = behaviour.velocity(world, i)
         if (

@@ -86,7 +86,7 @@ class BodyState:
             self._ids = ids
             self._sleeping.clear()
             order = memoryview(ids).cast("q").tolist()
-            where = {body_id: 5 * n for n, body_id in enumerate(order)}
+            where = dict(zip(order, range(0, 5 * len(order), 5), strict=True))  # id: its start
             self._robot_at = [where[b] for b in self._robot_ids]
             at, box_ids = self._box_at, self._box_ids
             for k in self._awake:  # the others are absent (-1) or dozing (-2)
