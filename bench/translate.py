@@ -23,6 +23,8 @@ one function of :data:`SECTIONS`:
 * ``labels``: truth-table labels against BDD labels: microseconds per
   operation by number of atoms, the classic families translated in each backend,
   and the times of the issue's many-atom formulas;
+* ``atoms``: conjunctions over disjoint atoms, 8 to 32 of them (``bench/atoms.py``):
+  size, CPU time and peak memory of each TGBA and BA, one process each;
 * ``tables``: for each formula of each family, TGBA states, edges and acceptance
   sets, state-based BA states and edges, and the best-of-``--repeat`` time of each
   translation in milliseconds; then the totals and medians per family, and the
@@ -461,12 +463,21 @@ def section_labels(args: argparse.Namespace) -> None:
         print(f"{label:<34} {atoms:>5} {cells[0]} {cells[1]}")
 
 
+def section_atoms(args: argparse.Namespace) -> None:
+    """Conjunctions over disjoint atoms, 8 to 32 of them (``bench/atoms.py``): states,
+    edges, CPU time and peak memory of each TGBA and BA, one process each."""
+    from atoms import report
+
+    report([8, 16, 24] if args.quick else [8, 12, 16, 20, 24, 32], ["tgba", "ba"])
+
+
 #: The sections of the report, in the order they are printed.
 SECTIONS: dict[str, Callable[[argparse.Namespace], None]] = {
     "spot": section_spot,
     "startup": section_startup,
     "tables": section_tables,
     "labels": section_labels,
+    "atoms": section_atoms,
 }
 
 

@@ -131,8 +131,12 @@ def compose_parts(
     for i in order[1:]:
         part = parts[i]
         atoms |= set(part.alphabet.names)
-        last = len(atoms) == len(sigma.names)
-        over = sigma if last else Propositional(tuple(sorted(atoms, key=position.__getitem__)))
+        # Over sigma itself once past truth tables: a BDD label is moved only once.
+        over = (
+            sigma
+            if len(atoms) > TABLE_ATOMS or len(atoms) == len(sigma.names)
+            else Propositional(tuple(sorted(atoms, key=position.__getitem__)))
+        )
         acc = _reduced(product(lift(acc, over), lift(part, over), max_states=max_states))
     return lift(acc, sigma)
 
