@@ -72,6 +72,10 @@ __all__ = [
 ]
 
 FloatArray = NDArray[np.float64]
+#: Up to this many candidate coalitions :func:`place_team` compares them all; beyond,
+#: :func:`minimal_coalition`'s greedy fill by p (it keeps a plan of 10,000 tasks
+#: for 1,000 robots under a second).
+EXACT_TEAMS = 100
 Predict = Callable[[Problem, ReputationState | None, int | None], FloatArray]
 
 
@@ -164,24 +168,27 @@ def place_team(schedule: Schedule, k: int, p: FloatArray, delay: float, release:
     time s at which another robot becomes free, the minimal coalition of highest P
     among the robots free by s (:func:`minimal_coalition`, by the mean of log p),
     re-sought only when a robot of higher p than the current best team's weakest
-    member joins, until s + d alone exceeds the best cost found."""
+    member joins, until s + d alone exceeds the best cost found (every pair compared
+    up to :data:`EXACT_TEAMS` of them)."""
     problem = schedule.problem
     task = problem.tasks[k]
     logp = np.log(p)
     start = np.maximum(schedule.free, release)
     order = np.argsort(start, kind="stable")
+    times = start[order]
+    last = np.r_[times[1:] != times[:-1], True]  # the last robot free at each time
+    joining = np.maximum.reduceat(logp[order], np.r_[0, np.flatnonzero(last)[:-1] + 1])
     fastest = task.way / float(schedule.speed.max())
     best: tuple[float, tuple[int, ...], float] | None = None
     weakest = -np.inf
-    for pos, j in enumerate(order):
-        s = float(start[j])
+    for s, top in zip(times[last].tolist(), joining.tolist(), strict=True):
         if best is not None and s + fastest >= best[0]:
             break
-        if pos + 1 < len(order) and float(start[order[pos + 1]]) == s:
-            continue  # all robots free at s join at once
-        if best is not None and logp[start == s].max() <= weakest:
+        if best is not None and top <= weakest:
             continue  # no robot joining at s can raise the best team's P
-        team = minimal_coalition(schedule.thrust, task.need, logp, start <= s)
+        team = minimal_coalition(
+            schedule.thrust, task.need, logp, start <= s, exact_limit=EXACT_TEAMS
+        )
         if team is None:
             continue
         members = list(team)
