@@ -73,7 +73,8 @@ def report(sizes: list[int], kinds: list[str]) -> None:
     """Print one line per size and kind, each measured in a fresh process."""
     print("\n== atoms: conjunctions over disjoint atoms (bench/atoms.py), one process each")
     print("   16 atoms: " + conjunction(16))
-    head = f"{'atoms':>5} {'kind':>5} {'states':>7} {'edges':>7} {'sets':>4} {'CPU s':>8} {'peak MB':>8}"
+    head = (f"{'atoms':>5} {'kind':>5} {'states':>7} {'edges':>7} {'sets':>4} "
+            f"{'CPU s':>8} {'peak MB':>8}")
     print(head)
     print("-" * len(head))
     for n in sizes:

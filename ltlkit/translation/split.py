@@ -31,7 +31,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Literal
 
-from ltlkit.automata.alphabet import Alphabet, Propositional, bits
+from ltlkit.automata.alphabet import Alphabet, Label, Propositional, bits
 from ltlkit.automata.automaton import Automaton, new_edge
 from ltlkit.automata.compose import product
 from ltlkit.automata.cosimulation import iterated_simulations
@@ -91,9 +91,9 @@ def lift(aut: Automaton, sigma: Alphabet) -> Automaton:
     if source == sigma:
         return aut.over(sigma)
     names = source.names
-    memo: dict[object, object] = {}
+    memo: dict[Label, Label] = {}
 
-    def moved(label: object) -> object:
+    def moved(label: Label) -> Label:
         found = memo.get(label)
         if found is None:
             found = memo[label] = sigma.disj_all(
