@@ -40,14 +40,6 @@ RANK = {
 DEFERRED = {("ltl.formula", "ltl.printer")}
 
 
-#: Old module paths kept while ``ltlkit/cli/`` (reworked at the same time) still imports
-#: them: each re-exports from its new module, with one import and nothing else.
-COMPATIBILITY = {
-    "formats.taskfile": "decomposition.task_input",
-    "translation.tableau": "translation.translator",
-}
-
-
 #: The packages whose ``__init__.py`` re-exports (docs/architecture.md), and those with
 #: code of their own there; every other package's ``__init__.py`` is a docstring.
 RE_EXPORTING = {"__init__", "spec", "decomposition", "formats"}
@@ -170,17 +162,8 @@ def test_imports_go_down_the_stages() -> None:
         for src, dst in _imports()
         if dst.startswith("ltlkit.")
         and RANK[_stage(dst.removeprefix("ltlkit."))] > RANK[_stage(src)]
-        and COMPATIBILITY.get(src) != dst.removeprefix("ltlkit.")
     ]
     assert upward == []
-
-
-@pytest.mark.parametrize(("old", "new"), sorted(COMPATIBILITY.items()))
-def test_an_old_module_path_only_re_exports_its_new_module(old: str, new: str) -> None:
-    tree = ast.parse(_module_names()[old].read_text(encoding="utf-8"))
-    kinds = [type(node).__name__ for node in tree.body]
-    assert kinds == ["Expr", "ImportFrom", "Assign"], kinds  # docstring, import, __all__
-    assert tree.body[1].module == f"ltlkit.{new}"  # type: ignore[attr-defined]
 
 
 def test_no_modules_import_each_other_in_a_circle() -> None:

@@ -18,7 +18,7 @@ from ltlkit.cli._common import (
 from ltlkit.errors import LtlkitError
 
 if TYPE_CHECKING:
-    from ltlkit.formats.taskfile import TaskInput
+    from ltlkit.decomposition.task_input import TaskInput
 
 __all__ = ["register", "add_task_options", "load_input"]
 
@@ -62,7 +62,7 @@ def add_task_options(groups: OptionGroups) -> None:
 
 def load_input(path: str, args: argparse.Namespace):  # type: ignore[no-untyped-def]
     """The task and local event sets of one file."""
-    from ltlkit.formats.taskfile import load_task
+    from ltlkit.decomposition.task_input import load_task
 
     local = [list(iter_nonempty([item])) for item in args.robot_events] or None
     return load_task(path, local=local)
@@ -93,7 +93,7 @@ def _inputs(path: str, args: argparse.Namespace) -> list[tuple[str | None, TaskI
         if mission.workspace is not None and mission.task is not None and any(
             r.events is None for r in mission.robots
         ):
-            from ltlkit.formats.taskfile import TaskInput
+            from ltlkit.decomposition.task_input import TaskInput
             from ltlkit.planning.team import global_task
             from ltlkit.planning.workspace_read import workspace_from_mission
 

@@ -31,8 +31,9 @@ def tree_text(f: Formula, indent: str = "") -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from ltlkit.ltl.nnf import nnf
     from ltlkit.ltl.printer import to_spot, to_unicode
-    from ltlkit.ltl.simplify import nnf, simplify
+    from ltlkit.ltl.simplify import simplify
 
     inputs, bad = read_formulas(args, "parse")
     show = to_unicode if args.unicode else to_spot

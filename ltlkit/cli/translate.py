@@ -23,7 +23,7 @@ from ltlkit.cli._common import (
 from ltlkit.errors import LimitError, LtlkitError
 from ltlkit.progress import ProgressBar
 
-#: Default of ``--max-states`` (the library's ``ltlkit.translation.tableau.MAX_STATES``, spelt
+#: Default of ``--max-states`` (the library's ``ltlkit.translation.translator.MAX_STATES``, spelt
 #: out so that ``--help`` does not import the translator).
 MAX_STATES = 50_000
 
@@ -77,7 +77,7 @@ def translate_input(  # type: ignore[no-untyped-def]
     item: FormulaInput, args: argparse.Namespace, *, progress: bool = True
 ):
     """Translate one formula with the command line's options; returns (automaton, seconds)."""
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     events = command_line_events(args.events)
     limit = getattr(args, "max_states", None) or MAX_STATES

@@ -36,7 +36,6 @@ from ltlkit.ltl.formula import (
     rebuild,
 )
 from ltlkit.ltl.implication_rules import IMPLIED_RULES
-from ltlkit.ltl.nnf import nnf  # noqa: F401  (old path, still imported by ltlkit/cli/parse.py)
 
 __all__ = ["simplify", "RULES", "is_gf"]
 

@@ -168,7 +168,7 @@ FORMULAS = st.one_of(
 @st.composite
 def _hoa_text(draw: st.DrawFn) -> str:
     from ltlkit.formats import to_hoa
-    from ltlkit.translation.tableau import translate
+    from ltlkit.translation.translator import translate
 
     text = draw(_formula_text())
     try:
