@@ -25,9 +25,7 @@ allocators and :mod:`reputation.update` use them.  All values lie in [0, 1].
   of eq. 11 (γ(t_ab) = 1).  For a unit of one robot i with itself the calibrated
   dynamics uses Ω_i reset at i's latest outcome, Ω_i · γ_ii(t) (its own DRM entry
   replaced as in Θ(i, i), decayed as any Ψ): no self-preference.
-- Γ(i, j, t) = α·Θ(i, j, t) + β·Ω_j + θ·Ψ(D_i, D_j, t), eq. 6; ``calibrated``
-  divides by α·γ_ij(t) + β + θ·γ(t − t_ab), the weights of eq. 6 weighed by the
-  freshness of their terms (:func:`overall_block`).
+- Γ(i, j, t) = α·Θ(i, j, t) + β·Ω_j + θ·Ψ(D_i, D_j, t), eq. 6.
 """
 
 from __future__ import annotations
@@ -171,38 +169,15 @@ def _singleton_self(state: ReputationState, t: float) -> tuple[FloatArray, Float
 def overall_block(
     state: ReputationState, t: float, rows: ArrayLike | None = None, cols: ArrayLike | None = None
 ) -> FloatArray:
-    """Γ(i, j, t) = α·Θ + β·Ω_j + θ·Ψ (eq. 6) for raters ``rows`` × ratees ``cols``.
-
-    ``calibrated``: freshness weighs a term, it does not lower it (as in its eq. 8).
-    Θ = DRM·τ·γ_ij and Ψ = Ψ(t_ab)·γ(t − t_ab) carry their freshness as a factor, so
-    the weighted mean of eq. 6 is (α·Θ + β·Ω_j + θ·Ψ) / (α·γ_ij + β + θ·γ(t − t_ab)):
-    eq. 6 itself while both are fresh; a stale direct opinion weighs less beside Ω_j
-    and Ψ instead of scoring the ratee lower (``docs/reputation.md``)."""
+    """Γ(i, j, t) = α·Θ + β·Ω_j + θ·Ψ (eq. 6) for raters ``rows`` × ratees ``cols``."""
     p = state.params
-    r, c = _grid(state, rows, cols)
+    _, c = _grid(state, rows, cols)
     value = (
         p.alpha * direct_block(state, t, rows, cols)
         + p.beta * state.omega[c]
         + p.theta * group_block(state, t, rows, cols)
     )
-    if p.calibrated:
-        weight = (
-            p.alpha * gamma_block(state, t, rows, cols)
-            + p.beta
-            + p.theta * _psi_freshness(state, t, state.unit_of[r], state.unit_of[c])
-        )  # eq. 6's weights, each weighed by its freshness (eq. 11)
-        value = np.divide(value, weight, out=np.zeros(np.broadcast(r, c).shape), where=weight > 0)
     return np.clip(value, 0.0, 1.0)
-
-
-def _psi_freshness(
-    state: ReputationState, t: float, a: NDArray[np.intp], b: NDArray[np.intp]
-) -> FloatArray:
-    """The decay factor γ(t − t_ab) that :func:`_psi_at` applies to Ψ(D_a, D_b)
-    (γ_ii(t) for the unit of one robot with itself in the calibrated dynamics)."""
-    value = np.asarray(decay_factor(t - state.psi_time[a, b], state.params), dtype=float)
-    own, fresh = _singleton_self(state, t)
-    return np.where((a == b) & ~np.isnan(own[a]), fresh[a], value)
 
 
 def overall_row(state: ReputationState, rater: str | int, t: float) -> FloatArray:

@@ -11,14 +11,10 @@ For each outcome (rater i, ratee j, S):
    success and the penalty on failure (sign fixed, see :mod:`reputation.calibration`);
    ``calibrated``: γ_ij is the freshness of the pair's information and only its
    reference time moves (t_ij = t, so γ_ij(t) = 1; Characteristics 1-2, no compounding).
-2. DRM[i][j] moves.  ``paper``: by §4.1's +``drm_success`` / −``drm_failure``
-   (+0.01 / −0.05), clamped to [0, 1].  ``calibrated``: eq. 11's reward and penalty act
-   on the history (Characteristic 3) with the steps a = r⁺·k1·``drm_success``,
-   b = r⁻·k2·``drm_failure`` (§4.1's with the default k1 = k2 = r⁺ = r⁻ = 1) taken on
-   the room left to the bound: D += a·(1 − D) on a success, D −= b·D on a failure.
-   The entry never reaches a bound, so no outcome is lost at a clamp, and its expected
-   value tends to pa / (pa + (1 − p)b), increasing in the success rate p
-   (``docs/reputation.md``, "Departures for learning").
+2. DRM[i][j] moves (§4.1: +0.01 / −0.05, clamped to [0, 1]).  ``paper``: by
+   ``drm_success`` / ``drm_failure``; ``calibrated``: by r⁺·k1·``drm_success`` /
+   r⁻·k2·``drm_failure``, where eq. 11's reward and penalty act on the history
+   (Characteristic 3; the same steps with the default k1 = k2 = r⁺ = r⁻ = 1).
    ``calibrated`` also records t as the ratee's own latest outcome (``last[j, j]``),
    from which its self term Θ(j, j) = Ω_j·γ_jj(t) is as fresh as a peer's.
 3. Ψ(D_i, D_j) is reset to the mean DRM over the member pairs of the two units and
@@ -124,10 +120,7 @@ def _pairs_and_groups(
         else:
             ref = state.t0 if np.isnan(last[i, j]) else last[i, j]
             gamma[i, j] = time_calibration(gamma[i, j], t - ref, p, success)  # eq. 11
-        if p.calibrated:  # §4.1's steps on the room left to the bound (eq. 10's DRM)
-            drm[i, j] += up * (1.0 - drm[i, j]) if success else -down * drm[i, j]
-        else:
-            drm[i, j] = min(1.0, max(0.0, drm[i, j] + (up if success else -down)))  # §4.1
+        drm[i, j] = min(1.0, max(0.0, drm[i, j] + (up if success else -down)))  # §4.1
         last[i, j] = t
         if p.calibrated:
             last[j, j] = t  # j's own latest outcome: the reference of γ_jj (queries)

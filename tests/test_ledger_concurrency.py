@@ -68,9 +68,8 @@ def test_two_processes_times_100_rounds_lose_no_update(tmp_path):
         records = ledger.outcomes()
     assert state is not None and state.rounds == 200
     assert sorted(r.round for r in records) == list(range(1, 201))
-    # every success of A → B and every failure of C → D, each one step on the room left
-    assert state.drm[0, 1] == pytest.approx(1 - 0.5 * (1 - STEP) ** 100)
-    assert state.drm[2, 3] == pytest.approx(0.5 * (1 - STEP) ** 100)
+    assert state.drm[0, 1] == pytest.approx(0.5 + 100 * STEP)  # every success of A → B
+    assert state.drm[2, 3] == pytest.approx(0.5 - 100 * STEP)  # every failure of C → D
 
 
 def _hold(path: Path, statement: str, seconds: float) -> subprocess.Popen:

@@ -66,20 +66,16 @@ def test_no_collapse_after_20_successes_40_s_apart(omega, drm):
     state, t = _successes(start, 20)
     value = overall(state, "R1", "R2", t)
     assert value >= 0.5
-    # idle time: the direct term and Ψ weigh less (eq. 6 weighed by freshness), so Γ
-    # moves monotonically to the mean with every freshness at its floor k0 − k3, never
-    # to 0 and never past that mean
+    # idle time: Γ falls towards a positive floor (γ → k0 − k3), never to 0
     later = [overall(state, "R1", "R2", t + d) for d in (1.0, 10.0, 100.0, 1e4, 1e7)]
+    assert all(a >= b for a, b in zip([value, *later], later, strict=False))
     p = state.params
-    f = p.k0 - p.k3
-    theta0 = direct(state, "R1", "R2", t)  # DRM·τ: γ_12 = 1 just after the outcome
-    limit = (p.alpha * f * theta0 + p.beta * state.omega[1] + p.theta * f * state.psi[0, 0]) / (
-        p.alpha * f + p.beta + p.theta * f
+    fresh_floor = p.k0 - p.k3
+    floor = (
+        p.alpha * state.drm[0, 1] * fresh_floor * (direct(state, "R1", "R2", t) / state.drm[0, 1])
+        + p.beta * state.omega[1]
     )
-    path = [value, *later]
-    steps = np.diff(path)
-    assert np.all(steps <= 1e-12) or np.all(steps >= -1e-12)
-    assert later[-1] == pytest.approx(limit, abs=1e-9) and limit > 0.0
+    assert later[-1] >= floor > 0.0
 
 
 def test_no_collapse_figures_beside_the_paper():
@@ -181,12 +177,10 @@ def test_each_outcome_rates_each_pair_once_and_every_actor_at_least_once(case, d
         assert raters, f"nobody rated {m}"
         for a in range(len(names)):
             step = new.drm[a, b] - state.drm[a, b]
-            if a in raters:  # exactly one step, never two
-                d = state.drm[a, b]
-                if p.calibrated:  # on the room left to the bound
-                    expected = d + up * (1.0 - d) if ok else d - down * d
-                else:  # clamped
-                    expected = min(1.0, d + up) if ok else max(0.0, d - down)
+            if a in raters:  # exactly one step (clamped), never two
+                expected = (
+                    min(1.0, state.drm[a, b] + up) if ok else max(0.0, state.drm[a, b] - down)
+                )
                 assert new.drm[a, b] == pytest.approx(expected)
             else:
                 assert step == 0.0
@@ -313,60 +307,3 @@ def test_spearman_is_the_correlation_of_the_ranks(x, data):
     expected = spearmanr(x, y).statistic
     got = spearman(x, y)
     assert (np.isnan(got) and np.isnan(expected)) or got == pytest.approx(expected)
-
-
-@settings(max_examples=100)
-@given(st.floats(0.001, 0.999), st.lists(st.booleans(), min_size=1, max_size=400))
-def test_calibrated_drm_entry_never_reaches_a_bound(start, stream):
-    """Calibrated: §4.1's steps on the room left (D += a·(1 − D), D −= b·D), so from
-    inside (0, 1) no sequence of outcomes reaches a bound (where the clamped steps
-    tied every robot below the neutral success rate 5/6 at 0, and lost the outcomes
-    after); a success never lowers the entry, a failure never raises it."""
-    state = ReputationState.initial(["R1", "R2"], groups=["G", "G"], drm=[[1, start], [start, 1]])
-    t = 0.0
-    for ok in stream:
-        t += 10.0
-        before = state.drm[0, 1]
-        state = observe(state, Outcome("R1", "R2", ok), t)
-        after = state.drm[0, 1]
-        assert 0.0 < after < 1.0
-        assert (after >= before) if ok else (after <= before)
-
-
-def test_calibrated_drm_entry_orders_success_rates():
-    """The expected entry tends to pa / (pa + (1 − p)·b), increasing in p: over 300
-    outcomes each, streams of success rates 0.3 < 0.5 < 0.7 < 0.9 end in that order in
-    their mean entry over 16 seeds (the clamped steps end the first three at 0)."""
-    means = []
-    for p in (0.3, 0.5, 0.7, 0.9):
-        ends = []
-        for seed in range(16):
-            rng = np.random.default_rng(seed)
-            state = ReputationState.initial(["R1", "R2"], groups=["G", "G"])
-            for k, ok in enumerate(rng.random(300) < p):
-                state = observe(state, Outcome("R1", "R2", bool(ok)), 10.0 * (k + 1))
-            ends.append(state.drm[0, 1])
-        means.append(float(np.mean(ends)))
-        a, b = CAL.drm_success, CAL.drm_failure
-        assert means[-1] == pytest.approx(p * a / (p * a + (1 - p) * b), abs=0.06)
-    assert means == sorted(means) and means[0] > 0.0
-
-
-@settings(max_examples=100)
-@given(fleets().flatmap(lambda s: st.tuples(st.just(s), tasks(s, (0, 8)))), st.data())
-def test_calibrated_overall_is_a_mean_of_its_terms(case, data):
-    """Calibrated eq. 6 weighs each term by its freshness: Γ(i, j) lies between the
-    least and the greatest of DRM·τ (its self term for i = j), Ω_j and Ψ at its reset
-    value, whatever the idle time (freshness never lowers a reputation)."""
-    state, history = case
-    state, t = _play(state, history)
-    t += data.draw(st.floats(0.0, 1e6))
-    i, j = data.draw(st.sampled_from(state.robots)), data.draw(st.sampled_from(state.robots))
-    a, b = state.index(i), state.index(j)
-    g = gamma(state, i, j, t)
-    terms = [direct(state, i, j, t) / g, state.omega[b]]
-    ua, ub = state.unit_of[a], state.unit_of[b]
-    alone = a == b and np.sum(state.unit_of == ua) == 1
-    terms.append(state.omega[a] if alone else state.psi[ua, ub])
-    value = overall(state, i, j, t)
-    assert min(terms) - 1e-9 <= value <= max(terms) + 1e-9

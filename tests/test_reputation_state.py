@@ -10,7 +10,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.errors import LtlkitError
-from reputation.calibration import decay_factor
 from reputation.observers import collaboration_outcomes
 from reputation.params import ReputationParams
 from reputation.queries import (
@@ -118,12 +117,6 @@ def test_overall_is_eq_6(state, data):
     gi, gj = state.units[state.unit_of[state.index(i)]], state.units[state.unit_of[state.index(j)]]
     expected = p.alpha * direct(state, i, j, t) + p.beta * individual(state, j)
     expected += p.theta * group(state, gi, gj, t)
-    if p.calibrated:  # eq. 6's weights weighed by the freshness of their terms
-        a, b = state.unit_of[state.index(i)], state.unit_of[state.index(j)]
-        alone = i == j and np.sum(state.unit_of == a) == 1
-        fresh_psi = gamma(state, i, i, t) if alone else decay_factor(t - state.psi_time[a, b], p)
-        weight = p.alpha * gamma(state, i, j, t) + p.beta + p.theta * fresh_psi
-        expected = expected / weight if weight > 0 else 0.0  # no fresh term: 0, as eq. 6
     assert overall(state, i, j, t) == pytest.approx(min(1.0, expected), abs=1e-12)
     assert overall_row(state, i, t)[state.index(j)] == pytest.approx(overall(state, i, j, t))
 
@@ -338,7 +331,7 @@ def test_a_commander_in_its_coalition_is_rated_once_per_pair():
     out = collaboration_outcomes(s, "R2", ("R2", "R3"), False)
     assert [(o.rater, o.ratee) for o in out] == [("R2", "R3"), ("R3", "R2")]
     after = observe_round(s, out, 5.0)
-    assert after.drm[1, 2] == pytest.approx(s.drm[1, 2] * (1.0 - s.params.drm_failure))
+    assert after.drm[1, 2] == pytest.approx(s.drm[1, 2] - s.params.drm_failure)
 
 
 def test_a_solo_commander_is_rated_by_its_successor():
