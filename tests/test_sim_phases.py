@@ -340,3 +340,14 @@ def test_no_module_of_the_executor_imports_the_step_loop_back() -> None:
         } | {alias.name for node in ast.walk(tree) if isinstance(node, ast.Import)
              for alias in node.names}  # fmt: skip
         assert "sim.executor.executor" not in imported, path.name
+
+
+def test_the_docs_table_lists_every_module_of_the_executor() -> None:
+    """docs/simulation.md, "The executor": one row per module of sim/executor/."""
+    text = (EXECUTOR.parent.parent / "docs" / "simulation.md").read_text(encoding="utf-8")
+    section = text.split("## The executor\n", 1)[1].split("\n## ", 1)[0]
+    listed = {
+        line.split("`")[1] for line in section.splitlines() if line.startswith("| `sim/executor/")
+    }
+    modules = {f"sim/executor/{p.name}" for p in EXECUTOR.glob("*.py") if p.name != "__init__.py"}
+    assert listed == modules
