@@ -68,3 +68,11 @@ def test_split_tgba_agrees_with_semantics(parts: tuple[Formula, ...], data: st.D
 @given(_PARTS, st.data())
 def test_split_ba_agrees_with_semantics(parts: tuple[Formula, ...], data: st.DataObject) -> None:
     _check(list(parts), "ba", data)
+
+
+def test_many_gf_are_left_to_the_tableau() -> None:
+    # Thirty parts of two edges each: 2**30 edges on the product's one state.
+    f = nnf(parse(" & ".join(f"GFp{i}" for i in range(30))))
+    sigma = Propositional(f.atoms())
+    assert split.translate_split(f, sigma, "tgba", translate) is None
+    assert len(translate(f).edges) == 31

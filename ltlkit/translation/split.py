@@ -44,6 +44,7 @@ from ltlkit.translation.degeneralize import smallest_degeneralization
 __all__ = [
     "MIN_SPLIT_ATOMS",
     "SIMULATION_EDGES",
+    "MAX_PRODUCT_DEGREE",
     "atom_groups",
     "lift",
     "compose_parts",
@@ -56,6 +57,12 @@ MIN_SPLIT_ATOMS = TABLE_ATOMS + 1
 
 #: A partial product with BDD labels is reduced by simulation only up to this many edges.
 SIMULATION_EDGES = 600
+
+#: No split when a state of the product could have more edges than this (the product of
+#: the parts' largest out-degrees): ``GFp0 & … & GFp29`` would have 2**30 edges on its one
+#: state, where the tableau offers the ``G F`` one at a time (31 edges; see
+#: docs/translator.md, "Many ``G F``").
+MAX_PRODUCT_DEGREE = 4096
 
 
 def atom_groups(f: Formula) -> list[Formula]:
@@ -158,14 +165,21 @@ def translate_split(
 ) -> Automaton | None:
     """The automaton of the NNF formula ``f`` over ``sigma`` from its groups of disjoint
     atoms (:func:`atom_groups`), each translated by ``translate_part`` into a TGBA over
-    its own atoms; ``None`` when ``f`` has one group or too few atoms
-    (:data:`MIN_SPLIT_ATOMS`)."""
+    its own atoms; ``None`` when ``f`` has one group, too few atoms
+    (:data:`MIN_SPLIT_ATOMS`) or parts whose product could have too many edges on a
+    state (:data:`MAX_PRODUCT_DEGREE`)."""
     if len(f.atoms()) < MIN_SPLIT_ATOMS:
         return None
     groups = atom_groups(f)
     if len(groups) == 1:
         return None
-    tgba = compose_parts([translate_part(g) for g in groups], sigma, max_states=max_states)
+    parts = [translate_part(g) for g in groups]
+    degree = 1
+    for part in parts:
+        degree *= max((len(row) for row in part.out), default=1)
+        if degree > MAX_PRODUCT_DEGREE:
+            return None
+    tgba = compose_parts(parts, sigma, max_states=max_states)
     if kind == "tgba":
         return tgba
     return smallest_degeneralization(tgba, _reduce_ba)
