@@ -20,6 +20,12 @@ one function of :data:`SECTIONS`:
   family ltlkit's BA and TGBA state totals beside Spot's, how many formulas have a
   BA above / equal to / below Spot's, how many BAs are deterministic (ltlkit's and
   Spot's), and the formulas with the largest excess over Spot;
+* ``random``: two sets of 1,000 random formulas against Spot 2.12
+  (``bench/spot_random.py``): per set and kind (TGBA, BA) ltlkit's state total
+  beside Spot's, how many formulas are above / equal to / below Spot's, how many
+  more than 2 states above, and the ``--top`` worst formulas with both sizes
+  (``--limit N`` for the first N formulas of each set, ``--dump FILE`` for a table
+  of every formula's sizes);
 * ``labels``: truth-table labels against BDD labels: microseconds per
   operation by number of atoms, the classic families translated in each backend,
   and the times of the issue's many-atom formulas;
@@ -49,6 +55,7 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from spot_random import RANDOM_SETS, read_random  # noqa: E402
 from spot_sizes import Compared, Reference, read_reference  # noqa: E402
 
 from ltlkit.errors import LtlkitError  # noqa: E402
@@ -329,6 +336,54 @@ def section_spot(args: argparse.Namespace) -> None:
     print("(ltlkit/Spot)")
 
 
+def section_random(args: argparse.Namespace) -> None:
+    """Two sets of random formulas against Spot 2.12: totals, above/equal/below, worst."""
+    from ltlkit.ltl.parser import parse
+
+    translate = _translator()
+    dump = open(args.dump, "w", encoding="utf-8") if args.dump else None  # noqa: SIM115
+    print("\n== random formulas against Spot 2.12 (ltl2tgba, ltl2tgba -B)")
+    for name, path in RANDOM_SETS.items():
+        refs = read_random(path)[: args.limit]
+        rows = []
+        started = time.process_time()
+        for ref in refs:
+            formula = parse(ref.formula)
+            tgba = translate(formula, kind="tgba")
+            ba = translate(formula, kind="ba")
+            rows.append((ref, tgba.num_states, ba.num_states))  # type: ignore[attr-defined]
+            if dump:
+                dump.write(
+                    f"{name}\t{ref.formula}\t{rows[-1][1]}\t{ref.tgba_states}\t"
+                    f"{rows[-1][2]}\t{ref.ba_states}\n"
+                )
+        cpu = time.process_time() - started
+        print(f"\n{name}: {len(rows)} formulas ({path.name}), {cpu:.1f} s CPU")
+        head = (f"{'kind':<5} {'ltlkit':>7} {'Spot':>7} {'above':>6} {'equal':>6} "
+                f"{'below':>6} {'>+2':>5}")
+        print(head)
+        print("-" * len(head))
+        for kind, col in (("TGBA", 1), ("BA", 2)):
+            diff = [r[col] - (r[0].tgba_states if col == 1 else r[0].ba_states) for r in rows]
+            mine = sum(r[col] for r in rows)
+            print(
+                f"{kind:<5} {mine:>7,} {mine - sum(diff):>7,} {sum(d > 0 for d in diff):>6} "
+                f"{sum(d == 0 for d in diff):>6} {sum(d < 0 for d in diff):>6} "
+                f"{sum(d > 2 for d in diff):>5}"
+            )
+        worst = sorted(
+            rows, key=lambda r: (-(r[1] - r[0].tgba_states), -(r[2] - r[0].ba_states))
+        )[: args.top]
+        print(f"{len(worst)} worst formulas (TGBA states, then BA states; ltlkit/Spot)")
+        for ref, tgba_states, ba_states in worst:
+            print(
+                f"  TGBA {tgba_states:>3}/{ref.tgba_states:<3} BA {ba_states:>3}/"
+                f"{ref.ba_states:<3} {_short(ref.formula, args.width + 40)}"
+            )
+    if dump:
+        dump.close()
+
+
 def section_tables(args: argparse.Namespace) -> None:
     """Per-formula sizes and translation times of every family, and the time targets."""
     translate = _translator()
@@ -474,6 +529,7 @@ def section_atoms(args: argparse.Namespace) -> None:
 #: The sections of the report, in the order they are printed.
 SECTIONS: dict[str, Callable[[argparse.Namespace], None]] = {
     "spot": section_spot,
+    "random": section_random,
     "startup": section_startup,
     "tables": section_tables,
     "labels": section_labels,
@@ -501,6 +557,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--width", type=int, default=44, help="formula column width")
     parser.add_argument("--top", type=int, default=10,
                         help="how many of the largest excesses over Spot to list (default 10)")
+    parser.add_argument("--limit", type=int, default=None,
+                        help="random: only the first N formulas of each set")
+    parser.add_argument("--dump", default=None,
+                        help="random: write every formula's sizes (TSV) to this file")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     for name in args.section or SECTIONS:
