@@ -43,15 +43,16 @@ def run(robots: int = 100, turns: int = 2, dt: float = 0.05, seed: int = 0) -> d
     t0 = time.perf_counter()
     plans = plan(mission)
     planned = time.perf_counter() - t0
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     result = simulate_plan(mission, plans, NavSettings(dt=dt, turns=turns), seed=seed)
-    wall = time.perf_counter() - t1
+    wall, cpu = time.perf_counter() - t1, time.process_time() - c1
     t2 = time.perf_counter()
     result = replace(result, verdict=monitor(mission, result))
     checked = time.perf_counter() - t2
     return {
         "seed": seed, "robots": robots, "turns": turns, "dt": dt, "plan_s": planned,
         "simulated_s": result.end_time, "wall_s": wall, "real_time": result.end_time / wall,
+        "cpu_s": cpu, "real_time_cpu": result.end_time / cpu,
         "steps": result.steps, "steps_per_s": result.steps / wall,
         "contacts": result.contacts, "yields": sum(r.count("yield") for r in result.robots),
         "closest_mm": result.min_gap * 1000, "completed": result.completed,

@@ -1,10 +1,12 @@
 """Benchmark: simulated seconds per wall-clock second of ``sim.simulate``.
 
-Two missions: the paper's scenario (b) (``specs/seven_robots.toml``: seven robots,
+Three missions: the paper's scenario (b) (``specs/seven_robots.toml``: seven robots,
 14 boxes; target ≥ 1000× real time) and a generated one of 100 robots and 1,000
 boxes (target ≥ 500×; seeded: thrust 3-6 N, speed 0.3-0.7 m/s, reliability 0.5-0.95 with the
 initial reputation equal to it, one group, boxes needing 1-5 N moved 5-20 m, boxes
-needing more than one robot's thrust left to coalitions).  Each method runs on a few
+needing more than one robot's thrust left to coalitions), and 100 robots executing
+their plans on a 1,000-region grid (``bench/navigation.py``'s fleet, target ≥ 100×).
+Each method runs on a few
 seeds; the figure is the simulated time the run covered (``end_time``: its completion,
 or the time limit for a run that did not complete) divided by the wall time of the
 call, and by the CPU time this process spent in it (the one-core figure when other
@@ -14,7 +16,7 @@ wall figure below the CPU figure can be read.  Then the runs of (b) go through
 ``ltlkit.parallel.run_many`` with 1 and with K local workers, to show what the pool
 gains.  It prints tables; it never asserts.
 Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]
-[--sections b,large,pool]`` (``--sections large``: only the generated mission).
+[--sections b,large,nav,pool]`` (``--sections large``: only the generated mission).
 """
 
 from __future__ import annotations
@@ -40,6 +42,25 @@ from sim.experiments.paper import RunParams, run_one  # noqa: E402
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 TARGET = 1000.0
 TARGET_LARGE = 500.0
+TARGET_NAV = 100.0
+
+
+def navigation_row(robots: int, seed: int) -> str:
+    """The navigation fleet's row, from ``bench/navigation.py``'s ``run``."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bench_navigation", _HERE / "navigation.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    r = module.run(robots=robots, seed=seed)
+    met = "yes" if r["real_time_cpu"] >= TARGET_NAV else "NO"
+    label = f"{robots} robots, 1,000 regions"
+    return (
+        f"{label:<28} {'plans':<13} {1:>4} {r['simulated_s']:>10.1f} {r['wall_s']:>9.2f} "
+        f"{r['real_time']:>9.0f}× {r['real_time_cpu']:>9.0f}×  {met} (≥ {TARGET_NAV:.0f}×; "
+        f"completed {r['completed']}, accepted {r['accepted']})"
+    )
 
 
 def large_mission(robots: int, boxes: int, seed: int) -> Mission:
@@ -139,9 +160,9 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--sections",
-        default="b,large,pool",
-        help="what to time: b (scenario (b)), large (the generated mission), pool "
-        "(run_many on (b)); default all three",
+        default="b,large,nav,pool",
+        help="what to time: b (scenario (b)), large (the generated mission), nav (100 "
+        "robots executing their plans), pool (run_many on (b)); default all four",
     )
     args = parser.parse_args()
     sections = {x.strip() for x in args.sections.split(",") if x.strip()}
@@ -170,6 +191,8 @@ def main() -> None:
         for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
             timed = time_runs(large, method, large_seeds)
             print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
+    if "nav" in sections:
+        print(navigation_row(args.robots, args.seed))
     print(machine("after"))
     if "pool" not in sections:
         return
