@@ -4,7 +4,7 @@ A label of a Boolean formula holds exactly the letters (valuations) where the
 formula is true; both backends must agree with that definition and with each
 other on every operation, and print the same covers.  The translator is then
 checked with the BDD backend forced (the self-check of :mod:`tests.crosscheck`), and
-on the three formulas of the issue, far beyond what truth tables can hold.
+on three formulas of 30 and 500 atoms, far beyond what truth tables can hold.
 """
 
 from __future__ import annotations
@@ -138,7 +138,7 @@ def test_both_backends_give_the_same_automaton(text: str) -> None:
         assert to_hoa(t) == to_hoa(b)
 
 
-# The three formulas of the issue ---------------------------------------------------
+# Three formulas of 30 and 500 atoms ------------------------------------------------
 
 GF30 = " & ".join(f"GFp{i}" for i in range(30))
 OR30 = " | ".join(f"p{i}" for i in range(30))
@@ -162,7 +162,7 @@ def _words(sigma: Alphabet, rng: random.Random, f: Formula) -> list[Lasso]:
 
 @pytest.mark.parametrize("text", [GF30, OR30, AND500])
 @pytest.mark.parametrize("kind", ["tgba", "ba"])
-def test_the_issue_formulas_translate_to_their_language(text: str, kind: str) -> None:
+def test_the_many_atom_formulas_translate_to_their_language(text: str, kind: str) -> None:
     f = parse(text)
     aut = translate(f, kind=kind)  # type: ignore[arg-type]
     sigma = aut.alphabet
@@ -180,7 +180,7 @@ def test_the_issue_formulas_translate_to_their_language(text: str, kind: str) ->
     assert lasso is not None and satisfies(f, lasso, sigma)
 
 
-def test_the_issue_formulas_have_small_automata() -> None:
+def test_the_many_atom_formulas_have_small_automata() -> None:
     gf = translate(GF30)
     assert (gf.num_states, len(gf.edges), gf.num_sets) == (1, 31, 30)
     assert translate(GF30, kind="ba").num_states == 31
@@ -202,12 +202,13 @@ def test_gf30_and_its_negation_share_no_word() -> None:
     [("tgba", "hoa"), ("tgba", "dot"), ("tgba", "text"), ("ba", "hoa"), ("ba", "never"),
      ("ba", "dot"), ("ba", "stats")],
 )
-def test_the_issue_formulas_through_the_command_line(
+def test_the_many_atom_formulas_through_the_command_line(
     text: str, kind: str, fmt: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
     from ltlkit.cli import main
 
-    assert main(["translate", text, "--type", kind, "--format", fmt]) == 0
+    output = ["--stats"] if fmt == "stats" else ["--format", fmt]
+    assert main(["translate", text, "--type", kind, *output]) == 0
     out, err = capsys.readouterr()
     assert out and not err
     if fmt == "hoa":
