@@ -25,7 +25,6 @@ import math
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
-from ltlkit.automata.alphabet import bits
 from ltlkit.automata.automaton import Automaton
 from ltlkit.errors import LimitError
 from ltlkit.planning.workspace import Workspace
@@ -69,7 +68,7 @@ def transitions(aut: Automaton) -> tuple[dict[str, int], ...]:
     names = aut.alphabet.names
     delta: list[dict[str, int]] = [{} for _ in range(aut.num_states)]
     for e in aut.edges:
-        for b in bits(e.label):
+        for b in aut.alphabet.letters_of(e.label):
             delta[e.src][names[b]] = e.dst
     return tuple(delta)
 

@@ -30,7 +30,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ltlkit.automata.alphabet import Events
-from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.ltl.formula import And, Formula, Op
 from ltlkit.planning.bindings import Bindings
 from ltlkit.planning.foreign_events import ignores_foreign_events
@@ -95,15 +95,23 @@ def connected_groups(
 def strip_event(aut: Automaton, event: str) -> Automaton | None:
     """``aut`` without ``event`` (the last event of its alphabet) when that event
     loops on every state; None otherwise."""
-    names = aut.alphabet.names
+    sigma, names = aut.alphabet, aut.alphabet.names
     k = names.index(event)
     assert k == len(names) - 1
-    bit = 1 << k
-    loops = {e.src for e in aut.edges if e.label & bit and e.dst == e.src}
-    if len(loops) < aut.num_states or any(e.label & bit and e.dst != e.src for e in aut.edges):
+    loops = {e.src for e in aut.edges if sigma.contains(e.label, k) and e.dst == e.src}
+    if len(loops) < aut.num_states or any(
+        sigma.contains(e.label, k) and e.dst != e.src for e in aut.edges
+    ):
         return None
-    edges = tuple(e._replace(label=e.label & ~bit) for e in aut.edges if e.label & ~bit)
-    return aut.replace(alphabet=Events(names[:k]), edges=edges)
+    return aut.replace(alphabet=Events(names[:k]), edges=_without(aut, k))
+
+
+def _without(aut: Automaton, k: int) -> tuple[Edge, ...]:
+    """The edges of ``aut`` without event ``k`` (the last), those left with none dropped."""
+    sigma = aut.alphabet
+    rest = sigma.negate(sigma.algebra.atoms[k])
+    edges = (e._replace(label=sigma.conj(e.label, rest)) for e in aut.edges)
+    return tuple(e for e in edges if not sigma.is_false(e.label))
 
 
 def idle_closure(aut: Automaton, event: str) -> Automaton:
@@ -112,8 +120,7 @@ def idle_closure(aut: Automaton, event: str) -> Automaton:
     when it is accepted followed by nothing but ``event``."""
     names = aut.alphabet.names
     k = names.index(event)
-    bit = 1 << k
-    idle = {e.src: e.dst for e in aut.edges if e.label & bit}
+    idle = {e.src: e.dst for e in aut.edges if aut.alphabet.contains(e.label, k)}
     marks = []
     for q in range(aut.num_states):
         seen: set[int] = set()
@@ -122,8 +129,7 @@ def idle_closure(aut: Automaton, event: str) -> Automaton:
             seen.add(x)
             x = idle.get(x)
         marks.append(int(x is not None and bool(aut.state_marks[x] & 1)))
-    edges = tuple(e._replace(label=e.label & ~bit) for e in aut.edges if e.label & ~bit)
-    return aut.replace(alphabet=Events(names[:k]), edges=edges, state_marks=tuple(marks))
+    return aut.replace(alphabet=Events(names[:k]), edges=_without(aut, k), state_marks=tuple(marks))
 
 
 def _fresh(events: Sequence[str]) -> str:

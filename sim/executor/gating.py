@@ -82,11 +82,8 @@ class Gate:
             delta: dict[tuple[int, str], int] = {}
             names = automaton.alphabet.names
             for e in automaton.edges:
-                label = e.label
-                while label:
-                    bit = label & -label
-                    delta[(e.src, names[bit.bit_length() - 1])] = e.dst
-                    label ^= bit
+                for letter in automaton.alphabet.letters_of(e.label):
+                    delta[(e.src, names[letter])] = e.dst
             local = _Local(
                 index[name], name, automaton, tuple(events), delta, automaton.initial[0]
             )

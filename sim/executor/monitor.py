@@ -140,11 +140,8 @@ class TraceMonitor:
         self.delta: dict[tuple[int, str], int] = {}
         names = automaton.alphabet.names
         for e in automaton.edges:
-            label = e.label
-            while label:
-                bit = label & -label
-                self.delta[(e.src, names[bit.bit_length() - 1])] = e.dst
-                label ^= bit
+            for letter in automaton.alphabet.letters_of(e.label):
+                self.delta[(e.src, names[letter])] = e.dst
         self._names = names
         self._index = index
         self.state = automaton.initial[0]
