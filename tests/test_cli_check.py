@@ -90,7 +90,8 @@ def test_bad_task_files_are_clear_errors(tmp_path: Path, capsys) -> None:  # typ
 
 
 def test_draw_a_task_highlights_the_witness(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    code, out, _ = run(capsys, "draw", str(SPECS / "exclusive_push.toml"), "--output-dir", str(tmp_path))
+    spec = str(SPECS / "exclusive_push.toml")
+    code, out, _ = run(capsys, "draw", spec, "--output-dir", str(tmp_path))
     assert code == 0 and "NOT decomposable" in out
     names = sorted(p.name for p in tmp_path.glob("*.dot"))
     assert names == ["exclusive_push-P1.dot", "exclusive_push-P2.dot",

@@ -69,7 +69,8 @@ start = "r2c3"
 @pytest.mark.parametrize("failures", [False, True])
 def test_two_robots_patrol_as_two_groups_and_are_accepted(failures: bool) -> None:
     for seed in range(3 if failures else 1):
-        plans, result = run_mission(parse_mission(TWO_PATROLS), seed=seed, turns=2, failures=failures)
+        mission = parse_mission(TWO_PATROLS)
+        plans, result = run_mission(mission, seed=seed, turns=2, failures=failures)
         assert sorted(plans.extra["groups"]) == [("R1",), ("R2",)]
         assert result.completed and result.accepted, (seed, result.reason, result.verdict)
         assert result.robot("R1").turns == 2 and result.robot("R2").turns == 2

@@ -1,4 +1,4 @@
-"""sim.experiments.paper, sim.experiments.tables, sim.experiments.plots: the paper's scenarios and their machinery,
+"""sim.experiments.paper, .tables, .plots: the paper's scenarios and their machinery,
 run with a stand-in job; the real simulator only where it is installed."""
 
 from __future__ import annotations

@@ -15,7 +15,6 @@ from ltlkit.cli import main
 from ltlkit.errors import LtlkitError
 from ltlkit.spec import load_mission
 from reputation.ranking import spearman
-from sim.experiments.paper import build_mission, unrelated_reliabilities
 from sim.experiments.learning import (
     LEARNING_METHODS,
     ROUND_STRIDE,
@@ -24,7 +23,13 @@ from sim.experiments.learning import (
     run_learning,
     run_learning_one,
 )
-from sim.experiments.learning_report import format_learning, learning_dict, plot_learning, recommendation
+from sim.experiments.learning_report import (
+    format_learning,
+    learning_dict,
+    plot_learning,
+    recommendation,
+)
+from sim.experiments.paper import build_mission, unrelated_reliabilities
 
 SPECS = Path(__file__).resolve().parent.parent / "specs"
 LEARNING = SPECS / "learning.toml"

@@ -5,8 +5,9 @@ Dask cluster (``--scheduler``), and prints our mean completion times with 95 %
 intervals; ``--experiment b|c`` runs the seed paper's §4.1 or §4.2 protocol and
 prints our figures beside the paper's; ``--experiment learning --rounds R`` runs the
 fair test of the paper's claim (docs/simulation.md, "The learning experiment").  The
-work is done by :mod:`sim.experiments.paper`, :mod:`sim.experiments.tables`, :mod:`sim.experiments.plots`,
-:mod:`sim.experiments.learning` and :mod:`sim.experiments.learning_report`.
+work is done by :mod:`sim.experiments.paper`, :mod:`sim.experiments.tables`,
+:mod:`sim.experiments.plots`, :mod:`sim.experiments.learning` and
+:mod:`sim.experiments.learning_report`.
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ events only).  :func:`ignores_foreign_events` then asks the translator whether
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import lru_cache
+from functools import cache
 
 from ltlkit.automata.alphabet import Events
 from ltlkit.ltl.formula import (
@@ -48,7 +48,7 @@ def relativise(f: Formula, other: str) -> Formula:
     tau = ap(other)
     own = Not(tau)
 
-    @lru_cache(maxsize=None)
+    @cache
     def rho(g: Formula) -> Formula:
         op = g.op
         if op in (Op.TRUE, Op.FALSE, Op.AP):

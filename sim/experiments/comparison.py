@@ -15,7 +15,13 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from sim.experiments.stats import Improvement, Interval, improvement_over_second_best, mean_ci, trimmed_mean
+from sim.experiments.stats import (
+    Improvement,
+    Interval,
+    improvement_over_second_best,
+    mean_ci,
+    trimmed_mean,
+)
 
 __all__ = ["RunRecord", "MethodRuns", "Comparison"]
 
