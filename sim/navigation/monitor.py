@@ -75,29 +75,42 @@ def _dead_end(formula: Formula, walk: Sequence[tuple[float, str]], letter) -> st
     return ""
 
 
+def _read(
+    label: str, aut, trace: Sequence[tuple[float, str]]  # type: ignore[no-untyped-def]
+) -> tuple[list[int], str]:
+    """The states the deterministic event automaton ``aut`` passes reading the events of
+    ``trace`` it knows (the initial state first), and a rejection line ("" if none)
+    naming the event without a move, its time and the state."""
+    from ltlkit.planning.event_search import transitions
+
+    delta = transitions(aut)
+    known = set(aut.alphabet.names)
+    seen = [aut.initial[0]]
+    for t, e in trace:
+        if e not in known:
+            continue
+        nxt = delta[seen[-1]].get(e)
+        if nxt is None:
+            return seen, (f"{label}: REJECTED: {e} at {t:.2f} s has no transition from "
+                          f"state {_name(aut, seen[-1])}")
+        seen.append(nxt)
+    return seen, ""
+
+
 def check_events(
     label: str, aut, trace: Sequence[tuple[float, str]]  # type: ignore[no-untyped-def]
 ) -> tuple[bool, str]:
     """Does the deterministic event automaton ``aut`` read the events of ``trace`` it
     knows into a marked state?  With a line naming, on a rejection, the event, its
     time and the state."""
-    from ltlkit.planning.event_search import transitions
-
-    delta = transitions(aut)
-    known = set(aut.alphabet.names)
-    q = aut.initial[0]
-    count = 0
-    for t, e in trace:
-        if e not in known:
-            continue
-        nxt = delta[q].get(e)
-        if nxt is None:
-            return False, (f"{label}: REJECTED: {e} at {t:.2f} s has no transition from "
-                           f"state {_name(aut, q)}")
-        q, count = nxt, count + 1
+    seen, rejected = _read(label, aut, trace)
+    if rejected:
+        return False, rejected
+    q = seen[-1]
     if not aut.state_marks[q] & 1:
         return False, f"{label}: REJECTED: the trace ends in state {_name(aut, q)}, not marked"
-    return True, f"{label}: accepted ({count} events, ends in marked state {_name(aut, q)})"
+    return True, (f"{label}: accepted ({len(seen) - 1} events, ends in marked state "
+                  f"{_name(aut, q)})")
 
 
 def check_recurrence(
@@ -107,21 +120,10 @@ def check_recurrence(
     ``u · v^ω`` accepted: it ends in an accepting state it was in before, ``v`` the
     events since then?  With a line naming, on a rejection, the event, its time and
     the state, or the state the trace ended in."""
-    from ltlkit.planning.event_search import transitions
-
-    delta = transitions(aut)
-    known = set(aut.alphabet.names)
-    q = aut.initial[0]
-    seen = [q]
-    for t, e in trace:
-        if e not in known:
-            continue
-        nxt = delta[q].get(e)
-        if nxt is None:
-            return False, (f"{label}: REJECTED: {e} at {t:.2f} s has no transition from "
-                           f"state {_name(aut, q)}")
-        q = nxt
-        seen.append(q)
+    seen, rejected = _read(label, aut, trace)
+    if rejected:
+        return False, rejected
+    q = seen[-1]
     if not aut.state_marks[q] & 1 or q not in seen[:-1]:
         return False, (f"{label}: REJECTED: the trace ends in state {_name(aut, q)}, not an "
                        "accepting state it was in before (no cycle through an accepting state)")
