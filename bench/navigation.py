@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from ltlkit.planning.mission import plan  # noqa: E402
 from ltlkit.spec import parse_mission  # noqa: E402
-from reputation.report import format_table  # noqa: E402
+from reputation.text_table import format_table  # noqa: E402
 from sim.navigation.examples import grid_fleet  # noqa: E402
 from sim.navigation.executor import simulate_plan  # noqa: E402
 from sim.navigation.monitor import monitor  # noqa: E402

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from reputation.report import format_table
+from reputation.text_table import format_table
 from sim.executor.monitor import MonitorVerdict, TraceVerdict
 from sim.executor.result import SimulationResult
 

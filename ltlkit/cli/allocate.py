@@ -78,7 +78,7 @@ def plan_json(plan: Plan) -> dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from reputation.report import allocate_spec, format_plan
+    from reputation.verbs import allocate_spec, format_plan
 
     report = allocate_spec(
         args.spec, args.method, db=args.db, seed=args.seed, create=args.create_db

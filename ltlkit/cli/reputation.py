@@ -91,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     from ltlkit.spec import load_mission
     from reputation.plot import plot_attenuation
     from reputation.ranking import learned_ranking
-    from reputation.report import (
+    from reputation.verbs import (
         format_ranking,
         format_state,
         hidden_reliabilities,

@@ -164,7 +164,7 @@ def _run(args: argparse.Namespace) -> int:
 
     if (status := run_planning_mission(args, "run")) is not None:
         return status
-    from reputation.report import format_plan
+    from reputation.verbs import format_plan
     from sim.pipeline import run_mission
     from sim.report import format_summary, format_trace, result_dict
 

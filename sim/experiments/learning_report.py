@@ -1,7 +1,7 @@
 """Tables and learning curves of the experiment ``learning`` (:mod:`sim.experiments.learning`).
 
 docs/simulation.md, "The learning experiment".  Text tables use
-:func:`reputation.report.format_table`; the curves are drawn on matplotlib's Agg
+:func:`reputation.text_table.format_table`; the curves are drawn on matplotlib's Agg
 canvas (no pyplot, no global state), one panel per measure, each method's mean over
 runs with its 95 % interval as a band.
 """
@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ltlkit.errors import LtlkitError
-from reputation.report import format_table
+from reputation.text_table import format_table
 from sim.experiments.learning import LAST_ROUNDS, LearningResult, MethodCurve
 from sim.experiments.stats import Interval, mean_ci
 

@@ -14,7 +14,7 @@ import math
 from collections.abc import Iterable
 from typing import Any
 
-from reputation.report import format_table
+from reputation.text_table import format_table
 from sim.experiments.comparison import Comparison, MethodRuns
 from sim.experiments.paper import PAPER_NAMES
 from sim.experiments.stats import Interval, relative_improvement, second_best

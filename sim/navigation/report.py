@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from reputation.report import format_table
+from reputation.text_table import format_table
 from sim.navigation.result import NavigationResult
 
 __all__ = ["format_summary", "format_trace", "format_verdict", "result_dict"]

@@ -27,6 +27,7 @@ from reputation.ledger import Ledger, default_ledger_path, ledger_exists
 from reputation.queries import group_matrix
 from reputation.ranking import Ranking
 from reputation.state import ReputationState
+from reputation.text_table import format_table
 
 __all__ = [
     "AllocationReport",
@@ -34,7 +35,6 @@ __all__ = [
     "reputation_spec",
     "format_plan",
     "format_state",
-    "format_table",
     "format_ranking",
     "hidden_reliabilities",
 ]
@@ -138,21 +138,6 @@ def format_ranking(ranking: Ranking, dynamics: str) -> str:
     if ranking.rho is not None:
         text += f"\nSpearman ρ(mean Γ, hidden reliability) = {ranking.rho:.3f}"
     return text
-
-
-def format_table(header: Sequence[str], rows: Sequence[Sequence[str]], *, left: int = 1) -> str:
-    """Columns padded to their widest cell; the first ``left`` left-aligned, the rest right."""
-    widths = [max(len(str(c)) for c in col) for col in zip(header, *rows, strict=True)]
-
-    def line(cells: Sequence[str]) -> str:
-        parts = [
-            str(c).ljust(w) if i < left else str(c).rjust(w)
-            for i, (c, w) in enumerate(zip(cells, widths, strict=True))
-        ]
-        return "  ".join(parts).rstrip()
-
-    rule = "  ".join("-" * w for w in widths)
-    return "\n".join([line(header), rule, *(line(r) for r in rows)])
 
 
 def format_plan(plan: Plan) -> str:
