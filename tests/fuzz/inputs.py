@@ -1,7 +1,7 @@
 """Inputs for the fuzz suite and ``bench/fuzz.py``: hypothesis strategies per input
 kind, the command that reads each, and the contract every answer must keep.
 
-The contract (README, issue 12): exit status 0, 1 or 2 and never 3 or an
+The contract (docs/cli.md): exit status 0, 1 or 2 and never 3 or an
 exception; bad input (2) is an ``error:`` paragraph that names the file or the
 command line, with no traceback.  Each kind is mostly near-valid text (a good
 input, then cut, spliced or given odd values) so that the checks past the parser

@@ -1,4 +1,4 @@
-"""The fuzz suite (issue 12, point 7): the real command line on generated input.
+"""The fuzz suite: the real command line on generated input.
 
 Every kind of input the command line reads (formulas, HOA files, TOML specs, JSON
 tasks, ``[simulation]`` tables) is generated near-valid, and every answer must keep
