@@ -9,7 +9,21 @@ from hypothesis import strategies as st
 
 from ltlkit.errors import LtlkitError
 from reputation.allocators import METHODS, Problem, Robot, Task, make_allocator
-from reputation.allocators.tail import fluid_end, posterior, posterior_mean, thompson_draw
+from reputation.allocators import tail as tail_module
+from reputation.allocators.coalition import (
+    GrowingCoalitions,
+    _greedy,
+    _greedy_plain,
+    minimal_coalition,
+)
+from reputation.allocators.tail import (
+    fluid_end,
+    place_team,
+    place_team_plain,
+    posterior,
+    posterior_mean,
+    thompson_draw,
+)
 from reputation.state import ReputationState
 from reputation.update import Outcome, observe_round
 
@@ -157,3 +171,97 @@ def test_a_coalition_waits_for_a_reliable_pair_when_it_pays():
             Problem(tasks=(task,), robots=fleet, window=30.0, time=state.clock), state
         )
         assert plan.assignments[0].robots == ("R1", "R2"), method
+
+
+# ------------------------------------------------- the fast coalition search
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.lists(st.sampled_from([0.5, 1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0]), min_size=1, max_size=40),
+    st.floats(0.5, 30.0),
+    st.sampled_from([0, 3, 10, 100]),
+    st.data(),
+)
+def test_growing_coalitions_answer_as_minimal_coalition(thrust, need, limit, data):
+    """Robots join in a random order; after each batch :class:`GrowingCoalitions` gives
+    what :func:`minimal_coalition` gives over the joined robots (ties in thrust and score
+    included: both come from small sets)."""
+    n = len(thrust)
+    score = data.draw(
+        st.lists(st.sampled_from([-2.0, -1.0, -0.5, -0.1, 0.0]), min_size=n, max_size=n)
+    )
+    joining = data.draw(st.permutations(range(n)))
+    cuts = sorted(data.draw(st.lists(st.integers(0, n), max_size=6)))
+    pool = GrowingCoalitions(thrust, score, exact_limit=limit)
+    eligible = np.zeros(n, dtype=bool)
+    done = 0
+    for cut in [*cuts, n]:
+        batch = list(joining[done:cut])
+        if batch:
+            pool.add(batch)
+            eligible[batch] = True
+            done = cut
+        expected = minimal_coalition(thrust, need, score, eligible, exact_limit=limit)
+        assert pool.best(need) == expected
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.floats(0.5, 6.0), min_size=3, max_size=60), st.floats(3.0, 25.0), st.data())
+def test_the_array_greedy_fill_chooses_as_the_loop(th, need, data):
+    """Over the eligible robots and at the minimal size, as :func:`minimal_coalition`
+    calls it."""
+    score = data.draw(st.lists(st.floats(-3.0, 0.0), min_size=len(th), max_size=len(th)))
+    th_a, sc_a = np.array(th), np.array(score)
+    idx = np.flatnonzero(data.draw(st.lists(st.booleans(), min_size=len(th), max_size=len(th))))
+    reach = np.flatnonzero(np.cumsum(np.sort(th_a[idx])[::-1]) > need)
+    if reach.size == 0 or reach[0] == 0:
+        return  # no coalition, or one robot alone: the greedy fill is not asked
+    size = int(reach[0]) + 1
+    assert _greedy(th_a, sc_a, idx, need, size) == _greedy_plain(th_a, sc_a, idx, need, size)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.sampled_from(NEW), st.integers(0, 2**31 - 1))
+def test_the_fast_coalition_search_plans_as_the_plain_one(method, seed):
+    """Random fleets of 20-60 robots (more pairs than :data:`EXACT_TEAMS`, so the greedy
+    fill is used too) and 30 tasks, a fifth of them for a coalition, with some history in
+    the state: the whole plan is the same with :func:`place_team` and with
+    :func:`place_team_plain`."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(20, 61))
+    names = [f"R{i}" for i in range(n)]
+    fleet = tuple(
+        Robot(
+            name=names[i],
+            thrust=float(rng.choice([1.0, 2.0, 3.0, 4.5, 6.0])),
+            speed=float(rng.uniform(0.2, 1.0)),
+            available=float(rng.choice([0.0, 0.0, 10.0, 25.0, rng.uniform(0, 60)])),
+            reliability=float(rng.uniform(0.3, 0.95)),
+        )
+        for i in range(n)
+    )
+    needs = rng.uniform(0.5, 5.5, 30)
+    heavy = rng.random(30) < 0.2
+    needs[heavy] = rng.uniform(6.5, 14.0, int(heavy.sum()))
+    tasks = tuple(
+        Task(name=f"T{k}", need=float(nd), distance=float(d))
+        for k, (nd, d) in enumerate(zip(needs, rng.uniform(1, 20, 30), strict=True))
+    )
+    state = ReputationState.initial(names)
+    pairs = rng.integers(0, n, (60, 2))
+    outcomes = [
+        Outcome(names[a], names[b], bool(ok))
+        for (a, b), ok in zip(pairs, rng.random(60) < 0.7, strict=True)
+        if a != b
+    ]
+    state = observe_round(state, outcomes, 10.0)
+    problem = Problem(tasks=tasks, robots=fleet, window=30.0, time=state.clock)
+    fast = make_allocator(method, interval=30.0).allocate(problem, state, seed=seed)
+    try:
+        tail_module.place_team = place_team_plain
+        plain = make_allocator(method, interval=30.0).allocate(problem, state, seed=seed)
+    finally:
+        tail_module.place_team = place_team
+    assert any(a.is_coalition for a in plain.assignments) or not heavy.any()
+    assert fast == plain

@@ -21,8 +21,9 @@ every robot working at its expected rate of successes r_j (d̄_j its mean durati
 over the tasks).  The failure term is 0 for a task that ends early enough for a
 retry (R + d) before M, and grows to (1 − p_j)·(R + d_j) in the tail, so the last
 tasks go to the reliable robots and the first ones to whoever ends them first.  A
-task no robot moves alone goes to a minimal coalition of the robots free earliest
-with the highest product of their p (the mean of log p, :mod:`.schedule`).
+task no robot moves alone goes to the minimal coalition T of least expected
+completion s_T + d_T + (1/P_T − 1)·(R + d_T), P_T the product of its members' p
+(:func:`place_team`).
 
 The methods differ only in p:
 
@@ -41,6 +42,7 @@ Nothing here is tuned: R is the problem's window (Table 2's 30 s) as in
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -50,7 +52,7 @@ from numpy.typing import NDArray
 from ltlkit.errors import LtlkitError
 from reputation.allocators.base import Plan, Problem
 from reputation.allocators.by_reputation import fleet_index
-from reputation.allocators.coalition import minimal_coalition
+from reputation.allocators.coalition import GrowingCoalitions, minimal_coalition
 from reputation.allocators.expected import (
     P_FLOOR,
     oracle_success,
@@ -66,6 +68,8 @@ __all__ = [
     "posterior_mean",
     "thompson_draw",
     "fluid_end",
+    "place_team",
+    "place_team_plain",
     "TailRuleAllocator",
     "ThompsonAllocator",
     "ClairvoyantAllocator",
@@ -142,9 +146,19 @@ class TailAllocator:
         schedule = Schedule(problem)
         end = fluid_end(problem, p, schedule.free)
 
+        fail = 1.0 - p
+        late = np.empty_like(p)
+
         def cost(start: FloatArray, release: float, duration: FloatArray) -> FloatArray:
             finish = start + duration
-            return finish + (1.0 - p) * np.maximum(0.0, finish + delay + duration - end)
+            # finish + (1 − p)·max(0, finish + R + d − M), the same operations in place
+            out = np.add(finish, delay, out=late)
+            out += duration
+            out -= end
+            np.maximum(out, 0.0, out=out)
+            out *= fail
+            out += finish
+            return out
 
         return place_each(
             problem,
@@ -169,7 +183,25 @@ def place_team(schedule: Schedule, k: int, p: FloatArray, delay: float, release:
     among the robots free by s (:func:`minimal_coalition`, by the mean of log p),
     re-sought only when a robot of higher p than the current best team's weakest
     member joins, until s + d alone exceeds the best cost found (every pair compared
-    up to :data:`EXACT_TEAMS` of them)."""
+    up to :data:`EXACT_TEAMS` of them).  The robots free by s only grow with s, so the
+    search keeps them in a :class:`~.coalition.GrowingCoalitions`, which gives
+    :func:`minimal_coalition`'s answers without recomputing them over the fleet at
+    every s; :func:`place_team_plain` is the same search with
+    :func:`minimal_coalition` called at each s (the reference, same plans)."""
+    _place_team(schedule, k, p, delay, release, growing=True)
+
+
+def place_team_plain(
+    schedule: Schedule, k: int, p: FloatArray, delay: float, release: float
+) -> None:
+    """:func:`place_team` with :func:`minimal_coalition` over the robots free by s at
+    each s (the reference the fast search is tested against)."""
+    _place_team(schedule, k, p, delay, release, growing=False)
+
+
+def _place_team(
+    schedule: Schedule, k: int, p: FloatArray, delay: float, release: float, *, growing: bool
+) -> None:
     problem = schedule.problem
     task = problem.tasks[k]
     logp = np.log(p)
@@ -179,6 +211,11 @@ def place_team(schedule: Schedule, k: int, p: FloatArray, delay: float, release:
     last = np.r_[times[1:] != times[:-1], True]  # the last robot free at each time
     joining = np.maximum.reduceat(logp[order], np.r_[0, np.flatnonzero(last)[:-1] + 1])
     fastest = task.way / float(schedule.speed.max())
+    pool = GrowingCoalitions(schedule.thrust, logp, exact_limit=EXACT_TEAMS) if growing else None
+    speeds, chances, logs = schedule.speed.tolist(), p.tolist(), logp.tolist()
+    joined = 0
+    free_times = times.tolist()
+    by_start = order.tolist()
     best: tuple[float, tuple[int, ...], float] | None = None
     weakest = -np.inf
     for s, top in zip(times[last].tolist(), joining.tolist(), strict=True):
@@ -186,18 +223,26 @@ def place_team(schedule: Schedule, k: int, p: FloatArray, delay: float, release:
             break
         if best is not None and top <= weakest:
             continue  # no robot joining at s can raise the best team's P
-        team = minimal_coalition(
-            schedule.thrust, task.need, logp, start <= s, exact_limit=EXACT_TEAMS
-        )
+        if pool is None:
+            team = minimal_coalition(
+                schedule.thrust, task.need, logp, start <= s, exact_limit=EXACT_TEAMS
+            )
+        else:
+            now = bisect.bisect_right(free_times, s, joined)
+            if now > joined:
+                pool.add(by_start[joined:now])
+                joined = now
+            team = pool.best(task.need)
         if team is None:
             continue
-        members = list(team)
-        d = task.way / float(schedule.speed[members].min())
-        chance = float(np.prod(p[members]))
+        d = task.way / min(speeds[j] for j in team)
+        chance = 1.0
+        for j in team:  # as np.prod: in order
+            chance *= chances[j]
         cost = s + d + (1.0 / chance - 1.0) * (delay + d)  # expected completion
         if best is None or cost < best[0]:
             best = (cost, team, s)
-            weakest = float(logp[members].min())
+            weakest = min(logs[j] for j in team)
     if best is None:
         schedule.unassigned.append(k)
         return
