@@ -5,7 +5,9 @@ Timing: a seeded random fleet (thrust 1-6 N, speeds 0.2-1 m/s, hidden reliabilit
 0.3-0.95, four groups, a random DRM and Ω) and random tasks (needs 0.5-5.5 N, about
 1 % needing a coalition of two or more); a few rounds of outcomes are played into the
 state so that γ, t_ij, Ψ and the beta evidence are not at their initial values; then
-each method's ``allocate`` is timed (best of ``--repeat``).
+each method's ``allocate`` is timed (best of ``--repeat``, wall clock and this
+process's CPU time, with the load average before and after: on a loaded machine the
+CPU time is the nearer figure to a quiet one).
 
 Learning (``reputation.learning``): 7 robots, reliabilities evenly spread over
 [0.3, 0.95], equal priors, random single-robot outcomes, commanded by the allocating
@@ -23,6 +25,7 @@ Run: ``python bench/allocate.py [--robots N] [--tasks M] [--repeat R] [--seeds S
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import numpy as np
@@ -92,22 +95,36 @@ def timing(args: argparse.Namespace) -> None:
     problem, state = build(args.robots, args.tasks, args.seed)
     setup = time.perf_counter() - t0
     print(f"{args.tasks} tasks, {args.robots} robots (setup {setup:.2f} s, best of {args.repeat})")
-    print(f"{'method':<18}{'seconds':>10}{'assigned':>10}{'coalitions':>12}{'makespan s':>12}")
+    print(f"load average before: {_load()}")
+    print(
+        f"{'method':<18}{'seconds':>10}{'CPU s':>10}{'assigned':>10}{'coalitions':>12}"
+        f"{'makespan s':>12}"
+    )
     for method in TIMED:
         allocator = make_allocator(method, interval=30.0)
-        best = float("inf")
+        best = cpu = float("inf")
         plan = None
         for _ in range(args.repeat):
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             plan = allocator.allocate(problem, state, seed=args.seed)
             best = min(best, time.perf_counter() - start)
+            cpu = min(cpu, time.process_time() - start_cpu)
         assert plan is not None
         coalitions = sum(a.is_coalition for a in plan.assignments)
         print(
-            f"{method:<18}{best:>10.3f}{len(plan.assignments):>10}{coalitions:>12}"
+            f"{method:<18}{best:>10.3f}{cpu:>10.3f}{len(plan.assignments):>10}{coalitions:>12}"
             f"{plan.makespan:>12.1f}"
         )
+    print(f"load average after: {_load()} ({os.cpu_count()} CPUs)")
     print("target: reputation, beta, thompson, tail and clairvoyant under 1 s each")
+    print(
+        "seconds: wall clock; CPU s: this process's CPU time, which other processes on the"
+        " machine inflate less (compare with greedy's on the same run)"
+    )
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 def learning(args: argparse.Namespace) -> None:
