@@ -77,8 +77,8 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 #: Up to this many candidate coalitions :func:`place_team` compares them all; beyond,
-#: :func:`minimal_coalition`'s greedy fill by p (it keeps a plan of 10,000 tasks
-#: for 1,000 robots under a second).
+#: :func:`minimal_coalition`'s greedy fill by p (the search's cost for 10,000 tasks
+#: and 1,000 robots: docs/reputation.md, "Speed").
 EXACT_TEAMS = 100
 Predict = Callable[[Problem, ReputationState | None, int | None], FloatArray]
 
