@@ -25,7 +25,7 @@ fewer states (``G F a`` costs no state at all, only an acceptance set):
 
 from __future__ import annotations
 
-from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, W, rebuild
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, U, W, X, rebuild
 
 __all__ = ["is_eventual", "is_universal", "is_suspendable", "EVENTUAL_RULES", "first_occurrences"]
 
@@ -94,7 +94,8 @@ def _f_universal(f: Formula) -> Formula | None:
 
 
 def _gf_fg(f: Formula) -> Formula | None:
-    """G F X a = G F a; F G X a = F G a; G F(a U b) = G F b; G F(a & e) = G F a & G F e."""
+    """G F X a = G F a; F G X a = F G a; G F(a U b) = G F b; G F(a & e) = G F a & G F e;
+    G F(a | s) = G F a | s for a suspendable ``s``."""
     if f.op not in (Op.G, Op.F) or f.args[0].op not in (Op.F, Op.G) or f.args[0].op is f.op:
         return None
     inner = f.args[0].args[0]
@@ -103,6 +104,11 @@ def _gf_fg(f: Formula) -> Formula | None:
         return outer(middle(inner.args[0]))
     if f.op is Op.G and inner.op is Op.U:  # G F(a U b) = G F b
         return G(F(inner.args[1]))
+    if f.op is Op.G and inner.op is Op.OR:  # G F(a | s) = G F a | s
+        picked = [x for x in inner.args if _temporal(x) and is_suspendable(x)]
+        if picked:
+            rest = [x for x in inner.args if x not in picked]
+            return Or(G(F(Or(*rest))), *picked) if rest else Or(*picked)
     if f.op is Op.G and inner.op is Op.AND:
         picked = [x for x in inner.args if is_eventual(x)]
         if picked and len(picked) < len(inner.args) or len(picked) > 1:
@@ -147,6 +153,29 @@ def _absorbed(f: Formula) -> Formula | None:
     return None
 
 
+def _waiting(f: Formula) -> Formula | None:
+    """e M b = e & b for a pure eventuality ``e``; u W b = u | b for a pure
+    universality ``u`` (Spot's rules; ``e M b`` holds at 0 iff ``b`` holds up to a
+    position where ``e & b`` does, and ``e`` there is ``e`` at 0; the second is the
+    dual); a W e = e | G a and a M u = u & F a (``a U e`` is ``e``, ``a R u`` is
+    ``u``).  Then ``F X a = X F a`` and ``G X a = X G a`` (Spot's basic rules), where
+    :func:`_f_universal` and :func:`_g_eventual` do not do better."""
+    op = f.op
+    if op is Op.M and is_eventual(f.args[0]):
+        return And(*f.args)
+    if op is Op.W and is_universal(f.args[0]):
+        return Or(*f.args)
+    if op is Op.W and is_eventual(f.args[1]):
+        return Or(f.args[1], G(f.args[0]))
+    if op is Op.M and is_universal(f.args[1]):
+        return And(f.args[1], F(f.args[0]))
+    if op is Op.F and f.args[0].op is Op.X and not is_universal(f.args[0]):
+        return X(F(f.args[0].args[0]))
+    if op is Op.G and f.args[0].op is Op.X and not is_eventual(f.args[0]):
+        return X(G(f.args[0].args[0]))
+    return None
+
+
 def first_occurrences(f: Formula) -> Formula:
     """The last rewriting, top-down, outside ``G F`` (where ``F`` is cheaper):
     ``F(a & e) = !a U (a & e)`` for a Boolean ``a`` and a pure eventuality ``e``
@@ -187,4 +216,4 @@ def _fold_weak_until(f: Formula) -> Formula:
 
 
 #: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
-EVENTUAL_RULES = (_absorbed, _suspended, _gf_fg, _g_eventual, _f_universal)
+EVENTUAL_RULES = (_absorbed, _suspended, _gf_fg, _g_eventual, _f_universal, _waiting)

@@ -18,7 +18,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ltlkit.ltl.eventual import EVENTUAL_RULES, first_occurrences, is_suspendable
+from ltlkit.ltl.eventual import (
+    EVENTUAL_RULES,
+    first_occurrences,
+    is_eventual,
+    is_suspendable,
+    is_universal,
+)
 from ltlkit.ltl.formula import (
     FALSE,
     TRUE,
@@ -121,11 +127,29 @@ def _weakened(f: Formula) -> Formula | None:
     """a U (b | G a) = a W b, a W (b | G a) = a W b; a R (b & F a) = a M b,
     a M (b & F a) = a M b (the dual)."""
     a, b = f.args
-    if f.op in (Op.U, Op.W) and b.op is Op.OR and G(a) in b.args:
-        return W(a, Or(*(x for x in b.args if x is not G(a))))
-    if f.op in (Op.R, Op.M) and b.op is Op.AND and F(a) in b.args:
-        return M(a, And(*(x for x in b.args if x is not F(a))))
+    if f.op in (Op.U, Op.W) and b.op is Op.OR:
+        for g in (G(a), _x_outside(G, a)):
+            if g in b.args:
+                return W(a, Or(*(x for x in b.args if x is not g)))
+    if f.op in (Op.R, Op.M) and b.op is Op.AND:
+        for e in (F(a), _x_outside(F, a)):
+            if e in b.args:
+                return M(a, And(*(x for x in b.args if x is not e)))
     return None
+
+
+def _x_outside(op: Callable[[Formula], Formula], a: Formula) -> Formula:
+    """``G X…X c`` as the rules leave it, ``X…X G c`` (``F`` likewise), unless ``c`` is a
+    pure eventuality (a universality for ``F``), where other rules apply."""
+    k = 0
+    while a.op is Op.X:
+        a, k = a.args[0], k + 1
+    out = op(a)
+    if k == 0 or (is_eventual(a) if op is G else is_universal(a)):
+        return out
+    for _ in range(k):
+        out = X(out)
+    return out
 
 
 def _release_rules(f: Formula) -> Formula | None:
@@ -146,7 +170,8 @@ def _release_rules(f: Formula) -> Formula | None:
 
 
 def _weak_until_rules(f: Formula) -> Formula | None:
-    """a W true = true; false W a = a; a W false = G a; true W a = true; a W a = a."""
+    """a W true = true; false W a = a; a W false = G a; true W a = true; a W a = a;
+    X a W X b = X(a W b)."""
     if f.op is not Op.W:
         return None
     a, b = f.args
@@ -156,11 +181,14 @@ def _weak_until_rules(f: Formula) -> Formula | None:
         return b
     if b is FALSE:
         return G(a)
+    if a.op is Op.X and b.op is Op.X:
+        return X(W(a.args[0], b.args[0]))
     return _weakened(f)
 
 
 def _strong_release_rules(f: Formula) -> Formula | None:
-    """a M false = false; false M a = false; true M a = a; a M true = F a; a M a = a."""
+    """a M false = false; false M a = false; true M a = a; a M true = F a; a M a = a;
+    X a M X b = X(a M b)."""
     if f.op is not Op.M:
         return None
     a, b = f.args
@@ -170,6 +198,8 @@ def _strong_release_rules(f: Formula) -> Formula | None:
         return b
     if b is TRUE:
         return F(a)
+    if a.op is Op.X and b.op is Op.X:
+        return X(M(a.args[0], b.args[0]))
     return _weakened(f)
 
 
@@ -191,7 +221,8 @@ def _and_rules(f: Formula) -> Formula | None:
 
 
 def _or_rules(f: Formula) -> Formula | None:
-    """G F a | G F b = G F(a | b); F a | F b = F(a | b); X a | X b = X(a | b); with no
+    """G F a | G F b = G F(a | b); F a | F b = F(a | b); F a | X F b = F(a | X b);
+    X a | X b = X(a | b); with no
     ``X`` term, at least one ``F`` term and only suspendable terms beside,
     F a | s = F(a | s) (Spot's rule:
     the automaton of ``F(a | G F b)`` has an initial self-loop, that of
@@ -204,6 +235,11 @@ def _or_rules(f: Formula) -> Formula | None:
         return Or(G(F(Or(*(x.args[0].args[0] for x in gfs)))), *rest)
     fs = [x for x in f.args if x.op is Op.F]
     xs = [x for x in f.args if x.op is Op.X]
+    xfs = [x for x in xs if x.args[0].op is Op.F]
+    if fs and xfs:  # F a | X F b = F(a | X b): one obligation (F X b is X F b, _waiting)
+        rest = [x for x in f.args if x not in fs and x not in xfs]
+        inner = (*(x.args[0] for x in fs), *(X(x.args[0].args[0]) for x in xfs))
+        return Or(F(Or(*inner)), *rest)
     if fs and not xs:
         others = [x for x in f.args if x.op is not Op.F]
         if others and all(not x.is_boolean and is_suspendable(x) for x in others):

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ltlkit.ltl.boolean_labels import BooleanLabels
+from ltlkit.ltl.eventual import is_universal
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op
 
 __all__ = ["Implication"]
@@ -84,7 +85,8 @@ class Implication:
             (b,) = g.args
             if fo is Op.X and imp(f.args[0], b):
                 return True
-            return fo is Op.G and imp(f, b)  # G a -> X b when G a -> b
+            # G a -> X b when G a -> b; likewise for any pure universality (F G a)
+            return (fo is Op.G or is_universal(f)) and imp(f, b)
         if go in (Op.U, Op.W):
             a, b = g.args
             if imp(f, b):
