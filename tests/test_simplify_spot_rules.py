@@ -45,6 +45,10 @@ SIGMA = Propositional(NAMES)
         ("G F(a | F G b)", "G F(a | G b)"),  # F(a | F b) = F(a | b) comes first
         ("G F(a | G b)", "G F(a | G b)"),  # G b is not suspendable: F(G b | G F a) is larger
         ("X a W (b | G X a)", "X a W b"),  # G X a is X G a by then
+        ("a U G a", "G a"),
+        ("a W G a", "G a"),
+        ("a R F a", "F a"),
+        ("a M F a", "F a"),
         ("F X G a", "F G a"),  # kept to _f_universal
         ("G X F a", "G F a"),  # kept to _g_eventual
     ],
@@ -83,6 +87,10 @@ RULES: dict[str, Callable[[st.DrawFn], tuple[Formula, Formula]]] = {
     "G F(a | s) = G F a | s": lambda d: (
         G(F(Or(a := d(operands), s := G(F(d(operands)))))), Or(G(F(a)), s)
     ),
+    "a U G a = G a": lambda d: (U(a := d(operands), G(a)), G(a)),
+    "a W G a = G a": lambda d: (W(a := d(operands), G(a)), G(a)),
+    "a R F a = F a": lambda d: (R(a := d(operands), F(a)), F(a)),
+    "a M F a = F a": lambda d: (M(a := d(operands), F(a)), F(a)),
     "F X a = X F a": lambda d: (F(X(a := d(operands))), X(F(a))),
     "G X a = X G a": lambda d: (G(X(a := d(operands))), X(G(a))),
     "F a | X F b = F(a | X b)": lambda d: (

@@ -158,7 +158,7 @@ def _waiting(f: Formula) -> Formula | None:
     universality ``u`` (Spot's rules; ``e M b`` holds at 0 iff ``b`` holds up to a
     position where ``e & b`` does, and ``e`` there is ``e`` at 0; the second is the
     dual); a W e = e | G a and a M u = u & F a (``a U e`` is ``e``, ``a R u`` is
-    ``u``).  Then ``F X a = X F a`` and ``G X a = X G a`` (Spot's basic rules), where
+    ``u``); a U G a = a W G a = G a and a R F a = a M F a = F a.  Then ``F X a = X F a`` and ``G X a = X G a`` (Spot's basic rules), where
     :func:`_f_universal` and :func:`_g_eventual` do not do better."""
     op = f.op
     if op is Op.M and is_eventual(f.args[0]):
@@ -169,6 +169,10 @@ def _waiting(f: Formula) -> Formula | None:
         return Or(f.args[1], G(f.args[0]))
     if op is Op.M and is_universal(f.args[1]):
         return And(f.args[1], F(f.args[0]))
+    if op in (Op.U, Op.W) and f.args[1].op is Op.G and f.args[1].args[0] is f.args[0]:
+        return f.args[1]  # a U G a = a W G a = G a
+    if op in (Op.R, Op.M) and f.args[1].op is Op.F and f.args[1].args[0] is f.args[0]:
+        return f.args[1]  # a R F a = a M F a = F a
     if op is Op.F and f.args[0].op is Op.X and not is_universal(f.args[0]):
         return X(F(f.args[0].args[0]))
     if op is Op.G and f.args[0].op is Op.X and not is_eventual(f.args[0]):
