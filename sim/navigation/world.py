@@ -64,16 +64,23 @@ class World:
     region_radius: float
     near: dict[int, set[int]] = field(default_factory=dict)
     contacts: list[int] = field(default_factory=lambda: [0])
+    #: the positions read since the last step (bodies move only in :meth:`step`; each
+    #: robot near another is read several times a step: driving, braking, the gap)
+    _at: dict[int, Point] = field(default_factory=dict, repr=False)
 
     def position(self, i: int) -> Point:
-        p = self.parts[i].body.position
-        return (p.x, p.y)
+        at = self._at.get(i)
+        if at is None:
+            p = self.parts[i].body.position
+            at = self._at[i] = (p.x, p.y)
+        return at
 
     def command(self, i: int, vx: float, vy: float) -> None:
         """Drive robot ``i`` at the velocity ``(vx, vy)`` (0, 0: hold still)."""
         self.parts[i].control.velocity = (vx, vy)
 
     def step(self, dt: float) -> None:
+        self._at.clear()
         self.space.step(dt)
 
 
