@@ -44,8 +44,12 @@ from ltlkit.translation.wdba import (
 __all__ = ["finish", "better", "WDBA_MAX_STATES", "TBA_ORDERED_SETS"]
 
 #: Largest subset construction tried when looking for a weak deterministic automaton
-#: (and at most 4 times the states of the TGBA, plus 4).
+#: (and at most WDBA_FACTOR times the states of the TGBA, plus WDBA_FACTOR).
 WDBA_MAX_STATES = 256
+#: 16 rather than 4 since 2026-12-23: on the two random sets of ``bench/translate.py
+#: --section random`` 24 TGBA states fewer (a valid formula's 10-state TGBA among
+#: them needs 100 subsets before its minimal WDBA, ``true``), no measurable time.
+WDBA_FACTOR = 16
 
 #: Up to this many sets, every order is tried for the one-set TGBA.
 TBA_ORDERED_SETS = 3
@@ -110,7 +114,7 @@ def finish(
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
                 best = via_ba
-    limit = min(max_states, WDBA_MAX_STATES, 4 * tgba.num_states + 4)
+    limit = min(max_states, WDBA_MAX_STATES, WDBA_FACTOR * tgba.num_states + WDBA_FACTOR)
     candidate = minimize_wdba(tgba, max_states=limit)
     if candidate is None:
         return best
