@@ -26,6 +26,29 @@ from sim.settings import SimSettings
 __all__ = ["World", "build_world", "region_radius", "start_slots", "Point"]
 
 Point = tuple[float, float]
+
+# The reads and writes of every step, as the calls pymunk's ``Body.position`` getter and
+# ``Body.velocity`` setter make (on the Chipmunk handles, as in sim.physics.drive);
+# pymunk's own where its binding is not at hand.
+try:
+    from pymunk._chipmunk_cffi import lib as _lib
+
+    def _read(body: pymunk.Body) -> Point:
+        p = _lib.cpBodyGetPosition(body._body)
+        return (p.x, p.y)
+
+    def _write(body: pymunk.Body, v: Point) -> None:
+        _lib.cpBodySetVelocity(body._body, v)
+
+except (ImportError, AttributeError):  # pragma: no cover - another pymunk binding
+
+    def _read(body: pymunk.Body) -> Point:
+        p = body.position
+        return (p.x, p.y)
+
+    def _write(body: pymunk.Body, v: Point) -> None:
+        body.velocity = v
+
 SENSOR_TYPE = 7
 _SENSOR_FILTER = pymunk.ShapeFilter(categories=0b100, mask=0b100)
 #: m beyond the safety distance at which robots start watching one another
@@ -71,13 +94,12 @@ class World:
     def position(self, i: int) -> Point:
         at = self._at.get(i)
         if at is None:
-            p = self.parts[i].body.position
-            at = self._at[i] = (p.x, p.y)
+            at = self._at[i] = _read(self.parts[i].body)
         return at
 
     def command(self, i: int, vx: float, vy: float) -> None:
         """Drive robot ``i`` at the velocity ``(vx, vy)`` (0, 0: hold still)."""
-        self.parts[i].control.velocity = (vx, vy)
+        _write(self.parts[i].control, (vx, vy))
 
     def step(self, dt: float) -> None:
         self._at.clear()
