@@ -5,6 +5,7 @@ lasso words, on random operands of its shape, and through the translator."""
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import pytest
 from hypothesis import given, settings
@@ -65,7 +66,7 @@ EVENTUAL: tuple[Callable[[Formula, Formula], Formula], ...] = (
 UNIVERSAL: tuple[Callable[[Formula, Formula], Formula], ...] = (
     lambda a, b: G(a), lambda a, b: X(G(a)), lambda a, b: R(a, G(b)), lambda a, b: F(G(a)),
 )
-RULES: dict[str, Callable[[st.DrawFn], tuple[Formula, Formula]]] = {
+RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     "X a W X b = X(a W b)": lambda d: (W(X(a := d(operands)), X(b := d(operands))), X(W(a, b))),
     "X a M X b = X(a M b)": lambda d: (M(X(a := d(operands)), X(b := d(operands))), X(M(a, b))),
     "e M b = e & b": lambda d: (

@@ -158,8 +158,10 @@ def _waiting(f: Formula) -> Formula | None:
     universality ``u`` (Spot's rules; ``e M b`` holds at 0 iff ``b`` holds up to a
     position where ``e & b`` does, and ``e`` there is ``e`` at 0; the second is the
     dual); a W e = e | G a and a M u = u & F a (``a U e`` is ``e``, ``a R u`` is
-    ``u``); a U G a = a W G a = G a and a R F a = a M F a = F a.  Then ``F X a = X F a`` and ``G X a = X G a`` (Spot's basic rules), where
-    :func:`_f_universal` and :func:`_g_eventual` do not do better."""
+    ``u``); a U G a = a W G a = G a and a R F a = a M F a = F a.  Then
+    ``F X a = X F a`` and ``G X a = X G a`` (Spot's basic rules), where
+    :func:`_f_universal` and :func:`_g_eventual` do not do better
+    (docs/translator.md, step 1)."""
     op = f.op
     if op is Op.M and is_eventual(f.args[0]):
         return And(*f.args)
