@@ -98,7 +98,7 @@ def _greedy(
     (ties: index), the first whose thrust with the most the other places can still add
     exceeds the need takes the place.  The same choices, made with the same
     floating-point operations, as :func:`_greedy_plain`'s loop over the candidates
-    (``tests/test_allocators.py`` compares the two); it keeps the coalition search of
+    (``tests/test_allocators_tail.py`` compares the two); it keeps the coalition search of
     the remaining-work methods under a second for 1,000 robots (docs/reputation.md)."""
     order = idx[np.lexsort((idx, -sc[idx]))]  # by score, then index
     cand = th[order]
@@ -162,10 +162,11 @@ class GrowingCoalitions:
     becomes free (:func:`~.tail.place_team`); recomputing the score order, the sorted
     thrusts and the greedy fill over the whole fleet at each of these times took most of
     a 10,000-task plan for 1,000 robots (docs/reputation.md, "Speed").  Here the score
-    order is computed once, the joined robots are kept sorted by score and by thrust,
-    and the greedy fill scans them in score order and stops at the first that fits, with
-    the same floating-point operations as :func:`_greedy_plain`
-    (``tests/test_allocators.py`` compares the two on random problems).
+    order of the fleet is computed once, the joined robots' thrusts are kept sorted, and
+    the greedy fill scans the fleet in score order, skipping the robots not joined, and
+    stops at the first that fits, with the same floating-point operations as
+    :func:`_greedy_plain` (``tests/test_allocators_tail.py`` compares the answers with
+    :func:`minimal_coalition` after each batch of joining robots on random problems).
     """
 
     def __init__(self, thrust: ArrayLike, score: ArrayLike, *, exact_limit: int = 5000) -> None:
