@@ -298,6 +298,7 @@ def test_the_paper_reading_does_not_learn():
     assert np.median(runs) < 0.8
 
 
+@pytest.mark.filterwarnings("ignore::scipy.stats.ConstantInputWarning")  # constant draws: NaN
 @settings(max_examples=50)
 @given(st.lists(st.floats(0.0, 1.0), min_size=2, max_size=9), st.data())
 def test_spearman_is_the_correlation_of_the_ranks(x, data):
