@@ -54,12 +54,12 @@ def navigation_row(robots: int, seed: int) -> str:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     r = module.run(robots=robots, seed=seed)
-    met = "yes" if r["real_time_cpu"] >= TARGET_NAV else "NO"
+    met = "yes" if r["real_time_cpu"] >= TARGET_NAV else f"no (< {TARGET_NAV:.0f}x)"
     label = f"{robots} robots, 1,000 regions"
     return (
         f"{label:<28} {'plans':<13} {1:>4} {r['simulated_s']:>10.1f} {r['wall_s']:>9.2f} "
-        f"{r['real_time']:>9.0f}× {r['real_time_cpu']:>9.0f}×  {met} (≥ {TARGET_NAV:.0f}×; "
-        f"completed {r['completed']}, accepted {r['accepted']})"
+        f"{r['real_time']:>9.0f}x {r['real_time_cpu']:>9.0f}x  {met} (completed "
+        f"{r['completed']}, accepted {r['accepted']})"
     )
 
 
