@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -16,7 +17,7 @@ from ltlkit.errors import LtlkitError
 from reputation.calibration import attenuation_curve
 from reputation.params import ReputationParams
 
-__all__ = ["plot_attenuation", "CHARACTERISTIC_2_KS"]
+__all__ = ["plot_attenuation", "save_figure", "CHARACTERISTIC_2_KS"]
 
 CHARACTERISTIC_2_KS = (0.1, 0.2, 0.3, 0.4)
 
@@ -46,9 +47,16 @@ def plot_attenuation(
     ax.set_ylim(0.0, 1.05)
     ax.legend()
     fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def save_figure(fig: Any, path: str | Path, *, dpi: float | None = None) -> Path:
+    """Write a matplotlib figure to ``path`` (its folder made if missing; the format
+    from the suffix); a write that fails is an :class:`LtlkitError` naming the file."""
     out = Path(path)
     try:
-        fig.savefig(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(out, dpi=dpi if dpi is not None else "figure")
     except (OSError, ValueError) as exc:
         raise LtlkitError(f"cannot write the plot: {exc}", file=str(out)) from exc
     return out

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ltlkit.errors import LtlkitError
+from reputation.plot import save_figure
 from reputation.text_table import format_table
 from sim.experiments.learning import LAST_ROUNDS, LearningResult, MethodCurve
 from sim.experiments.stats import Interval, mean_ci
@@ -199,10 +200,4 @@ def plot_learning(result: LearningResult, path: str | Path) -> Path:
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8, frameon=False)
     fig.tight_layout(rect=(0.0, 0.07, 1.0, 0.97))
-    out = Path(path)
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(out, dpi=110)
-    except (OSError, ValueError) as exc:
-        raise LtlkitError(f"cannot write the plot: {exc}", file=str(out)) from exc
-    return out
+    return save_figure(fig, path, dpi=110)

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from ltlkit.errors import LtlkitError
+from reputation.plot import save_figure
 from sim.experiments.comparison import Comparison
 from sim.experiments.paper import PAPER_NAMES
 
@@ -105,10 +106,4 @@ def plot_comparisons(comparisons: Sequence[Comparison], path: str | Path) -> Pat
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
     fig.tight_layout(rect=(0.0, 0.06, 1.0, 1.0))
-    out = Path(path)
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(out, dpi=120)
-    except (OSError, ValueError) as exc:
-        raise LtlkitError(f"cannot write the plot: {exc}", file=str(out)) from exc
-    return out
+    return save_figure(fig, path, dpi=120)
