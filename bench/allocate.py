@@ -147,6 +147,8 @@ def learning(args: argparse.Namespace) -> None:
     print(f"\nlearning: seeds {seeds.start}-{seeds.stop - 1}")
     medians, shares = [], []
     for name, columns in series.items():
+        if not columns[0]:
+            continue  # e.g. ``--paper-seeds 0``
         mid, share = [], []
         for values in columns:
             v = np.nan_to_num(np.array(values), nan=0.0)  # a constant ranking knows nothing
