@@ -16,7 +16,9 @@ wall figure below the CPU figure can be read.  Then the runs of (b) go through
 ``ltlkit.parallel.run_many`` with 1 and with K local workers, to show what the pool
 gains.  It prints tables; it never asserts.
 Run: ``python bench/sim.py [--runs R] [--robots N --boxes M] [--workers K]
-[--sections b,large,nav,pool]`` (``--sections large``: only the generated mission).
+[--sections b,large,nav,pool] [--digest]`` (``--sections large``: only the generated
+mission; ``--digest``: the SHA-256 of each large run's result, to check that a change
+to the simulator's speed left the run byte for byte the same).
 """
 
 from __future__ import annotations
@@ -95,10 +97,13 @@ def large_mission(robots: int, boxes: int, seed: int) -> Mission:
     )
 
 
-def time_runs(mission: Mission, method: str, seeds: range) -> tuple[float, float, float, int]:
+def time_runs(
+    mission: Mission, method: str, seeds: range, digests: list[str] | None = None
+) -> tuple[float, float, float, int]:
     """Simulated seconds (up to where each run stopped: ``end_time``), wall seconds,
     CPU seconds of this process and the number of runs that did not complete, of
-    ``method`` over ``seeds``."""
+    ``method`` over ``seeds``; with ``digests``, each run's :func:`digest` is appended
+    to it (outside the timing)."""
     from sim import simulate
 
     simulated = wall = cpu = 0.0
@@ -110,7 +115,18 @@ def time_runs(mission: Mission, method: str, seeds: range) -> tuple[float, float
         cpu += time.process_time() - start_cpu
         simulated += float(result.end_time)
         incomplete += not result.completed
+        if digests is not None:
+            digests.append(digest(result))
     return simulated, wall, cpu, incomplete
+
+
+def digest(result: object) -> str:
+    """The SHA-256 of the run's whole result as ``repr`` spells it (the trace with its
+    times, the attempts' records, the outcomes, the counts): equal digests, the same
+    run byte for byte."""
+    import hashlib
+
+    return hashlib.sha256(repr(result).encode("utf-8")).hexdigest()
 
 
 def row(
@@ -164,6 +180,11 @@ def main() -> None:
         help="what to time: b (scenario (b)), large (the generated mission), nav (100 "
         "robots executing their plans), pool (run_many on (b)); default all four",
     )
+    parser.add_argument(
+        "--digest",
+        action="store_true",
+        help="print the SHA-256 of each large run's result (trace, attempts, outcomes)",
+    )
     args = parser.parse_args()
     sections = {x.strip() for x in args.sections.split(",") if x.strip()}
 
@@ -189,8 +210,11 @@ def main() -> None:
         large_seeds = range(args.seed, args.seed + args.large_runs)
         label = f"{args.robots} robots, {args.boxes} boxes"
         for method in [m.strip() for m in args.large_methods.split(",") if m.strip()]:
-            timed = time_runs(large, method, large_seeds)
+            digests: list[str] | None = [] if args.digest else None
+            timed = time_runs(large, method, large_seeds, digests)
             print(row(label, method, args.large_runs, *timed, target=TARGET_LARGE))
+            for seed, sha in zip(large_seeds, digests or [], strict=False):
+                print(f"  digest {method} seed {seed}: sha256 {sha}")
     if "nav" in sections:
         print(navigation_row(args.robots, args.seed))
     print(machine("after"))

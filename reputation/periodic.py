@@ -78,7 +78,8 @@ def reallocate(
         fleet = [r for r in problem.robots if r.name not in previous.get(name, ())]
         if not _possible(fleet, retry.need):
             fleet = list(problem.robots)
-        rows = [i for i, r in enumerate(problem.robots) if r in fleet]
+        chosen = {id(r) for r in fleet}  # fleet's robots are problem.robots' own
+        rows = [i for i, r in enumerate(problem.robots) if id(r) in chosen]
         sub = Problem(
             tasks=(retry,),
             robots=tuple(replace(r, available=free[r.name]) for r in fleet),

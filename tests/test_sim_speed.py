@@ -7,15 +7,18 @@ Each shortcut is checked against the plain way: the same runs, event for event.
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
 
 import sim.executor.phases
+import sim.executor.stepping
 from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
-from sim.physics.behaviours import Travel
+from sim.physics.behaviours import Push, Travel
 from sim.physics.layout import make_layout
+from sim.physics.pushing import drive_push
 from sim.physics.world import World
 from sim.settings import SimSettings
 
@@ -104,3 +107,64 @@ def test_coasting_and_idle_attempts_change_no_run(
     monkeypatch.setattr(Travel, "cruise_steps", lambda self, world, i: 0)
     monkeypatch.setattr(sim.executor.phases, "_idle", lambda run, attempt: None)
     assert fingerprint(spec, method, seed) == fast
+
+
+def plain_push(world: World, i: int, push: Push) -> None:
+    world.drive(i, *push.velocity(world, i), push.effort)
+
+
+@pytest.mark.parametrize(
+    ("spec", "method", "seed", "failures"),
+    [("seven_robots.toml", "reputation", 0, True), ("box_pushing.toml", "sequence", 0, False)],
+)
+def test_pushes_driven_in_one_and_quiet_pushes_passed_over_change_no_run(
+    spec: str, method: str, seed: int, failures: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The pushing robots driven by drive_push and the quiet pushes not advanced give
+    the same trace, times, attempts and final reputations as Push.velocity with
+    World.drive at every step and every push advanced (box_pushing without its
+    automata, which would advance its pushes the plain way: two of its pushes stall)."""
+    mission = dataclasses.replace(load_mission(SPECS / spec), task=None)
+    pushed: list[int] = []
+
+    def counted(world: World, i: int, push: Push) -> None:
+        pushed.append(i)
+        drive_push(world, i, push)
+
+    def run() -> tuple[object, ...]:
+        r = simulate(mission, method=method, seed=seed, failures=failures)
+        attempts = [(a.task, a.team, a.result, a.ended) for a in r.attempts]
+        return (r.trace, r.completion_time, attempts, r.state.omega.tolist())
+
+    monkeypatch.setattr(sim.executor.stepping, "drive_push", counted)
+    fast = run()
+    assert len(pushed) > 1000  # the written-out drive was taken
+    monkeypatch.setattr(sim.executor.stepping, "drive_push", plain_push)
+    monkeypatch.setattr(sim.executor.stepping, "QUIET_PUSHES", False)
+    assert run() == fast
+
+
+def test_drive_push_writes_what_push_velocity_and_drive_write() -> None:
+    """A robot off its lateral offset leaning into a box, then broken down: drive_push
+    and Push.velocity with World.drive command the same velocities and forces."""
+    settings = SimSettings()
+    robots = [RobotSpec(name="A", thrust=4.0, speed=0.3)]
+    layout = make_layout(robots, [BoxSpec(name="D", need=1.0)], [5.0], settings)
+    worlds = [World(layout, [4.0], [0.3], [1.0], settings) for _ in range(2)]
+    x, y = layout.spots[0]
+    pushes = [Push(layout, 0, 0.05, 0.25, lean=0.05) for _ in worlds]
+    for world in worlds:
+        world.place_box(0, (x, y))
+        world.teleport(0, (x - layout.box_size / 2 - settings.robot_radius - 0.01, y - 0.1))
+    writes: list[list[tuple[float, float, float]]] = [[], []]
+    for step in range(200):
+        for push in pushes:
+            push.dead = step >= 150
+        drive_push(worlds[0], 0, pushes[0])
+        plain_push(worlds[1], 0, pushes[1])
+        for world, log in zip(worlds, writes, strict=True):
+            world.step()
+            log.append((*world.command[0], world.force[0]))
+    assert writes[0] == writes[1]
+    assert len({w[1] for w in writes[0]}) > 10  # the lateral correction was at work
+    assert len({w[2] for w in writes[0]}) > 10  # and the force followed the line

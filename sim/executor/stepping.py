@@ -6,27 +6,36 @@ velocity and drives it.  A robot that travels at its speed cap in a steady state
 touching nothing, *coasts*: it is not asked again until the step its behaviour
 names (:meth:`sim.physics.behaviours.Travel.cruise_steps`), kept in the run's
 :class:`~sim.executor.state.Motion` (``coasting`` and the heap ``wakes``);
-:func:`notice_touches` ends coasting (and an attempt's idling) at any touch.  After
-the step, :func:`after_step` advances the attempts, watches loose boxes, brings
-robots home and parks those at rest (docs/simulation.md, "Speed").
+:func:`notice_touches` ends coasting (and an attempt's idling) at any touch.  A
+pushing robot is driven by :func:`sim.physics.pushing.drive_push` (the behaviour's
+request and the drive in one).  After the step, :func:`after_step` advances the
+attempts (a push that nothing ends or moves on is passed over: :data:`QUIET_PUSHES`),
+watches loose boxes, brings robots home and parks those at rest
+(docs/simulation.md, "Speed").
 """
 
 from __future__ import annotations
 
 import heapq
+from math import hypot
 from typing import TYPE_CHECKING
 
 from sim.executor.attempts import watch_boxes
 from sim.executor.jobs import Phase
 from sim.executor.phases import advance
-from sim.physics.behaviours import Stand, Travel
+from sim.physics.behaviours import Push, Stand, Travel
+from sim.physics.pushing import drive_push
 
 if TYPE_CHECKING:
     from sim.executor.run import RunState
 
-_TRAVEL = Phase.TRAVEL
+_TRAVEL, _PUSH = Phase.TRAVEL, Phase.PUSH
 
-__all__ = ["PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
+__all__ = ["QUIET_PUSHES", "PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
+
+#: push attempts that nothing ends or moves on are not advanced (False: every attempt
+#: is, the plain way; tests/test_sim_speed.py compares the two)
+QUIET_PUSHES = True
 
 #: m/s under which a robot holding still (standing, or arrived at its place) is parked:
 #: its drive is set to zero and it is not driven again until its behaviour changes.
@@ -54,6 +63,9 @@ def drive_movers(run: RunState) -> None:
         if i in coasting:
             continue
         behaviour = robots[i].behaviour
+        if type(behaviour) is Push:
+            drive_push(world, i, behaviour)
+            continue
         vx, vy = behaviour.velocity(world, i)
         if (
             drive(i, vx, vy, behaviour.effort)
@@ -83,16 +95,47 @@ def notice_touches(run: RunState) -> None:
 
 def after_step(run: RunState) -> None:
     """After a step: advance the attempts (those waiting for their box only at
-    housekeeping), watch loose boxes, bring robots home and park the ones at rest."""
+    housekeeping; a push only when it is delivered, due, past its progress distance
+    or its stall time, or breaks or is gated: the tests of
+    :func:`sim.executor.phases.push` and ``overdue``, written out), watch loose boxes,
+    bring robots home and park the ones at rest."""
     world = run.world
     present = world.present
     asleep = world.asleep
+    dozing = world.dozing
+    sleeping = world._sleeping  # asleep()'s answers since the bodies' order changed
     step = run.clock.step_count
+    t = run.clock.t
+    box_position = world.box_position
+    x3 = run.setup.layout.x3
+    settings = run.setup.settings
+    progress, stall_time = settings.progress, settings.stall_time
+    plain_push = run.gate is not None or not QUIET_PUSHES  # a held push is advance()'s
     for attempt in list(run.work.attempts):
-        if attempt.phase is _TRAVEL:
+        phase = attempt.phase
+        if phase is _TRAVEL:
             k = attempt.job.box
-            if not present[k] or (attempt.idle_until > step and asleep(k)):
+            if not present[k]:
                 continue
+            if attempt.idle_until > step:
+                known = sleeping.get(k)
+                if dozing[k] or (asleep(k) if known is None else known):
+                    continue
+        elif phase is _PUSH and not plain_push and not attempt.breaks:
+            # push() and overdue() written out: a push that nothing ends or moves on
+            deadline = attempt.deadline
+            if deadline is None:
+                due = attempt.job.deadline is not None  # overdue() would set it
+            else:
+                due = t > deadline + 1e-9 and not attempt.held
+            if not due:
+                x, y = box_position(attempt.job.box)
+                if (
+                    x < x3
+                    and hypot(x - attempt.ref_x, y - attempt.ref_y) < progress
+                    and not t - attempt.ref_t >= stall_time
+                ):
+                    continue
         advance(run, attempt)
     if world.touched or run.boxes.watch:
         watch_boxes(run)

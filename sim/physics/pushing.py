@@ -1,0 +1,90 @@
+"""One pushing robot's step, written out: :meth:`sim.physics.behaviours.Push.velocity`
+followed by :meth:`sim.physics.drive.Drive.drive`, the same arithmetic in the same
+order, without the calls and the tuples between them.
+
+Every pushing robot is driven at every step (a push cannot coast: its force follows
+the robot's actual speed, read each step), so this is the step loop's hottest path
+(docs/simulation.md, "Speed"); ``tests/test_sim_speed.py`` checks it against the
+plain way, write for write.
+"""
+
+from __future__ import annotations
+
+from math import copysign, hypot
+from typing import TYPE_CHECKING
+
+from sim.physics.behaviours import LATERAL_GAIN, MAX_TURN
+from sim.physics.drive import _SET_MAX_FORCE, _SET_VELOCITY, NO_OP
+
+if TYPE_CHECKING:
+    from sim.physics.behaviours import Push
+    from sim.physics.world import World
+
+__all__ = ["drive_push"]
+
+
+def drive_push(world: World, i: int, push: Push) -> None:
+    """Robot i asks ``push`` for its velocity and is driven with it:
+    ``world.drive(i, *push.velocity(world, i), push.effort)``, written out."""
+    if world.parked[i]:  # (the plain way's rare case)
+        world.drive(i, *push.velocity(world, i), push.effort)
+        return
+    state = world._state
+    at = world._robot_at[i]
+    rx = state[at + 3]
+    ry = state[at + 4]
+    speed = world.speed[i]
+    if push.dead:
+        vx = vy = 0.0
+        effort = push.effort
+    else:
+        effort = push.effort + push.lean
+        effort = push.effort = effort if effort < 1.0 else 1.0
+        box = push.box
+        if world.present[box]:
+            bat = world._box_at[box]
+            if bat < 0:
+                _, bx, by = world._still[box]
+            else:
+                bx = state[bat + 1]
+                by = state[bat + 2]
+        else:
+            bx, by = push.layout.spots[box]
+        gx, gy = push._goal
+        dx = gx - bx
+        dy = gy - by
+        if dx > 0.0 and abs(dy) > MAX_TURN * dx:
+            dy = copysign(MAX_TURN * dx, dy)
+        d = hypot(dx, dy) or 1.0
+        ux = dx / d
+        uy = dy / d
+        side = (state[at + 1] - bx) * -uy + (state[at + 2] - by) * ux
+        pace = push.speed
+        half = pace / 2
+        v = LATERAL_GAIN * (push.offset - side)
+        v = v if v < half else half
+        v = v if v > -half else -half
+        vx = ux * pace + -uy * v
+        vy = uy * pace + ux * v
+        norm = hypot(vx, vy)
+        if norm > speed:
+            vx, vy = vx * speed / norm, vy * speed / norm
+    dx = vx - rx
+    dy = vy - ry
+    step = hypot(dx, dy)
+    limit = world.dv[i]
+    if step > limit:
+        dx, dy = dx * limit / step, dy * limit / step
+    command = world.command[i]
+    cx = rx + dx
+    cy = ry + dy
+    if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:
+        command[0] = cx
+        command[1] = cy
+        _SET_VELOCITY(world._control_handles[i], (cx, cy))
+    line = 1.0 - hypot(rx, ry) / world.no_load[i]
+    thrust = world.thrust[i]
+    force = effort * thrust * (line if line > 0.0 else 0.0)
+    if abs(force - world.force[i]) > NO_OP * thrust:
+        world.force[i] = force
+        _SET_MAX_FORCE(world._drive_handles[i], force)
