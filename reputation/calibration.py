@@ -37,9 +37,18 @@ __all__ = [
     "time_calibration",
     "group_calibration",
     "attenuation_curve",
+    "unit_interval",
 ]
 
 _EXP_LIMIT = 700.0  # e^{-u} underflows to 0 beyond this: the term is 0
+
+
+def unit_interval(x: ArrayLike) -> NDArray[np.float64]:
+    """``x`` clamped to [0, 1] elementwise, NaN kept: the S of eqs. 8 and 11.
+
+    The same values as ``np.clip(x, 0.0, 1.0)`` at under half its cost on the tiny
+    blocks that one outcome reads."""
+    return np.minimum(np.maximum(x, 0.0), 1.0)
 
 
 def _result(x: NDArray[np.float64]) -> NDArray[np.float64] | float:
@@ -58,7 +67,7 @@ def decay_factor(delta: ArrayLike, params: ReputationParams) -> NDArray[np.float
     """
     d = _elapsed(delta)
     raw = params.k0 - params.k3 * -np.expm1(-params.k * d)
-    return _result(np.clip(raw, 0.0, 1.0))
+    return _result(unit_interval(raw))
 
 
 def correction(delta: ArrayLike, params: ReputationParams) -> NDArray[np.float64] | float:
@@ -90,7 +99,7 @@ def time_calibration(
         s = np.asarray(success, dtype=float)
         c = np.asarray(correction(d, params))
         value = value + params.k1 * c * params.r_plus * s - params.k2 * c * params.r_minus * (1 - s)
-    return _result(np.clip(value, 0.0, 1.0))
+    return _result(unit_interval(value))
 
 
 def group_calibration(
@@ -110,11 +119,11 @@ def group_calibration(
     """
     same = np.asarray(same_group, dtype=bool)
     mean = (np.asarray(omega_a, dtype=float) + np.asarray(omega_b, dtype=float)) / 2
-    across = params.m0 / (1 + params.m1 * np.sqrt(np.clip(mean, 0.0, 1.0)))
+    across = params.m0 / (1 + params.m1 * np.sqrt(unit_interval(mean)))
     value = np.where(
         same, 1.0, np.where(np.asarray(known, dtype=bool), across, params.newcomer_tau)
     )
-    return _result(np.clip(np.asarray(value, dtype=float), 0.0, 1.0))
+    return _result(unit_interval(np.asarray(value, dtype=float)))
 
 
 def attenuation_curve(

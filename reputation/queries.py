@@ -33,7 +33,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reputation.calibration import decay_factor, group_calibration, time_calibration
+from reputation.calibration import (
+    decay_factor,
+    group_calibration,
+    time_calibration,
+    unit_interval,
+)
 from reputation.state import ReputationState
 
 __all__ = [
@@ -177,7 +182,7 @@ def overall_block(
         + p.beta * state.omega[c]
         + p.theta * group_block(state, t, rows, cols)
     )
-    return np.clip(value, 0.0, 1.0)
+    return unit_interval(value)
 
 
 def overall_row(state: ReputationState, rater: str | int, t: float) -> FloatArray:

@@ -24,13 +24,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ltlkit.errors import LtlkitError
+from reputation.calibration import unit_interval
 from reputation.params import ReputationParams
 
 __all__ = ["ReputationState", "DEFAULT_DRM"]
@@ -166,6 +168,30 @@ class ReputationState:
             clock=float(t0),
         )
 
+    def evolved(self, **changes: Any) -> ReputationState:
+        """This state with ``changes``, for the update functions' own results.
+
+        Those clamp every value and keep every shape, so the checks of
+        ``__post_init__`` (a third of an outcome's time) are not run again: the arrays
+        passed are frozen as they are, not copied, and the cached values that depend
+        only on the robots and their groups are kept.  ``dataclasses.replace`` is the
+        checked way, for values from outside (docs/reputation.md, "What both dynamics share").
+        """
+        fixed = changes.keys() & {"robots", "groups", "params"}
+        if fixed:
+            raise ValueError(f"evolved() keeps {', '.join(sorted(fixed))}: use replace()")
+        new = object.__new__(ReputationState)
+        own, into = self.__dict__, new.__dict__
+        for name in _FIELDS:
+            value = changes[name] if name in changes else own[name]
+            if name in changes and isinstance(value, np.ndarray):
+                value.setflags(write=False)
+            into[name] = value
+        for name in _STRUCTURAL:
+            if name in own:
+                into[name] = own[name]
+        return new
+
     # -- derived values (cached: the state is immutable)
 
     @cached_property
@@ -259,6 +285,12 @@ class ReputationState:
     __hash__ = None  # type: ignore[assignment]
 
 
+#: The fields of a state, in order.
+_FIELDS = tuple(f.name for f in fields(ReputationState))
+#: The cached values that depend only on the robots and their groups.
+_STRUCTURAL = ("_unit_data", "membership", "_index")
+
+
 def _units(
     robots: Sequence[str], groups: Sequence[str | None]
 ) -> tuple[tuple[str, ...], NDArray[np.intp]]:
@@ -285,4 +317,4 @@ def group_means(drm: FloatArray, unit_of: NDArray[np.intp], units: int) -> Float
     pairs = np.outer(counts, counts) - np.diag(counts)
     with np.errstate(invalid="ignore", divide="ignore"):
         means = np.where(pairs > 0, sums / np.maximum(pairs, 1), 1.0)
-    return np.clip(means, 0.0, 1.0)
+    return unit_interval(means)

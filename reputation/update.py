@@ -45,12 +45,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from ltlkit.errors import LtlkitError
-from reputation.calibration import time_calibration
+from reputation.calibration import time_calibration, unit_interval
 from reputation.queries import gamma_block, overall_block, tau_block
 from reputation.state import ReputationState
 
@@ -94,12 +94,12 @@ def observe_round(state: ReputationState, outcomes: Iterable[Outcome], t: float)
         if i == j:
             raise LtlkitError(f"robot '{o.rater}' cannot rate itself: DRM[i][i] is fixed at 1")
         pairs.append((i, j, bool(o.success)))
-    mid = replace(_pairs_and_groups(state, pairs, t), evidence=_evidence(state, pairs, t))
+    mid = _pairs_and_groups(state, pairs, t).evolved(evidence=_evidence(state, pairs, t))
     if state.params.calibrated:
         new = _calibrated_omega(state, mid, pairs, t)
     else:
         new = _paper_omega(state, mid, pairs, t)
-    return replace(new, rounds=state.rounds + 1)
+    return new.evolved(rounds=state.rounds + 1)
 
 
 def _pairs_and_groups(
@@ -131,7 +131,7 @@ def _pairs_and_groups(
     for a, b in {(unit_of[i], unit_of[j]) for i, j, _ in pairs}:
         psi[a, b] = _pair_mean(drm, members[a], members[b])  # eq. 9 reset
         psi_time[a, b] = t
-    return replace(state, drm=drm, gamma=gamma, last=last, psi=psi, psi_time=psi_time, clock=t)
+    return state.evolved(drm=drm, gamma=gamma, last=last, psi=psi, psi_time=psi_time, clock=t)
 
 
 def _evidence(state: ReputationState, pairs: list[tuple[int, int, bool]], t: float) -> np.ndarray:
@@ -156,11 +156,11 @@ def _paper_omega(
         raters = np.flatnonzero(~np.isnan(mid.last[:, j]))
         raters = raters[raters != j]
         g_prev = overall_block(state, t, raters, [j])[:, 0]
-        support = np.clip(p.rho + g_prev, 0.0, 1.0)  # S(ρ + Γ)
+        support = unit_interval(p.rho + g_prev)  # S(ρ + Γ)
         g_now = gamma_block(mid, t, raters, [j])[:, 0]
         tau_prev = tau_block(state, raters, [j])[:, 0]
-        omega[j] = float(np.clip(np.mean(support * g_now * tau_prev), 0.0, 1.0))  # eq. 8
-    return replace(mid, omega=omega)
+        omega[j] = float(unit_interval(np.mean(support * g_now * tau_prev)))  # eq. 8
+    return mid.evolved(omega=omega)
 
 
 def _calibrated_omega(
@@ -175,13 +175,13 @@ def _calibrated_omega(
         raters = np.flatnonzero(~np.isnan(opinion[:, j]))
         raters = raters[raters != j]
         weight = gamma_block(mid, t, raters, [j])[:, 0] * tau_block(mid, raters, [j])[:, 0]
-        support = np.clip(p.rho + opinion[raters, j], 0.0, 1.0)  # S(ρ + Γ')
+        support = unit_interval(p.rho + opinion[raters, j])  # S(ρ + Γ')
         total = p.w0 * state.prior[j] + float(np.sum(weight * support))
-        omega[j] = float(np.clip(total / (p.w0 + float(np.sum(weight))), 0.0, 1.0))  # eq. 8
-    return replace(mid, omega=omega, opinion=opinion)
+        omega[j] = float(unit_interval(total / (p.w0 + float(np.sum(weight)))))  # eq. 8
+    return mid.evolved(omega=omega, opinion=opinion)
 
 
 def _pair_mean(drm: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> float:
     block = drm[np.ix_(rows, cols)]
     mask = rows[:, None] != cols[None, :]
-    return float(np.clip(block[mask].mean(), 0.0, 1.0)) if mask.any() else 1.0
+    return float(unit_interval(block[mask].mean())) if mask.any() else 1.0

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -369,3 +370,22 @@ def test_paper_a_solo_commander_is_rated_by_its_group_or_the_fleet():
         ("R1", "R3"): False,
         ("R3", "R1"): True,
     }
+
+
+@settings(max_examples=60)
+@given(states().flatmap(history))
+def test_an_updated_state_passes_the_checks_and_its_caches_are_fresh(state):
+    """``observe_round`` builds its states with the unchecked ``evolved``: each must
+    pass ``__post_init__``'s checks when rebuilt the checked way, be equal to the
+    rebuilt state, and read the same derived values (no stale cache kept)."""
+    checked = dataclasses.replace(state)
+    assert checked == state
+    for name in ("units", "unit_of", "membership", "unit_omega", "collaborated"):
+        assert np.array_equal(getattr(checked, name), getattr(state, name))
+    assert not state.drm.flags.writeable and not state.omega.flags.writeable
+
+
+def test_evolved_keeps_the_robots_groups_and_params():
+    state = ReputationState.initial(["R1", "R2"])
+    with pytest.raises(ValueError, match="robots"):
+        state.evolved(robots=("A", "B"))
