@@ -5,7 +5,6 @@ mission schema; every mistake names the key and its line."""
 from __future__ import annotations
 
 import json
-import time
 from pathlib import Path
 
 import networkx as nx
@@ -361,15 +360,13 @@ def test_grid_workspace_in_python():
     assert w.out[1] == ((0, 1.0),)
 
 
-def test_a_large_grid_builds_quickly():
+def test_a_large_grid_with_a_wall_has_every_move_but_those_through_it():
+    """The build time of such grids is measured by ``bench/plan.py``, not here."""
     blocked = [(r, 125) for r in range(249)]
-    t0 = time.perf_counter()
     w = grid_workspace(250, 250, blocked=blocked, atoms={"a": [(0, 0)], "b": [(249, 249)]})
-    elapsed = time.perf_counter() - t0
     assert len(w) == 250 * 250 - 249
     # every move but the 2 × 249 across the wall and the 249 down it
     assert len(w.moves) == 2 * 250 * 249 - 2 * 249 - 249
-    assert elapsed < 2.0, elapsed
 
 
 @pytest.mark.parametrize(
