@@ -44,6 +44,9 @@ class Alternating:
     boolean_f: int = 0  # bitset of the F p states (p Boolean)
     memo: dict[Formula, tuple[Trans, ...]] = field(default_factory=dict)
     implication: Implication | None = None
+    # Conjunctions whose obligations make a target set alone (alone_conjunctions):
+    # there they postpone as states do (_waiting_conjuncts).
+    alone: frozenset[Formula] = frozenset()
     # For each state bit g: (bitset of the states checked, bitset of those f with f -> g).
     implied_by: dict[int, tuple[int, int]] = field(default_factory=dict)
 
@@ -116,8 +119,10 @@ class Alternating:
             out = [] if sigma.is_false(label) else [(label, 0, 0)]
         elif op is Op.AND:
             out = [(full, 0, 0)]
+            waiting = _waiting_conjuncts(f) if f in self.alone else ()
             for a in f.args:
-                out = product_of(sigma, out, self.delta(a))
+                own = ((full, self.bit(a), 0),) if a in waiting else self.delta(a)
+                out = product_of(sigma, out, own)
         elif op is Op.OR:
             out = [t for a in f.args for t in self.delta(a)]
         elif op is Op.X:
@@ -256,6 +261,63 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
             same.append(len(kept))
             kept.append((c, t, f))
     return [x for x in kept if x is not None]
+
+
+def _waiting_conjuncts(f: Formula) -> tuple[Formula, ...]:
+    """The suspendable ``F`` conjuncts of the conjunction ``f`` that may wait one step,
+    as :func:`postponed` lets them wait in a state: when every other conjunct is
+    Boolean or ``F p`` with ``p`` Boolean (and there is one such ``F p``).  A suspendable
+    ``F u`` holds now iff it holds at the next position, so staying once loses no word.
+    Used for the conjunctions of :func:`alone_conjunctions`, whose obligations no
+    state has seen yet (``(F!a & FGb) | (Ga & GF!b)`` gets no state ``G b & F !a``)."""
+    waiting = []
+    boolean_f = False
+    for a in f.args:
+        if a.op is Op.F:
+            if a.args[0].is_boolean:
+                boolean_f = True
+                continue
+            if is_suspendable(a):
+                waiting.append(a)
+                continue
+        if not a.is_boolean:
+            return ()
+    return tuple(waiting) if boolean_f else ()
+
+
+def alone_conjunctions(f: Formula, initial: bool) -> frozenset[Formula]:
+    """The conjunctions of ``f`` whose transitions' targets are their own obligations
+    alone: the disjuncts of the initial state (``initial``: ``f`` is a state), and those
+    of the operand of ``F``, of the right operand of ``U`` and ``W``, wherever these
+    occur (the transitions that fulfil or leave them carry no other obligation of
+    theirs)."""
+    out: set[Formula] = set()
+
+    def disjuncts(g: Formula) -> None:
+        if g.op is Op.OR:
+            for a in g.args:
+                disjuncts(a)
+        elif g.op is Op.AND:
+            out.add(g)
+            temporal = [a for a in g.args if not a.is_boolean]
+            if len(temporal) == 1:  # p & (x | y): the disjuncts of x | y alone too
+                disjuncts(temporal[0])
+
+    if initial:
+        disjuncts(f)
+    seen: set[Formula] = set()
+    todo = [f]
+    while todo:
+        g = todo.pop()
+        if g in seen or g.is_boolean:
+            continue
+        seen.add(g)
+        if g.op is Op.F:
+            disjuncts(g.args[0])
+        elif g.op in (Op.U, Op.W):
+            disjuncts(g.args[1])
+        todo.extend(g.args)
+    return frozenset(out)
 
 
 def postponed(builder: Alternating, state: int) -> set[int]:

@@ -52,6 +52,7 @@ from ltlkit.translation.alternating import (
     MAX_CROSSED_GF,
     Alternating,
     Trans,
+    alone_conjunctions,
     closure,
     one_at_a_time,
     postponed,
@@ -152,10 +153,12 @@ def _edges_of_state(builder: Alternating, state: int, budget: int) -> list[tuple
     if gf:
         fulfil = [(1 << i, label_of_formula(sigma, builder.states[i].args[0].args[0])) for i in gf]
         trans = prune_alternating(sigma, one_at_a_time(sigma, trans, fulfil))
+    reduced = _reduced_targets(builder, trans)
     # Edges with the same target and marks are one; keep the union of what they fulfil.
     by_key: dict[tuple[int, int], tuple[Label, int]] = {}
     ev = builder.eventualities
     for c, t, f in trans:
+        t = reduced.get(t, t)
         key = (t, ev & (~t | f))  # builder.marks(t, f)
         found = by_key.get(key)
         if found is None:
@@ -209,6 +212,41 @@ def _edges_of_state(builder: Alternating, state: int, budget: int) -> list[tuple
     return out
 
 
+def _reduced_targets(builder: Alternating, trans: list[Trans]) -> dict[int, int]:
+    """The target sets of ``trans`` that lose an obligation implied by a smaller one of
+    theirs (``a & b`` is ``a`` when ``a -> b``), each mapped to what is left, as Spot's
+    translator simplifies the formula of each destination (docs/translator.md)."""
+    among = 0
+    for _, t, _ in trans:
+        if t & (t - 1):
+            among |= t
+    if not among:
+        return {}
+    masks = dict(builder.implied_masks(among))
+    states = builder.states
+    reduced: dict[int, int] = {}
+    for _, t, _ in trans:
+        if t & (t - 1) and t not in reduced:
+            r = t
+            for g in bits(t):
+                bit = 1 << g
+                implied_by = masks[bit] & r & ~bit
+                if implied_by and any(_smaller(states, f, g) for f in bits(implied_by)):
+                    r &= ~bit
+            if r != t:
+                reduced[t] = r
+    return reduced
+
+
+def _smaller(states: list[Formula], f: int, g: int) -> bool:
+    """Is state ``f`` before state ``g`` in the order of size, then index?  Only a
+    smaller obligation may stand for another: that every obligation of an accepting
+    run holds is shown by induction on this order, in which subformulas come first
+    (``F(b & F c)`` must not stand for ``F c``: the ``F c`` it leaves when fulfilled
+    would be dropped again, and ``c`` never required; docs/translator.md)."""
+    return (states[f].size, f) < (states[g].size, g)
+
+
 def translate_tgba(
     formula: Formula,
     alphabet: Alphabet,
@@ -228,6 +266,7 @@ def translate_tgba(
     # One initial state: the conjunction of obligations of the formula, or, for a
     # disjunction, the formula itself as a state (its transitions are δ(formula)).
     start = builder.bar(formula)
+    builder.alone = alone_conjunctions(formula, initial=len(start) > 1)
     init = start[0] if len(start) == 1 else builder.bit(formula)
     number: dict[int, int] = {init: 0}
     order = [init]
