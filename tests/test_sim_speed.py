@@ -18,7 +18,7 @@ from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
 from sim.physics.behaviours import Push, Travel
 from sim.physics.layout import make_layout
-from sim.physics.pushing import drive_push
+from sim.physics.steering import drive_push, drive_travel
 from sim.physics.world import World
 from sim.settings import SimSettings
 
@@ -113,6 +113,10 @@ def plain_push(world: World, i: int, push: Push) -> None:
     world.drive(i, *push.velocity(world, i), push.effort)
 
 
+def plain_travel(world: World, i: int, travel: Travel) -> bool:
+    return world.drive(i, *travel.velocity(world, i), travel.effort)
+
+
 @pytest.mark.parametrize(
     ("spec", "method", "seed", "failures"),
     [("seven_robots.toml", "reputation", 0, True), ("box_pushing.toml", "sequence", 0, False)],
@@ -120,10 +124,11 @@ def plain_push(world: World, i: int, push: Push) -> None:
 def test_pushes_driven_in_one_and_quiet_pushes_passed_over_change_no_run(
     spec: str, method: str, seed: int, failures: bool, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """The pushing robots driven by drive_push and the quiet pushes not advanced give
-    the same trace, times, attempts and final reputations as Push.velocity with
-    World.drive at every step and every push advanced (box_pushing without its
-    automata, which would advance its pushes the plain way: two of its pushes stall)."""
+    """The pushing and travelling robots driven by drive_push and drive_travel and
+    the pushes' steps written out give the same trace, times, attempts and final
+    reputations as the behaviours' velocity with World.drive at every step and every
+    push advanced (box_pushing without its automata, which would advance its pushes
+    the plain way: two of its pushes stall)."""
     mission = dataclasses.replace(load_mission(SPECS / spec), task=None)
     pushed: list[int] = []
 
@@ -140,6 +145,7 @@ def test_pushes_driven_in_one_and_quiet_pushes_passed_over_change_no_run(
     fast = run()
     assert len(pushed) > 1000  # the written-out drive was taken
     monkeypatch.setattr(sim.executor.stepping, "drive_push", plain_push)
+    monkeypatch.setattr(sim.executor.stepping, "drive_travel", plain_travel)
     monkeypatch.setattr(sim.executor.stepping, "QUIET_PUSHES", False)
     assert run() == fast
 
@@ -168,3 +174,22 @@ def test_drive_push_writes_what_push_velocity_and_drive_write() -> None:
     assert writes[0] == writes[1]
     assert len({w[1] for w in writes[0]}) > 10  # the lateral correction was at work
     assert len({w[2] for w in writes[0]}) > 10  # and the force followed the line
+
+
+def test_drive_travel_writes_what_travel_velocity_and_drive_write() -> None:
+    """A robot travelling through waypoints onto its place: drive_travel and
+    Travel.velocity with World.drive make the same writes, the same answers and the
+    same progress along the waypoints."""
+    settings = SimSettings()
+    worlds = [two_robots(settings) for _ in range(2)]
+    points = [(1.0, 1.0), (2.0, 1.2), (2.5, 0.4)]
+    travels = [Travel(list(points), 0.3, 0.1) for _ in worlds]
+    log: list[list[tuple[object, ...]]] = [[], []]
+    for _ in range(400):
+        answers = (drive_travel(worlds[0], 0, travels[0]), plain_travel(worlds[1], 0, travels[1]))
+        for world, travel, answer, entries in zip(worlds, travels, answers, log, strict=True):
+            world.step()
+            entries.append((answer, *world.command[0], world.force[0], travel.k, travel.ahead))
+    assert log[0] == log[1]
+    assert travels[0].arrived and travels[0].k == 2
+    assert {entry[0] for entry in log[0]} == {True, False}  # cruising, and not

@@ -7,8 +7,8 @@ touching nothing, *coasts*: it is not asked again until the step its behaviour
 names (:meth:`sim.physics.behaviours.Travel.cruise_steps`), kept in the run's
 :class:`~sim.executor.state.Motion` (``coasting`` and the heap ``wakes``);
 :func:`notice_touches` ends coasting (and an attempt's idling) at any touch.  A
-pushing robot is driven by :func:`sim.physics.pushing.drive_push` (the behaviour's
-request and the drive in one).  After the step, :func:`after_step` advances the
+pushing or travelling robot is driven by :mod:`sim.physics.steering` (the
+behaviour's request and the drive in one call).  After the step, :func:`after_step` advances the
 attempts (a push that nothing ends or moves on is passed over: :data:`QUIET_PUSHES`),
 watches loose boxes, brings robots home and parks those at rest
 (docs/simulation.md, "Speed").
@@ -22,9 +22,9 @@ from typing import TYPE_CHECKING
 
 from sim.executor.attempts import watch_boxes
 from sim.executor.jobs import Phase
-from sim.executor.phases import advance
+from sim.executor.phases import advance, push
 from sim.physics.behaviours import Push, Stand, Travel
-from sim.physics.pushing import drive_push
+from sim.physics.steering import drive_push, drive_travel
 
 if TYPE_CHECKING:
     from sim.executor.run import RunState
@@ -33,8 +33,8 @@ _TRAVEL, _PUSH = Phase.TRAVEL, Phase.PUSH
 
 __all__ = ["QUIET_PUSHES", "PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
 
-#: push attempts that nothing ends or moves on are not advanced (False: every attempt
-#: is, the plain way; tests/test_sim_speed.py compares the two)
+#: an ungated push's step is written out in :func:`after_step` (False: every attempt is
+#: advanced, the plain way; tests/test_sim_speed.py compares the two)
 QUIET_PUSHES = True
 
 #: m/s under which a robot holding still (standing, or arrived at its place) is parked:
@@ -65,19 +65,16 @@ def drive_movers(run: RunState) -> None:
         behaviour = robots[i].behaviour
         if type(behaviour) is Push:
             drive_push(world, i, behaviour)
-            continue
-        vx, vy = behaviour.velocity(world, i)
-        if (
+        elif type(behaviour) is Travel:
+            if drive_travel(world, i, behaviour) and behaviour.ahead > 0.0 and world.free(i):
+                n = behaviour.cruise_steps(world, i)
+                if n:
+                    behaviour.until = step + n + 1
+                    coasting.add(i)
+                    heapq.heappush(wakes, (behaviour.until, i))
+        else:
+            vx, vy = behaviour.velocity(world, i)
             drive(i, vx, vy, behaviour.effort)
-            and type(behaviour) is Travel
-            and behaviour.ahead > 0.0
-            and world.free(i)
-        ):
-            n = behaviour.cruise_steps(world, i)
-            if n:
-                behaviour.until = step + n + 1
-                coasting.add(i)
-                heapq.heappush(wakes, (behaviour.until, i))
 
 
 def notice_touches(run: RunState) -> None:
@@ -95,10 +92,10 @@ def notice_touches(run: RunState) -> None:
 
 def after_step(run: RunState) -> None:
     """After a step: advance the attempts (those waiting for their box only at
-    housekeeping; a push only when it is delivered, due, past its progress distance
-    or its stall time, or breaks or is gated: the tests of
-    :func:`sim.executor.phases.push` and ``overdue``, written out), watch loose boxes,
-    bring robots home and park the ones at rest."""
+    housekeeping; an ungated push's step written out while it is not delivered and
+    not due: :func:`sim.executor.phases.push` and ``overdue``'s tests, the stall
+    test's reference moved on), watch loose boxes, bring robots home and park the
+    ones at rest."""
     world = run.world
     present = world.present
     asleep = world.asleep
@@ -130,11 +127,14 @@ def after_step(run: RunState) -> None:
                 due = t > deadline + 1e-9 and not attempt.held
             if not due:
                 x, y = box_position(attempt.job.box)
-                if (
-                    x < x3
-                    and hypot(x - attempt.ref_x, y - attempt.ref_y) < progress
-                    and not t - attempt.ref_t >= stall_time
-                ):
+                if x < x3:
+                    if attempt.breaks:  # (no deadline passed: advance() would push())
+                        push(run, attempt)
+                    elif hypot(x - attempt.ref_x, y - attempt.ref_y) >= progress:
+                        attempt.ref_x, attempt.ref_y, attempt.ref_t = x, y, t
+                        attempt.decided = True
+                    elif t - attempt.ref_t >= stall_time:
+                        push(run, attempt)
                     continue
         advance(run, attempt)
     if world.touched or run.boxes.watch:

@@ -1,26 +1,27 @@
-"""One pushing robot's step, written out: :meth:`sim.physics.behaviours.Push.velocity`
+"""A travelling or pushing robot's step, written out: the behaviour's velocity
+(:meth:`sim.physics.behaviours.Travel.velocity`, :meth:`~sim.physics.behaviours.Push.velocity`)
 followed by :meth:`sim.physics.drive.Drive.drive`, the same arithmetic in the same
 order, without the calls and the tuples between them.
 
 Every pushing robot is driven at every step (a push cannot coast: its force follows
-the robot's actual speed, read each step), so this is the step loop's hottest path
-(docs/simulation.md, "Speed"); ``tests/test_sim_speed.py`` checks it against the
-plain way, write for write.
+the robot's actual speed, read each step), and so is every travelling robot that is
+not coasting: these are the step loop's hottest paths (docs/simulation.md, "Speed");
+``tests/test_sim_speed.py`` checks them against the plain way, write for write.
 """
 
 from __future__ import annotations
 
-from math import copysign, hypot
+from math import copysign, hypot, sqrt
 from typing import TYPE_CHECKING
 
-from sim.physics.behaviours import LATERAL_GAIN, MAX_TURN
+from sim.physics.behaviours import ARRIVE, ARRIVE_GAIN, LATERAL_GAIN, MAX_TURN, PASS
 from sim.physics.drive import _SET_MAX_FORCE, _SET_VELOCITY, NO_OP
 
 if TYPE_CHECKING:
-    from sim.physics.behaviours import Push
+    from sim.physics.behaviours import Push, Travel
     from sim.physics.world import World
 
-__all__ = ["drive_push"]
+__all__ = ["drive_push", "drive_travel"]
 
 
 def drive_push(world: World, i: int, push: Push) -> None:
@@ -88,3 +89,72 @@ def drive_push(world: World, i: int, push: Push) -> None:
     if abs(force - world.force[i]) > NO_OP * thrust:
         world.force[i] = force
         _SET_MAX_FORCE(world._drive_handles[i], force)
+
+
+def drive_travel(world: World, i: int, travel: Travel) -> bool:
+    """Robot i asks ``travel`` for its velocity and is driven with it:
+    ``world.drive(i, *travel.velocity(world, i))``, written out; True if nothing was
+    written (as :meth:`~sim.physics.drive.Drive.drive`)."""
+    if world.parked[i]:  # (the plain way's rare case)
+        return world.drive(i, *travel.velocity(world, i), travel.effort)
+    state = world._state
+    at = world._robot_at[i]
+    x = state[at + 1]
+    y = state[at + 2]
+    points = travel.points
+    last = len(points) - 1
+    k = travel.k
+    dx = dy = d = 0.0
+    while True:
+        tx, ty = points[k]
+        dx, dy = tx - x, ty - y
+        d = hypot(dx, dy)
+        if k < last and d < PASS:
+            k += 1
+            continue
+        break
+    travel.k = k
+    if k == last and d < ARRIVE:
+        travel.arrived = True
+    if d < 1e-9:
+        travel.ahead = 0.0
+        vx = vy = 0.0
+    else:
+        pace = travel.speed
+        v = min(
+            pace,
+            sqrt(2.0 * travel.brake * d),
+            ARRIVE_GAIN * d + (0.0 if k == last else PASS * ARRIVE_GAIN),
+        )
+        near = travel._onto if k == last else travel._through
+        travel.ahead = d - near if v == pace else 0.0
+        vx, vy = dx / d * v, dy / d * v
+        speed = world.speed[i]
+        norm = hypot(vx, vy)
+        if norm > speed:
+            vx, vy = vx * speed / norm, vy * speed / norm
+    rx = state[at + 3]
+    ry = state[at + 4]
+    dx = vx - rx
+    dy = vy - ry
+    step = hypot(dx, dy)
+    limit = world.dv[i]
+    if step > limit:
+        dx, dy = dx * limit / step, dy * limit / step
+    unchanged = True
+    command = world.command[i]
+    cx = rx + dx
+    cy = ry + dy
+    if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:
+        command[0] = cx
+        command[1] = cy
+        _SET_VELOCITY(world._control_handles[i], (cx, cy))
+        unchanged = False
+    line = 1.0 - hypot(rx, ry) / world.no_load[i]
+    thrust = world.thrust[i]
+    force = thrust * (line if line > 0.0 else 0.0)
+    if abs(force - world.force[i]) > NO_OP * thrust:
+        world.force[i] = force
+        _SET_MAX_FORCE(world._drive_handles[i], force)
+        unchanged = False
+    return unchanged
