@@ -243,6 +243,23 @@ def test_the_greedy_round_that_stalled_on_the_coalition_box_completes() -> None:
     assert all(r.completion_time < float("inf") for r in run.rounds)
 
 
+def test_a_robot_that_pushes_its_own_box_away_goes_around_it() -> None:
+    """Run 1000 of the learning experiment with ``random``, round 9 (seed 10000008):
+    R4, coming back from area 3 for box 06, caught the box's corner, turned it and
+    pushed it ahead of itself away from area 3 while chasing its place behind it (the
+    place follows the box): 120 m off by the time limit, every later member stuck the
+    same way, and the round did not complete.  A member that stands in front of its
+    own box once the box has moved now goes around it."""
+    from sim.experiments.learning import LearningParams, run_learning_one
+
+    spec = SPECS / "learning.toml"
+    run = run_learning_one(
+        LearningParams(spec_text=spec.read_text(), spec_file=str(spec),
+                       label="random", seed=1000, rounds=9)  # fmt: skip
+    )
+    assert all(r.completion_time < float("inf") for r in run.rounds)
+
+
 def test_a_push_turns_at_most_15_degrees_towards_its_lane() -> None:
     import math
 

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from sim.physics.layout import Layout
     from sim.physics.world import World
 
-__all__ = ["CLEARANCE", "route"]
+__all__ = ["CLEARANCE", "box_in_front", "route"]
 
 Point = tuple[float, float]
 
@@ -34,18 +34,28 @@ def route(
     """Waypoints for robot i to ``target`` (``lane``: as :meth:`Layout.route`), around
     the box whose front the robot stands at, if any."""
     start = world.robot_position(i)
+    k = box_in_front(layout, world, i)
+    if k is None:
+        return layout.route(start, target, lane=lane)
     x, y = start
+    bx, by = world.box_position(k)
+    reach = layout.box_size / 2 + layout.robot_radius + CLEARANCE
+    side = 1.0 if (y > by or (y == by and target[1] >= by)) else -1.0
+    aside = (x, by + side * reach)
+    behind = (bx - reach, by + side * reach)
+    return [aside, behind, *layout.route(behind, target, lane=lane)]
+
+
+def box_in_front(layout: Layout, world: World, i: int) -> int | None:
+    """The box whose front robot i stands at (the robot between it and area 3, within
+    its band, close by), if any: the box that a way back through it would push."""
+    x, y = world.robot_position(i)
     half = layout.box_size / 2
     reach = half + layout.robot_radius + CLEARANCE
     for k, present in enumerate(world.present):
         if not present:
             continue
         bx, by = world.box_position(k)
-        # in front of the box (its centre past the box's), within its band, close by
-        if not (bx < x < bx + half + 3 * layout.robot_radius and abs(y - by) < reach):
-            continue
-        side = 1.0 if (y > by or (y == by and target[1] >= by)) else -1.0
-        aside = (x, by + side * reach)
-        behind = (bx - reach, by + side * reach)
-        return [aside, behind, *layout.route(behind, target, lane=lane)]
-    return layout.route(start, target, lane=lane)
+        if bx < x < bx + half + 3 * layout.robot_radius and abs(y - by) < reach:
+            return k
+    return None
