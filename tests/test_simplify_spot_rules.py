@@ -52,6 +52,8 @@ SIGMA = Propositional(NAMES)
         ("a M F a", "F a"),
         ("F X G a", "F G a"),  # kept to _f_universal
         ("G X F a", "G F a"),  # kept to _g_eventual
+        ("F(a W b)", "F(b | G a)"),
+        ("G(a M b)", "G b & G F a"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -94,6 +96,10 @@ RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     "a M F a = F a": lambda d: (M(a := d(operands), F(a)), F(a)),
     "F X a = X F a": lambda d: (F(X(a := d(operands))), X(F(a))),
     "G X a = X G a": lambda d: (G(X(a := d(operands))), X(G(a))),
+    "F(a W b) = F(b | G a)": lambda d: (F(W(a := d(operands), b := d(operands))), F(Or(b, G(a)))),
+    "G(a M b) = G b & G F a": lambda d: (
+        G(M(a := d(operands), b := d(operands))), And(G(b), G(F(a)))
+    ),
     "F a | X F b = F(a | X b)": lambda d: (
         Or(F(a := d(operands)), X(F(b := d(operands)))), F(Or(a, X(b)))
     ),

@@ -63,7 +63,7 @@ def _x_constant(f: Formula) -> Formula | None:
 
 def _f_rules(f: Formula) -> Formula | None:
     """F true = true; F false = false; F F a = F a; F(a U b) = F b; F(a M b) = F(a & b);
-    F G F a = G F a; F(a | F b) = F(a | b)."""
+    F(a W b) = F(b | G a); F G F a = G F a; F(a | F b) = F(a | b)."""
     if f.op is not Op.F:
         return None
     a = f.args[0]
@@ -75,6 +75,8 @@ def _f_rules(f: Formula) -> Formula | None:
         return F(a.args[1])
     if a.op is Op.M:
         return F(And(*a.args))
+    if a.op is Op.W:  # F(a W b) = F(b | G a)
+        return F(Or(a.args[1], G(a.args[0])))
     if a.op is Op.G and a.args[0].op is Op.F:
         return a
     if a.op is Op.OR and any(x.op is Op.F for x in a.args):  # F(a | F b) = F(a | b)
@@ -84,7 +86,7 @@ def _f_rules(f: Formula) -> Formula | None:
 
 def _g_rules(f: Formula) -> Formula | None:
     """G true = true; G false = false; G G a = G a; G(a R b) = G b; G(a W b) = G(a | b);
-    G F G a = F G a; G(a & F b & F c) = G a & G F b & G F c."""
+    G(a M b) = G b & G F a; G F G a = F G a; G(a & F b & F c) = G a & G F b & G F c."""
     if f.op is not Op.G:
         return None
     a = f.args[0]
@@ -96,6 +98,8 @@ def _g_rules(f: Formula) -> Formula | None:
         return G(a.args[1])
     if a.op is Op.W:
         return G(Or(*a.args))
+    if a.op is Op.M:  # G(a M b) = G b & G F a
+        return And(G(a.args[1]), G(F(a.args[0])))
     if a.op is Op.F and a.args[0].op is Op.G:
         return a
     if a.op is Op.AND:
