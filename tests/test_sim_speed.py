@@ -16,6 +16,7 @@ import sim.executor.phases
 import sim.executor.stepping
 from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
+from sim.executor.run import RunState
 from sim.physics.behaviours import Push, Travel
 from sim.physics.layout import make_layout
 from sim.physics.steering import drive_push, drive_travel
@@ -193,3 +194,33 @@ def test_drive_travel_writes_what_travel_velocity_and_drive_write() -> None:
     assert log[0] == log[1]
     assert travels[0].arrived and travels[0].k == 2
     assert {entry[0] for entry in log[0]} == {True, False}  # cruising, and not
+
+
+def test_the_attempts_look_ahead_changes_no_run(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The step loop passing over the travelling attempts it found idle (until the
+    bodies' order changes, an attempt begins or ends, a touch or housekeeping) and
+    the step loop looking at every attempt at every step run alike."""
+    mission = load_mission(SPECS / "seven_robots.toml")
+    look_ahead = sim.executor.stepping._look_ahead
+    passed: list[int] = []
+
+    def counted(run: RunState) -> None:
+        look_ahead(run)
+        passed.append(len(run.work.attempts) - len(run.work.awake))
+
+    def every_step(run: RunState) -> None:
+        look_ahead(run)
+        work = run.work
+        work.awake = list(work.attempts)
+        work.awake_at = list(range(len(work.attempts)))
+        work.awake_until = run.clock.step_count + 1
+
+    def run() -> tuple[object, ...]:
+        r = simulate(mission, method="reputation", seed=1)
+        return (r.trace, r.completion_time, [(a.task, a.team, a.ended) for a in r.attempts])
+
+    monkeypatch.setattr(sim.executor.stepping, "_look_ahead", counted)
+    fast = run()
+    assert sum(passed) > 100  # idle attempts were passed over
+    monkeypatch.setattr(sim.executor.stepping, "_look_ahead", every_step)
+    assert run() == fast

@@ -43,6 +43,7 @@ def join(run: RunState, robot: RobotState, job: Job) -> None:
         run.world.wake(job.box)
         job.attempt = attempt
         run.work.attempts.append(attempt)
+        run.work.changes += 1
         if job.delegated_from is not None and not job.forwarded:
             job.forwarded = True
             run.tally.forwards += 1
@@ -129,6 +130,7 @@ def _release(run: RunState, attempt: Attempt) -> None:
         run.motion.follow(robot, Stand())
     if attempt in run.work.attempts:
         run.work.attempts.remove(attempt)
+        run.work.changes += 1
     attempt.job.attempt = None
     run.clock.dirty = True
 

@@ -31,6 +31,7 @@ def housekeep(run: RunState) -> None:
     """Bring the run up to date (the module docs) and set ``run.clock.next_check``."""
     run.clock.dirty = False
     run.clock.next_check = math.inf
+    run.work.awake_epoch = -1  # the step loop looks at the attempts again
     withdraw_overdue(run)
     place_boxes(run)
     doze_idle_boxes(run)

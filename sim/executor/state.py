@@ -82,6 +82,18 @@ class Work:
     timed: list[Job]
     box_jobs: list[list[Job]]
     attempts: list[Attempt]
+    #: how often an attempt has begun or ended (``attempts`` changed)
+    changes: int = 0
+    #: the step loop's look-ahead (:func:`sim.executor.stepping.after_step`): the
+    #: attempts it looks at (``awake``, at ``awake_at`` in ``awake_all``, the list of
+    #: attempts then) until step ``awake_until``, while ``world.epoch`` and
+    #: ``changes`` are still ``awake_epoch`` and ``awake_changes`` (-1: look again)
+    awake: list[Attempt] = field(default_factory=list)
+    awake_at: list[int] = field(default_factory=list)
+    awake_all: list[Attempt] = field(default_factory=list)
+    awake_until: int = 0
+    awake_epoch: int = -1
+    awake_changes: int = -1
 
     @classmethod
     def empty(cls, boxes: int) -> Work:

@@ -21,7 +21,7 @@ from math import hypot
 from typing import TYPE_CHECKING
 
 from sim.executor.attempts import watch_boxes
-from sim.executor.jobs import Phase
+from sim.executor.jobs import Attempt, Phase
 from sim.executor.phases import advance, push
 from sim.physics.behaviours import Push, Stand, Travel
 from sim.physics.steering import drive_push, drive_travel
@@ -30,6 +30,8 @@ if TYPE_CHECKING:
     from sim.executor.run import RunState
 
 _TRAVEL, _PUSH = Phase.TRAVEL, Phase.PUSH
+#: a step no run reaches
+_NEVER = 1 << 62
 
 __all__ = ["QUIET_PUSHES", "PARK_SPEED", "drive_movers", "notice_touches", "after_step"]
 
@@ -77,6 +79,38 @@ def drive_movers(run: RunState) -> None:
             drive(i, vx, vy, behaviour.effort)
 
 
+def _look_ahead(run: RunState) -> None:
+    """Which attempts :func:`after_step` looks at until something changes: all but the
+    travelling ones whose box is not in the world or sleeps while they idle (as its
+    loop would find them now), and until when (the first idle attempt's end); the
+    step loop looks again when the bodies' order changes (``world.epoch``: a box put
+    down, taken away, dozing, asleep or woken), an attempt begins or ends
+    (``work.changes``), a member is touched or housekeeping runs (``awake_epoch``
+    set to -1)."""
+    world = run.world
+    work = run.work
+    present = world.present
+    asleep = world.asleep
+    step = run.clock.step_count
+    until = _NEVER
+    awake: list[Attempt] = []
+    where: list[int] = []
+    everything = list(work.attempts)
+    for n, attempt in enumerate(everything):
+        if attempt.phase is _TRAVEL:
+            k = attempt.job.box
+            if not present[k]:
+                continue
+            if attempt.idle_until > step and asleep(k):
+                if attempt.idle_until < until:
+                    until = attempt.idle_until
+                continue
+        awake.append(attempt)
+        where.append(n)
+    work.awake, work.awake_at, work.awake_all = awake, where, everything
+    work.awake_until, work.awake_epoch, work.awake_changes = until, world.epoch, work.changes
+
+
 def notice_touches(run: RunState) -> None:
     """After a step in which robots started touching something (``world.bumped``):
     each of them that was cruising decides again, and its attempt is looked at again."""
@@ -87,6 +121,7 @@ def notice_touches(run: RunState) -> None:
         touched = robots[i].attempt
         if touched is not None:
             touched.idle_until = 0
+            run.work.awake_epoch = -1  # after_step looks again
     world.bumped.clear()
 
 
@@ -108,7 +143,26 @@ def after_step(run: RunState) -> None:
     settings = run.setup.settings
     progress, stall_time = settings.progress, settings.stall_time
     plain_push = run.gate is not None or not QUIET_PUSHES  # a held push is advance()'s
-    for attempt in list(run.work.attempts):
+    work = run.work
+    if (
+        not (work.awake_epoch == world.epoch and work.awake_changes == work.changes)
+        or step >= work.awake_until
+    ):
+        _look_ahead(run)
+    everything = work.awake_all  # = list(work.attempts): nothing has changed since
+    queue = work.awake
+    where: list[int] | None = work.awake_at
+    epoch, changes = world.epoch, work.changes
+    j = 0
+    while j < len(queue):
+        if where is not None and (world.epoch != epoch or work.changes != changes):
+            # something changed in this loop: the rest of the attempts the plain way
+            queue = everything[where[j - 1] + 1 if j else 0 :]
+            where = None
+            j = 0
+            continue
+        attempt = queue[j]
+        j += 1
         phase = attempt.phase
         if phase is _TRAVEL:
             k = attempt.job.box
@@ -118,7 +172,7 @@ def after_step(run: RunState) -> None:
                 known = sleeping.get(k)
                 if dozing[k] or (asleep(k) if known is None else known):
                     continue
-        elif phase is _PUSH and not plain_push and not attempt.breaks:
+        elif phase is _PUSH and not plain_push:
             # push() and overdue() written out: a push that nothing ends or moves on
             deadline = attempt.deadline
             if deadline is None:

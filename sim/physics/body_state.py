@@ -47,6 +47,9 @@ class BodyState:
         self._box_at: list[int] = [-1] * len(boxes)
         #: the bodies' order may have changed: rebuild the index at the next refresh
         self._reindex = True
+        #: how often the index has been rebuilt: the same epoch, the same boxes in the
+        #: world, dozing and asleep (what :meth:`World.asleep` answers is kept)
+        self.epoch = 0
         #: reads every body's state into pymunk's batch buffer (None: no batch API)
         self._read: Callable[[], tuple[Sequence[float], bytes]] | None = _batch_reader(space)
 
@@ -83,6 +86,7 @@ class BodyState:
             return
         self._state, ids = read()
         if self._reindex or ids != self._ids:  # bodies added, removed, asleep or woken
+            self.epoch += 1
             self._ids = ids
             self._sleeping.clear()
             order = memoryview(ids).cast("q").tolist()
@@ -96,6 +100,7 @@ class BodyState:
     def _read_bodies(self) -> None:  # pragma: no cover - pymunk < 6.6 has no batch API
         """:meth:`refresh` without the batch API: body by body, robots then boxes."""
         self._sleeping.clear()
+        self.epoch += 1
         n = len(self.robots)
         self._state = [
             x
