@@ -91,6 +91,8 @@ def _look_ahead(run: RunState) -> None:
     work = run.work
     present = world.present
     asleep = world.asleep
+    dozing = world.dozing
+    sleeping = world._sleeping  # asleep()'s answers since the bodies' order changed
     step = run.clock.step_count
     until = _NEVER
     awake: list[Attempt] = []
@@ -101,7 +103,9 @@ def _look_ahead(run: RunState) -> None:
             k = attempt.job.box
             if not present[k]:
                 continue
-            if attempt.idle_until > step and asleep(k):
+            if attempt.idle_until > step and (
+                dozing[k] or (asleep(k) if (known := sleeping.get(k)) is None else known)
+            ):
                 if attempt.idle_until < until:
                     until = attempt.idle_until
                 continue
