@@ -53,6 +53,12 @@ SIGMA = Propositional(NAMES)
         ("F X G a", "F G a"),  # kept to _f_universal
         ("G X F a", "G F a"),  # kept to _g_eventual
         ("F(a W b)", "F(b | G a)"),
+        ("F a U (a & b)", "F(a & b)"),
+        ("G a R (a | b)", "G(a | b)"),
+        ("(a & c) U (a U b)", "a U b"),
+        ("(a | c) U (a U b)", "(a | c) U b"),
+        ("(a | c) R (a R b)", "a R b"),
+        ("(a & c) R (a R b)", "(a & c) R b"),
         ("G(a M b)", "G b & G F a"),
     ],
 )
@@ -99,6 +105,24 @@ RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     "F(a W b) = F(b | G a)": lambda d: (F(W(a := d(operands), b := d(operands))), F(Or(b, G(a)))),
     "G(a M b) = G b & G F a": lambda d: (
         G(M(a := d(operands), b := d(operands))), And(G(b), G(F(a)))
+    ),
+    "e U b = F b when b -> e": lambda d: (
+        U(F(x := d(operands)), b := And(x, d(operands))), F(b)
+    ),
+    "u R b = G b when u -> b": lambda d: (
+        R(G(x := d(operands)), b := Or(x, d(operands))), G(b)
+    ),
+    "a U (b U c) = b U c when a -> b": lambda d: (
+        U(And(b := d(operands), d(operands)), u := U(b, d(operands))), u
+    ),
+    "a U (b U c) = a U c when b -> a": lambda d: (
+        U(a := Or(b := d(operands), d(operands)), U(b, c := d(operands))), U(a, c)
+    ),
+    "a R (b R c) = b R c when b -> a": lambda d: (
+        R(Or(b := d(operands), d(operands)), r := R(b, d(operands))), r
+    ),
+    "a R (b R c) = a R c when a -> b": lambda d: (
+        R(a := And(b := d(operands), d(operands)), R(b, c := d(operands))), R(a, c)
     ),
     "F a | X F b = F(a | X b)": lambda d: (
         Or(F(a := d(operands)), X(F(b := d(operands)))), F(Or(a, X(b)))

@@ -21,7 +21,8 @@ from functools import lru_cache
 
 from ltlkit.labels.algebra import propositional_algebra
 from ltlkit.ltl.boolean_labels import BooleanLabels
-from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or
+from ltlkit.ltl.eventual import is_eventual, is_universal
+from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or, R, U
 from ltlkit.ltl.nnf import negation_nnf
 from ltlkit.ltl.syntactic_implication import Implication
 
@@ -112,11 +113,33 @@ def _binary(f: Formula) -> Formula | None:
             return b
         if _implies(negation_nnf(a), b, atoms):
             return F(b) if f.op is Op.U else TRUE
-        return None
+        if f.op is Op.U and is_eventual(a) and _implies(b, a, atoms):
+            return F(b)
+        return _nested(f, atoms)
     if _implies(b, a, atoms):
         return b
     if _implies(b, negation_nnf(a), atoms):
         return G(b) if f.op is Op.R else FALSE
+    if f.op is Op.R and is_universal(a) and _implies(a, b, atoms):
+        return G(b)
+    return _nested(f, atoms)
+
+
+def _nested(f: Formula, atoms: tuple[str, ...]) -> Formula | None:
+    """Spot's rules for a ``U`` in a ``U`` (and the duals): ``a U (b U c) = b U c`` (also
+    with ``b W c``) when ``a -> b``, ``a U (b U c) = a U c`` when ``b -> a``; ``a R (b R c)
+    = b R c`` (also with ``b M c``) when ``b -> a``, ``a R (b R c) = a R c`` when ``a -> b``."""
+    a, b = f.args
+    if f.op is Op.U and b.op in (Op.U, Op.W):
+        if _implies(a, b.args[0], atoms):
+            return b
+        if b.op is Op.U and _implies(b.args[0], a, atoms):
+            return U(a, b.args[1])
+    if f.op is Op.R and b.op in (Op.R, Op.M):
+        if _implies(b.args[0], a, atoms):
+            return b
+        if b.op is Op.R and _implies(a, b.args[0], atoms):
+            return R(a, b.args[1])
     return None
 
 
