@@ -8,7 +8,10 @@ equivalences of LTL, each making the formula smaller:
 * ``a & ((b & c) | d) = a & (c | d)`` when ``a -> b`` (``b`` is known in ``a``'s context);
 * ``a U b = b`` and ``a W b = b`` when ``a -> b``; ``a R b = b`` and ``a M b = b``
   when ``b -> a``; ``a U b = F b`` (and ``a W b = true``) when ``!a -> b``;
-  ``a R b = G b`` (and ``a M b = false``) when ``b -> !a``.
+  ``a R b = G b`` (and ``a M b = false``) when ``b -> !a``;
+* ``e U b = F b`` for a pure eventuality ``e`` with ``b -> e``, ``u R b = G b`` for a
+  pure universality ``u`` with ``u -> b``, and Spot's ``a U (b U c) = b U c`` when
+  ``a -> b``, ``a U (b U c) = a U c`` when ``b -> a``, with their duals for ``R``.
 
 Implications are decided over the valuations of the formula's atoms,
 which makes them valid for the event alphabet as well (every event letter is a
