@@ -30,7 +30,7 @@ from sim.executor.jobs import Attempt, BoxState, Phase, RobotState
 from sim.executor.trace import emit, rate_members, team_label
 from sim.executor.work import set_box
 from sim.physics.behaviours import Dock, Push, Stand, Travel, place
-from sim.physics.routes import box_in_front
+from sim.physics.routes import in_front_of
 
 if TYPE_CHECKING:
     from sim.executor.run import RunState
@@ -100,7 +100,7 @@ def travel(run: RunState, attempt: Attempt) -> None:
         behaviour = robot.behaviour
         if not isinstance(behaviour, Travel):
             return
-        if moved and box_in_front(run.setup.layout, world, i) == k:
+        if moved and in_front_of(run.setup.layout, world, i, k):
             # it has come at its own box from the front and pushes it away from its
             # place: around the box instead (docs/simulation.md, "Attempts")
             run.motion.coasting.discard(i)

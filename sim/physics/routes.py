@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from sim.physics.layout import Layout
     from sim.physics.world import World
 
-__all__ = ["CLEARANCE", "box_in_front", "route"]
+__all__ = ["CLEARANCE", "box_in_front", "in_front_of", "route"]
 
 Point = tuple[float, float]
 
@@ -47,15 +47,19 @@ def route(
 
 
 def box_in_front(layout: Layout, world: World, i: int) -> int | None:
-    """The box whose front robot i stands at (the robot between it and area 3, within
-    its band, close by), if any: the box that a way back through it would push."""
-    x, y = world.robot_position(i)
-    half = layout.box_size / 2
-    reach = half + layout.robot_radius + CLEARANCE
+    """The box whose front robot i stands at, if any: the box that a way back through
+    it would push (:func:`in_front_of`)."""
     for k, present in enumerate(world.present):
-        if not present:
-            continue
-        bx, by = world.box_position(k)
-        if bx < x < bx + half + 3 * layout.robot_radius and abs(y - by) < reach:
+        if present and in_front_of(layout, world, i, k):
             return k
     return None
+
+
+def in_front_of(layout: Layout, world: World, i: int, k: int) -> bool:
+    """Robot i stands at the front of box k: between it and area 3, within its band,
+    close by."""
+    x, y = world.robot_position(i)
+    bx, by = world.box_position(k)
+    half = layout.box_size / 2
+    reach = half + layout.robot_radius + CLEARANCE
+    return bx < x < bx + half + 3 * layout.robot_radius and abs(y - by) < reach
