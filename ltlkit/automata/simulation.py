@@ -113,25 +113,26 @@ def _signature_simulation(aut: Automaton) -> list[int]:
         shifts = shifts_of.get(m)
         if shifts is None:
             shifts = shifts_of[m] = _submask_shifts(m, width)
-        out[src].setdefault(shifts, []).append((label, dst))
+        group = out[src].get(shifts)
+        if group is None:
+            out[src][shifts] = [(label, dst)]
+        else:
+            group.append((label, dst))
         enabled[src] |= label  # type: ignore[operator]
         req[src] |= label << (dst * stride + m * width)  # type: ignore[operator]
         preds[dst] |= 1 << src
-    sim = _first_approximation(aut, enabled)
-    spread = [0] * n  # spread[d]: bit r*stride for each state r that d simulates
-    for r in range(n):
-        one = 1 << (r * stride)
-        x = sim[r]
-        while x:
-            low = x & -x
-            x ^= low
-            spread[low.bit_length() - 1] |= one
+    groups = [tuple(o.items()) for o in out]
+    sim, spread = _first_approximation_spread(aut, enabled, stride)
     missing = [0] * n  # missing[q]: the complement of q's signature
     dirty = (1 << n) - 1  # the states whose signature is computed again
     while True:
-        for q in bits(dirty):
+        x = dirty
+        while x:
+            low = x & -x
+            x ^= low
+            q = low.bit_length() - 1
             s = 0
-            for shifts, edges in out[q].items():  # the edges visiting the same sets
+            for shifts, edges in groups[q]:  # the edges visiting the same sets
                 block = 0
                 for label, d in edges:
                     # the label copied into the block of each r
@@ -160,8 +161,46 @@ def _signature_simulation(aut: Automaton) -> list[int]:
         if not changed:
             return sim
         dirty = 0
-        for q in bits(changed):
-            dirty |= preds[q]
+        while changed:
+            low = changed & -changed
+            changed ^= low
+            dirty |= preds[low.bit_length() - 1]
+
+
+def _first_approximation_spread(
+    aut: Automaton, enabled: Sequence[int], stride: int
+) -> tuple[list[int], list[int]]:
+    """:func:`_first_approximation` on bitset labels, and with it ``spread``: for each
+    state ``d``, bit ``r * stride`` for each state ``r`` that ``d`` simulates there
+    (built once per group of states rather than once per pair)."""
+    n = aut.num_states
+    sm = aut.state_marks
+    groups: dict[tuple[int, int], int] = {}
+    for p in range(n):
+        key = (sm[p], enabled[p])
+        groups[key] = groups.get(key, 0) | 1 << p
+    items = list(groups.items())
+    sim = [0] * n
+    spread = [0] * n
+    for (marks, letters), members in items:
+        above = 0
+        for (marks2, letters2), members2 in items:
+            if marks & ~marks2 == 0 and letters & ~letters2 == 0:
+                above |= members2
+        block = 0
+        x = members
+        while x:
+            low = x & -x
+            x ^= low
+            r = low.bit_length() - 1
+            sim[r] = above
+            block |= 1 << (r * stride)
+        x = above
+        while x:
+            low = x & -x
+            x ^= low
+            spread[low.bit_length() - 1] |= block
+    return sim, spread
 
 
 def _worklist_simulation(aut: Automaton) -> list[int]:
@@ -230,10 +269,13 @@ def simulation_quotient(aut: Automaton) -> Automaton:
     cls, reps = mutual_classes(sim)
     k = len(reps)
     # The simulation between classes (members of a class simulate the same states).
-    above = [0] * k
-    for c, p in enumerate(reps):
-        for q in bits(sim[p]):
-            above[c] |= 1 << cls[q]
+    if k == n:
+        above = sim  # every class one state, numbered as the states
+    else:
+        above = [0] * k
+        for c, p in enumerate(reps):
+            for q in bits(sim[p]):
+                above[c] |= 1 << cls[q]
     sigma = aut.alphabet
     disj = sigma.disj
     sm = aut.state_marks
@@ -245,13 +287,35 @@ def simulation_quotient(aut: Automaton) -> Automaton:
     by_src: list[list[tuple[Label, int, int]]] = [[] for _ in range(k)]
     for (s, d, m), label in grouped.items():
         by_src[s].append((label, d, m))
+    prune = _prune_bitsets if not sigma.symbolic else _prune_labels
+    edges, pruned = prune(aut, by_src, above, [sm[p] for p in reps])
+    if k == n and not pruned and len(edges) == len(aut.edges):
+        return aut  # nothing merged, nothing pruned
+    return aut.replace_unchecked(
+        num_states=k,
+        initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
+        edges=tuple(edges),
+        state_marks=tuple(aut.state_marks[p] for p in reps),
+        state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
+    )
+
+
+_Rows = list[list[tuple[Label, int, int]]]
+
+
+def _prune_labels(
+    aut: Automaton, by_src: _Rows, above: list[int], marks_of: list[int]
+) -> tuple[list[Edge], bool]:
+    """The edges of each class once the dominated letters are removed ("little
+    brothers"), and whether any letter was; any label algebra."""
+    sigma = aut.alphabet
     edges: list[Edge] = []
     pruned = False
-    for s in range(k):
-        row = by_src[s]
+    for s, row in enumerate(by_src):
+        own = marks_of[s]
         for label, d, m in row:
             if len(row) == 1:
-                edges.append(new_edge((s, label, d, m & ~sm[reps[s]])))
+                edges.append(new_edge((s, label, d, m & ~own)))
                 continue
             better = above[d]
             for label2, d2, m2 in row:
@@ -262,16 +326,34 @@ def simulation_quotient(aut: Automaton) -> Automaton:
                     label = sigma.diff(label, label2)
                     pruned = True
             if not sigma.is_false(label):
-                edges.append(new_edge((s, label, d, m & ~sm[reps[s]])))
-    if k == n and not pruned and len(edges) == len(aut.edges):
-        return aut  # nothing merged, nothing pruned
-    return aut.replace_unchecked(
-        num_states=k,
-        initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
-        edges=tuple(edges),
-        state_marks=tuple(aut.state_marks[p] for p in reps),
-        state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
-    )
+                edges.append(new_edge((s, label, d, m & ~own)))
+    return edges, pruned
+
+
+def _prune_bitsets(
+    aut: Automaton, by_src: _Rows, above: list[int], marks_of: list[int]
+) -> tuple[list[Edge], bool]:
+    """:func:`_prune_labels` on bitset labels (the same edges, by integer operations)."""
+    edges: list[Edge] = []
+    append = edges.append
+    pruned = False
+    for s, row in enumerate(by_src):
+        own = marks_of[s]
+        if len(row) == 1:
+            label, d, m = row[0]
+            append(new_edge((s, label, d, m & ~own)))
+            continue
+        for label, d, m in row:
+            better = above[d]
+            for label2, d2, m2 in row:
+                if m & ~m2 or not better >> d2 & 1 or (d2 == d and m2 == m):
+                    continue
+                if label & label2:  # type: ignore[operator]
+                    label &= ~label2  # type: ignore[operator]
+                    pruned = True
+            if label:
+                append(new_edge((s, label, d, m & ~own)))
+    return edges, pruned
 
 
 def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
