@@ -26,35 +26,42 @@ def accepts(aut: Automaton, word: Lasso) -> bool:
         raise ValueError("accepts() is for ω-automata; use accepts_finite() for finite words")
     number: dict[tuple[int, int], int] = {}
     succ: list[dict[int, int]] = []  # product node -> {successor: marks}
-
-    def node(q: int, i: int) -> int:
-        key = (q, i)
-        found = number.get(key)
-        if found is None:
-            found = number[key] = len(succ)
-            succ.append({})
-            todo.append(key)
-        return found
-
     todo: list[tuple[int, int]] = []
     for q in aut.initial:
-        node(q, 0)
+        key = (q, 0)
+        if key not in number:
+            number[key] = len(succ)
+            succ.append({})
+            todo.append(key)
     letters = word.prefix + word.cycle  # position i reads letters[i]
     after = [*range(1, len(letters)), len(word.prefix)]  # the position after i
     contains = aut.alphabet.contains
     bitsets = not aut.alphabet.symbolic
     out_of, state_marks = aut.out, aut.state_marks
     while todo:
-        q, i = todo.pop()
-        out = succ[number[(q, i)]]
+        key = todo.pop()
+        q, i = key
+        out = succ[number[key]]
         letter, j = letters[i], after[i]
+        own = state_marks[q]
         for _, label, dst, marks in out_of[q]:
             held = (label >> letter & 1) if bitsets else contains(label, letter)  # type: ignore[operator]
             if held:
-                there = node(dst, j)
-                out[there] = out.get(there, 0) | marks | state_marks[q]
+                to = (dst, j)
+                there = number.get(to)
+                if there is None:
+                    there = number[to] = len(succ)
+                    succ.append({})
+                    todo.append(to)
+                out[there] = out.get(there, 0) | marks | own
     want = (1 << aut.num_sets) - 1
     for comp in strongly_connected_components([list(d) for d in succ]):
+        if len(comp) == 1:  # the usual case: cyclic by a self-loop only
+            u = comp[0]
+            loop = succ[u].get(u)
+            if loop is not None and loop & want == want:
+                return True
+            continue
         members = set(comp)
         cyclic, got = False, 0
         for u in comp:

@@ -94,6 +94,8 @@ def _successor_sets(sigma: Alphabet, edges: list[Edge], limit: int) -> dict[int,
     it (``None`` beyond ``limit`` sets): split by one edge at a time, so the parts are as
     many as the successor sets, never the atoms of the Boolean algebra of all labels
     (2**30 for 30 ``G F p``)."""
+    if not sigma.symbolic:
+        return _successor_bitsets(sigma.true, edges, limit)  # type: ignore[arg-type]
     conj, disj, diff, is_false = sigma.conj, sigma.disj, sigma.diff, sigma.is_false
     into: dict[int, Label] = {}  # each target, the letters of the edges towards it
     for _, label, dst, _ in edges:
@@ -117,6 +119,30 @@ def _successor_sets(sigma: Alphabet, edges: list[Edge], limit: int) -> dict[int,
             return None
         targets = split
     return targets
+
+
+def _successor_bitsets(true: int, edges: list[Edge], limit: int) -> dict[int, Label] | None:
+    """:func:`_successor_sets` on bitset labels (the same parts, in the same order)."""
+    into: dict[int, int] = {}
+    for _, label, dst, _ in edges:
+        into[dst] = into.get(dst, 0) | label  # type: ignore[operator]
+    targets: dict[int, int] = {0: true}
+    for dst, label in into.items():
+        bit = 1 << dst
+        split: dict[int, int] = {}
+        for t, part in targets.items():
+            inside = part & label
+            if not inside:
+                split[t] = part
+            elif inside == part:
+                split[t | bit] = part
+            else:
+                split[t | bit] = inside
+                split[t] = part & ~label
+        if len(split) > limit:
+            return None
+        targets = split
+    return targets  # type: ignore[return-value]
 
 
 def _scc_index(det: _Det) -> tuple[list[int], int]:
@@ -200,6 +226,8 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
     """Moore's partition refinement of a complete DFA (classes numbered from state 0)."""
     block = [1 if f else 0 for f in final]
     count = len(set(block))
+    if not sigma.symbolic:
+        return _minimal_dfa_bitsets(det, block, count, sigma.num_letters)
     while True:
         sigs: dict[tuple[object, ...], int] = {}
         new = []
@@ -211,6 +239,24 @@ def _minimal_dfa_classes(det: _Det, final: list[bool], sigma: Alphabet) -> list[
             sig = (block[q], frozenset(grouped.items()))
             new.append(sigs.setdefault(sig, len(sigs)))
         if len(sigs) == count or len(sigs) == len(det):  # stable, or nothing left to split
+            return new
+        block, count = new, len(sigs)
+
+
+def _minimal_dfa_bitsets(det: _Det, block: list[int], count: int, width: int) -> list[int]:
+    """:func:`_minimal_dfa_classes` on bitset labels: a state's signature is one
+    integer, the letters towards block ``b`` shifted to bit ``b * width`` (the same
+    classes, numbered alike)."""
+    n = len(det)
+    while True:
+        sigs: dict[tuple[int, int], int] = {}
+        new = []
+        for q in range(n):
+            s = 0
+            for label, d in det[q]:
+                s |= label << (block[d] * width)  # type: ignore[operator]
+            new.append(sigs.setdefault((block[q], s), len(sigs)))
+        if len(sigs) == count or len(sigs) == n:
             return new
         block, count = new, len(sigs)
 
