@@ -20,9 +20,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Any, Literal
 
+from ltlkit.automata.cached import cached_property
 from ltlkit.errors import LimitError
 from ltlkit.labels.algebra import (
     MAX_TABLE_ATOMS,

@@ -22,38 +22,14 @@ import dataclasses
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import partial
-from typing import TYPE_CHECKING, Any, Generic, Literal, NamedTuple, TypeVar
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 from ltlkit.automata.alphabet import Alphabet, Label, bits
+from ltlkit.automata.cached import cached_property
 from ltlkit.errors import AutomatonError
 
 if TYPE_CHECKING:
-    from functools import cached_property
-
     import networkx as nx
-else:
-    _T = TypeVar("_T")
-
-    class cached_property(Generic[_T]):  # noqa: N801 (the name of what it stands for)
-        """``functools.cached_property`` without its lock: the value is computed on
-        the first read and stored in the instance's ``__dict__``, where later reads
-        find it first.  Python 3.11's version takes a lock on every first read,
-        which cost 5 % of the instructions of the random formulas of ``bench/``
-        (docs/translator.md, "Measuring")."""
-
-        def __init__(self, func: Callable[[Any], _T]) -> None:
-            self.func = func
-            self.attrname = func.__name__
-            self.__doc__ = func.__doc__
-
-        def __set_name__(self, owner: type, name: str) -> None:
-            self.attrname = name
-
-        def __get__(self, obj: Any, owner: type | None = None) -> Any:
-            if obj is None:
-                return self
-            value = obj.__dict__[self.attrname] = self.func(obj)
-            return value
 
 __all__ = ["Edge", "new_edge", "Automaton", "renumber"]
 
