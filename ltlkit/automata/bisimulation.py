@@ -20,6 +20,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from ltlkit.automata.automaton import Automaton, new_edge
+from ltlkit.automata.trim import TRIMMED
 
 if TYPE_CHECKING:
     from ltlkit.automata.lts import LTS
@@ -30,12 +31,18 @@ __all__ = [
     "signature_classes",
     "mark_width",
     "REDUCED",
+    "JOINED",
     "MAX_SIGNATURE_BITS",
 ]
 
 #: The :attr:`~ltlkit.automata.automaton.Automaton.memo` key of the fact "no two states
 #: are bisimilar" (set on each quotient, so that reducing it again costs nothing).
 REDUCED = "bisimulation_reduced"
+
+#: The :attr:`~ltlkit.automata.automaton.Automaton.memo` key of the fact "no two edges
+#: share their source, target and marks" (set on each quotient of labelled edges and by
+#: :func:`~ltlkit.automata.reduce.merge_parallel_edges`, which then has nothing to join).
+JOINED = "parallel_edges_joined"
 
 #: The largest signature (in bits) built as one integer, here and in
 #: :mod:`ltlkit.automata.simulation`.
@@ -93,6 +100,11 @@ def quotient(aut: Automaton | LTS) -> Automaton:
             return aut
         result = _labelled_quotient(aut, signature_classes(aut))
         result.memo[REDUCED] = True  # a quotient has no two bisimilar states
+        if result is not aut and aut.memo.get(TRIMMED):
+            # The classes of a trimmed automaton, in order of first state, are in
+            # breadth-first order, and each is useful: trim() returns the quotient as
+            # it is (property-tested).
+            result.memo[TRIMMED] = True
         return result
     from ltlkit.automata.lts import as_lts
     from ltlkit.automata.quotient import quotient_by
@@ -192,10 +204,12 @@ def _labelled_quotient(aut: Automaton, cls: list[int]) -> Automaton:
         key = (cls[src], cls[dst], marks)
         found = edges.get(key)
         edges[key] = label if found is None else disj(found, label)
-    return aut.replace_unchecked(
+    result = aut.replace_unchecked(
         num_states=n,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in edges.items()),
         state_marks=tuple(aut.state_marks[rep[c]] for c in range(n)),
         state_names=tuple(aut.state_label(rep[c]) for c in range(n)) if aut.state_names else None,
     )
+    result.memo[JOINED] = True  # one edge per (source class, target class, marks)
+    return result

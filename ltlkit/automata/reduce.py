@@ -19,7 +19,7 @@ from typing import Literal
 
 from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, Edge, new_edge
-from ltlkit.automata.bisimulation import REDUCED, quotient
+from ltlkit.automata.bisimulation import JOINED, REDUCED, quotient
 from ltlkit.automata.trim import TRIMMED, scc_info, trim
 
 __all__ = [
@@ -77,10 +77,11 @@ def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
 
 def merge_parallel_edges(aut: Automaton) -> Automaton:
     """One edge per (source, target, marks), its label the union of theirs."""
-    if not aut.edges:
+    if not aut.edges or aut.memo.get(JOINED):
         return aut
     srcs, _, dsts, marks = zip(*aut.edges, strict=True)
     if len(set(zip(srcs, dsts, marks, strict=True))) == len(aut.edges):
+        aut.memo[JOINED] = True
         return aut  # no two edges to join (the usual case, checked in C)
     disj = aut.alphabet.disj
     joined: dict[tuple[int, int, int], Label] = {}
@@ -90,7 +91,9 @@ def merge_parallel_edges(aut: Automaton) -> Automaton:
         joined[key] = label if found is None else disj(found, label)
     edges = tuple(new_edge((s, label, d, m)) for (s, d, m), label in joined.items())
     # The same graph, and the same signature of each state: these facts still hold.
-    return _keeping(aut, aut.replace_unchecked(edges=edges), ("scc_info", REDUCED, TRIMMED))
+    merged = _keeping(aut, aut.replace_unchecked(edges=edges), ("scc_info", REDUCED, TRIMMED))
+    merged.memo[JOINED] = True
+    return merged
 
 
 def drop_redundant_sets(aut: Automaton) -> Automaton:
