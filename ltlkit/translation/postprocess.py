@@ -76,6 +76,12 @@ def _as_tgba(ba: Automaton) -> Automaton:
     return iterated_simulations(reduce_automaton(marked))
 
 
+def _unbeatable(best: Automaton) -> bool:
+    """No candidate can be :func:`better`: every candidate keeps a state (trimming
+    keeps the initial one), so one deterministic state is never beaten."""
+    return best.num_states <= 1 and best.is_deterministic
+
+
 def _tba_orders(k: int) -> list[tuple[int, ...]]:
     """The orders of the sets tried for the transition-based degeneralisation: all of
     them up to :data:`TBA_ORDERED_SETS` sets, else the given one and its reverse."""
@@ -97,6 +103,9 @@ def finish(
         best = smallest_degeneralization(tgba, _reduce_ba)
     else:
         best = tgba
+    if _unbeatable(best):
+        return best
+    if kind == "tgba":
         if tgba.num_sets >= 2:  # a one-set degeneralisation is sometimes smaller
             # Every order is degeneralised and trimmed; only the smallest go on to
             # the simulations, which cost the most (on the 1,094 formulas of bench/,
