@@ -21,10 +21,11 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
-from functools import cached_property, partial
+from functools import partial
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 from ltlkit.automata.alphabet import Alphabet, Label, bits
+from ltlkit.automata.cached import cached_property
 from ltlkit.errors import AutomatonError
 
 if TYPE_CHECKING:
