@@ -10,10 +10,13 @@ reported as a rejected trace.  docs/simulation.md, "Gating".
 
 from __future__ import annotations
 
+import math
 import random
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from ltlkit.cli import main
 from ltlkit.decomposition import DecompositionReport, decompose
@@ -258,6 +261,44 @@ def test_a_robot_that_pushes_its_own_box_away_goes_around_it() -> None:
                        label="random", seed=1000, rounds=9)  # fmt: skip
     )
     assert all(r.completion_time < float("inf") for r in run.rounds)
+
+
+def test_a_turned_coalition_box_is_pushed_face_on_and_delivered() -> None:
+    """Run 1003 of the coalition mission's learning experiment with ``oracle``, round 2
+    (seed 10030001): box 05 (7 N, two robots of 5 N) was left turned by 28° 1 m short
+    of x3, and every later team pushed it across a slanted face, slid off and stalled,
+    50 times, until the box was given up.  A box turned more than 20° from its push is
+    now pushed along its face's normal."""
+    from sim.experiments.learning import LearningParams, run_learning_one
+
+    spec = SPECS / "learning_coalitions.toml"
+    run = run_learning_one(
+        LearningParams(spec_text=spec.read_text(), spec_file=str(spec),
+                       label="oracle", seed=1003, rounds=2)  # fmt: skip
+    )
+    assert all(r.completion_time < float("inf") for r in run.rounds)
+
+
+@settings(max_examples=settings().max_examples // 2)
+@given(
+    st.floats(-math.pi, math.pi),
+    st.floats(-math.radians(15.0), math.radians(15.0)),
+)
+def test_a_push_is_the_aim_or_the_nearest_face_normal(angle: float, heading: float) -> None:
+    from sim.physics.behaviours import FACE_ON, face_on
+
+    ux, uy = math.cos(heading), math.sin(heading)
+    vx, vy = face_on(ux, uy, angle)
+    assert math.hypot(vx, vy) == pytest.approx(1.0)
+    normals = [(math.cos(angle + k * math.pi / 2), math.sin(angle + k * math.pi / 2))
+               for k in range(4)]  # fmt: skip
+    best = max(ux * nx + uy * ny for nx, ny in normals)
+    if best >= FACE_ON:
+        assert (vx, vy) == (ux, uy)  # close enough to a face: the aim, unchanged
+    else:
+        assert ux * vx + uy * vy == pytest.approx(best)  # the nearest face's normal
+        assert any(math.isclose(vx, nx, abs_tol=1e-12) and math.isclose(vy, ny, abs_tol=1e-12)
+                   for nx, ny in normals)  # fmt: skip
 
 
 def test_a_push_turns_at_most_15_degrees_towards_its_lane() -> None:

@@ -58,6 +58,11 @@ ARRIVE = 0.01
 #: run whose box sat 19 cm off its lane 9 cm before x3 was pushed at 29° and stalled
 #: 50 times, docs/simulation.md "Attempts").
 MAX_TURN = math.tan(math.radians(15.0))
+#: cos of the largest angle between a push and the normal of the box face it pushes
+#: (20°, chosen once: 5° beyond MAX_TURN, so a box that is not turned keeps the aim;
+#: a box left turned by 28° near x3 stalled at every push, docs/simulation.md
+#: "Attempts").
+FACE_ON = math.cos(math.radians(20.0))
 
 
 def aim(bx: float, by: float, gx: float, gy: float) -> Point:
@@ -71,13 +76,32 @@ def aim(bx: float, by: float, gx: float, gy: float) -> Point:
     return dx, dy
 
 
+def face_on(ux: float, uy: float, angle: float) -> Point:
+    """The direction a box turned by ``angle`` is pushed in, given the aim (ux, uy) (a
+    unit vector): the aim itself if it is within 20° of the normal of one of the box's
+    faces (:data:`FACE_ON`), else that face's normal.  Across a face slanted further
+    than that the team slides off the face and the push stalls, again and again."""
+    c, s = math.cos(angle), math.sin(angle)
+    a = ux * c + uy * s  # the aim in the box's frame
+    b = uy * c - ux * s
+    if abs(a) >= abs(b):
+        if abs(a) >= FACE_ON:
+            return ux, uy
+        return (c, s) if a > 0.0 else (-c, -s)
+    if abs(b) >= FACE_ON:
+        return ux, uy
+    return (-s, c) if b > 0.0 else (s, -c)
+
+
 def frame(world: World, layout: Layout, box: int) -> tuple[float, float, float, float]:
     """The box's centre (x, y) and the unit direction (ux, uy) it is pushed in."""
-    bx, by = world.box_position(box) if world.present[box] else layout.spots[box]
+    present = world.present[box]
+    bx, by = world.box_position(box) if present else layout.spots[box]
     gx, gy = layout.goal(box)
     dx, dy = aim(bx, by, gx, gy)
     d = math.hypot(dx, dy) or 1.0
-    return bx, by, dx / d, dy / d
+    ux, uy = face_on(dx / d, dy / d, world.box_angle(box) if present else 0.0)
+    return bx, by, ux, uy
 
 
 def place(world: World, layout: Layout, box: int, offset: float) -> Point:
@@ -261,15 +285,15 @@ class Push:
         effort = self.effort + self.lean
         self.effort = effort if effort < 1.0 else 1.0
         box = self.box
-        bx, by = world.box_position(box) if world.present[box] else self.layout.spots[box]
+        present = world.present[box]
+        bx, by = world.box_position(box) if present else self.layout.spots[box]
         gx, gy = self._goal
         dx = gx - bx
         dy = gy - by
         if dx > 0.0 and abs(dy) > MAX_TURN * dx:
             dy = copysign(MAX_TURN * dx, dy)
         d = hypot(dx, dy) or 1.0
-        ux = dx / d
-        uy = dy / d
+        ux, uy = face_on(dx / d, dy / d, world.box_angle(box) if present else 0.0)
         px, py = world.robot_position(i)
         side = (px - bx) * -uy + (py - by) * ux
         speed = self.speed

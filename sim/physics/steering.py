@@ -14,7 +14,14 @@ from __future__ import annotations
 from math import copysign, hypot, sqrt
 from typing import TYPE_CHECKING
 
-from sim.physics.behaviours import ARRIVE, ARRIVE_GAIN, LATERAL_GAIN, MAX_TURN, PASS
+from sim.physics.behaviours import (
+    ARRIVE,
+    ARRIVE_GAIN,
+    LATERAL_GAIN,
+    MAX_TURN,
+    PASS,
+    face_on,
+)
 from sim.physics.drive import _SET_MAX_FORCE, _SET_VELOCITY, NO_OP
 
 if TYPE_CHECKING:
@@ -45,11 +52,13 @@ def drive_push(world: World, i: int, push: Push) -> None:
         if world.present[box]:
             bat = world._box_at[box]
             if bat < 0:
-                _, bx, by = world._still[box]
+                angle, bx, by = world._still[box]
             else:
+                angle = state[bat]
                 bx = state[bat + 1]
                 by = state[bat + 2]
         else:
+            angle = 0.0
             bx, by = push.layout.spots[box]
         gx, gy = push._goal
         dx = gx - bx
@@ -57,8 +66,7 @@ def drive_push(world: World, i: int, push: Push) -> None:
         if dx > 0.0 and abs(dy) > MAX_TURN * dx:
             dy = copysign(MAX_TURN * dx, dy)
         d = hypot(dx, dy) or 1.0
-        ux = dx / d
-        uy = dy / d
+        ux, uy = face_on(dx / d, dy / d, angle)
         side = (state[at + 1] - bx) * -uy + (state[at + 2] - by) * ux
         pace = push.speed
         half = pace / 2
