@@ -368,8 +368,10 @@ def main(argv: Sequence[str] | None = None,
             print(f"experiments_doc: {args.doc}: {key}: {e}", file=sys.stderr)
             return 2
     for key in keys:
-        text = replace_block(text, key, run(TABLES[key], args))
-        # written after each table, whole (a temporary file renamed over the document)
+        table = run(TABLES[key], args)
+        # read again: the document may have been edited while the table ran (only its
+        # block is replaced), then written whole (a temporary file renamed over it)
+        text = replace_block(args.doc.read_text(encoding="utf-8"), key, table)
         temp = args.doc.with_name(args.doc.name + ".tmp")
         temp.write_text(text, encoding="utf-8")
         temp.replace(args.doc)

@@ -68,3 +68,26 @@ def test_a_tiny_run_rewrites_only_its_block(tmp_path: Path) -> None:
     assert '`compare` says: "On learning the fastest method is' in block
     # the other tables are untouched, and the copy still passes the check
     assert _run("--check", "--doc", str(copy)).returncode == 0
+
+
+def test_an_edit_made_while_a_table_runs_is_kept(tmp_path: Path, monkeypatch) -> None:
+    """The document is read again before the table's block is replaced, so prose
+    edited during an hour-long run is not written over."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("experiments_doc", SCRIPT)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, "experiments_doc", module)  # for its dataclasses
+    spec.loader.exec_module(module)
+    copy = tmp_path / "experiments.md"
+    copy.write_text(DOC.read_text(encoding="utf-8"), encoding="utf-8")
+
+    def run(table: object, args: object) -> str:
+        copy.write_text(copy.read_text(encoding="utf-8") + "\nAn edit.\n", encoding="utf-8")
+        return "Command: `x`.\nRun: 2026-12-23 on a test.\n"
+
+    assert module.main(["--only", "paper-b", "--doc", str(copy)], run=run) == 0
+    after = copy.read_text(encoding="utf-8")
+    assert after.endswith("\nAn edit.\n")
+    assert "Run: 2026-12-23 on a test." in after.split("<!-- end: paper-b -->")[0]
