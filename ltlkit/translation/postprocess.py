@@ -6,10 +6,12 @@ module picks what :func:`ltlkit.translation.translator.translate` returns (see
 
 * for a BA, the smallest degeneralisation over the orders of the acceptance sets
   (:func:`ltlkit.translation.degeneralize.smallest_degeneralization`), each reduced by
-  :func:`ltlkit.automata.cosimulation.iterated_simulations`; for a TGBA with two sets or
-  more, a one-set TGBA when smaller: its transition-based degeneralisation
+  :func:`ltlkit.automata.cosimulation.iterated_simulations`; for a TGBA, a one-set
+  TGBA when smaller: its BA read as a one-set TGBA (with one set or more: the
+  state-based simulations of the BA sometimes merge what the edge marks keep apart)
+  or, with two sets or more, its transition-based degeneralisation
   (:func:`~ltlkit.translation.degeneralize.degeneralize_tba`, over the orders of
-  :func:`_tba_orders`) or its BA read as a one-set TGBA;
+  :func:`_tba_orders`);
 * the minimal weak deterministic automaton (:mod:`ltlkit.translation.wdba`) instead, when it
   has fewer states, or as many and is deterministic where the other is not
   (determinism where it is free).  It is exact for syntactic obligation
@@ -120,6 +122,7 @@ def finish(
                     via_tba = iterated_simulations(tba)
                     if better(via_tba, best):
                         best = via_tba
+        if tgba.num_sets >= 1:
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
                 best = via_ba
