@@ -104,6 +104,12 @@ class Drive(BodyState):
         norm = hypot(vx, vy)
         if norm > speed:
             vx, vy = vx * speed / norm, vy * speed / norm
+        return self.write_drive(i, vx, vy, effort) and unchanged
+
+    def write_drive(self, i: int, vx: float, vy: float, effort: float) -> bool:
+        """The writes of :meth:`drive` for an unparked robot i and a velocity already
+        capped at its speed (the steering's fast path calls it too); True if nothing
+        was written."""
         at = self._robot_at[i]
         state = self._state
         rx = state[at + 3]
@@ -114,6 +120,7 @@ class Drive(BodyState):
         limit = self.dv[i]
         if step > limit:
             dx, dy = dx * limit / step, dy * limit / step
+        unchanged = True
         command = self.command[i]
         cx = rx + dx
         cy = ry + dy

@@ -22,7 +22,6 @@ from sim.physics.behaviours import (
     PASS,
     face_on,
 )
-from sim.physics.drive import _SET_MAX_FORCE, _SET_VELOCITY, NO_OP
 
 if TYPE_CHECKING:
     from sim.physics.behaviours import Push, Travel
@@ -39,8 +38,6 @@ def drive_push(world: World, i: int, push: Push) -> None:
         return
     state = world._state
     at = world._robot_at[i]
-    rx = state[at + 3]
-    ry = state[at + 4]
     speed = world.speed[i]
     if push.dead:
         vx = vy = 0.0
@@ -78,25 +75,7 @@ def drive_push(world: World, i: int, push: Push) -> None:
         norm = hypot(vx, vy)
         if norm > speed:
             vx, vy = vx * speed / norm, vy * speed / norm
-    dx = vx - rx
-    dy = vy - ry
-    step = hypot(dx, dy)
-    limit = world.dv[i]
-    if step > limit:
-        dx, dy = dx * limit / step, dy * limit / step
-    command = world.command[i]
-    cx = rx + dx
-    cy = ry + dy
-    if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:
-        command[0] = cx
-        command[1] = cy
-        _SET_VELOCITY(world._control_handles[i], (cx, cy))
-    line = 1.0 - hypot(rx, ry) / world.no_load[i]
-    thrust = world.thrust[i]
-    force = effort * thrust * (line if line > 0.0 else 0.0)
-    if abs(force - world.force[i]) > NO_OP * thrust:
-        world.force[i] = force
-        _SET_MAX_FORCE(world._drive_handles[i], force)
+    world.write_drive(i, vx, vy, effort)
 
 
 def drive_travel(world: World, i: int, travel: Travel) -> bool:
@@ -141,28 +120,4 @@ def drive_travel(world: World, i: int, travel: Travel) -> bool:
         norm = hypot(vx, vy)
         if norm > speed:
             vx, vy = vx * speed / norm, vy * speed / norm
-    rx = state[at + 3]
-    ry = state[at + 4]
-    dx = vx - rx
-    dy = vy - ry
-    step = hypot(dx, dy)
-    limit = world.dv[i]
-    if step > limit:
-        dx, dy = dx * limit / step, dy * limit / step
-    unchanged = True
-    command = world.command[i]
-    cx = rx + dx
-    cy = ry + dy
-    if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:
-        command[0] = cx
-        command[1] = cy
-        _SET_VELOCITY(world._control_handles[i], (cx, cy))
-        unchanged = False
-    line = 1.0 - hypot(rx, ry) / world.no_load[i]
-    thrust = world.thrust[i]
-    force = thrust * (line if line > 0.0 else 0.0)
-    if abs(force - world.force[i]) > NO_OP * thrust:
-        world.force[i] = force
-        _SET_MAX_FORCE(world._drive_handles[i], force)
-        unchanged = False
-    return unchanged
+    return world.write_drive(i, vx, vy, travel.effort)
