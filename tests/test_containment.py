@@ -3,7 +3,9 @@
 Checked: the rewritten formula is equivalent to the original on random lasso words
 (the LTL evaluator), in both alphabets, with the translator's own emptiness
 check; a valid disjunction that syntactic implication misses becomes ``true``;
-an unsatisfiable conjunction becomes ``false``; and under the event alphabet
+an unsatisfiable conjunction becomes ``false``; an operand implied by the others
+(in ``&``) or implying them (in ``|``) is dropped, and ``U``/``R`` fold by implications
+that only automata show; the probe words' verdicts match the semantics; and under the event alphabet
 ``F a & F b`` stays (two events can happen at different steps) while ``a & b``
 at one step is unsatisfiable.
 """
@@ -22,6 +24,7 @@ from ltlkit.ltl.semantics import satisfies
 from ltlkit.ltl.simplify import simplify
 from ltlkit.translation.containment import (
     PROBE_WORDS,
+    Probe,
     probe_words,
     simplify_by_containment,
 )
@@ -83,3 +86,26 @@ def test_the_probe_words_are_fixed_and_valid() -> None:
         assert len(set(words)) == len(words) == PROBE_WORDS
         for w in words:
             assert all(0 <= x < sigma.num_letters for x in w.prefix + w.cycle)
+
+
+def test_an_operand_implied_on_automata_is_dropped() -> None:
+    sigma = Propositional(("p1", "p2"))
+    # G p1 R X p1 is X G p1, and implies G F p1: neither is seen syntactically
+    assert simplify(_rewrite(parse("XXX((Gp1 R Xp1) | XG(Fp1 U p1))"), sigma)) is nnf(parse("GFp1"))
+    assert simplify(_rewrite(nnf(parse("(Gp1 R Xp1) & GFp1")), sigma)) is nnf(parse("XGp1"))
+    assert _rewrite(nnf(parse("(Gp1 R Xp1) | FGp1 | p2")), sigma) is nnf(parse("FGp1 | p2"))
+
+
+def test_until_and_release_fold_by_implications_on_automata() -> None:
+    sigma = Propositional(("p1",))
+    assert _rewrite(nnf(parse("(Gp1 R Xp1) U GFp1")), sigma) is nnf(parse("GFp1"))
+    assert simplify(_rewrite(nnf(parse("GFp1 R (Gp1 R Xp1)")), sigma)) is nnf(parse("XGp1"))
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=12), st.sampled_from(["propositional", "events"]))
+def test_the_probe_answers_as_the_semantics(f: Formula, kind: str) -> None:
+    sigma: Alphabet = Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
+    g = nnf(f)
+    models = any(satisfies(g, w, sigma) for w in probe_words(sigma))
+    assert (Probe(sigma)(g) != 0) == models, str(f)

@@ -20,6 +20,7 @@ valuation).  Formulas with more than :data:`MAX_ATOMS` atoms are left alone.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 
 from ltlkit.labels.algebra import propositional_algebra
@@ -29,7 +30,7 @@ from ltlkit.ltl.formula import FALSE, TRUE, And, F, Formula, G, Op, Or, R, U
 from ltlkit.ltl.nnf import negation_nnf
 from ltlkit.ltl.syntactic_implication import Implication
 
-__all__ = ["IMPLIED_RULES"]
+__all__ = ["IMPLIED_RULES", "binary_by"]
 
 #: Operands of ``&`` / ``|`` beyond which the quadratic rules are not tried.
 MAX_OPERANDS = 16
@@ -104,44 +105,51 @@ def _in_context(a: Formula, b: Formula, conj: bool, atoms: tuple[str, ...]) -> F
 
 
 def _binary(f: Formula) -> Formula | None:
-    """The rules for ``U``, ``W``, ``R`` and ``M``."""
+    """The rules for ``U``, ``W``, ``R`` and ``M``, by syntactic implication."""
     if f.op not in (Op.U, Op.W, Op.R, Op.M) or f.is_boolean:
         return None
     atoms = _atoms(f)
     if atoms is None:
         return None
+    return binary_by(f, lambda a, b: _implies(a, b, atoms))
+
+
+def binary_by(f: Formula, implies: Callable[[Formula, Formula], bool]) -> Formula | None:
+    """The rules for ``U``, ``W``, ``R`` and ``M`` (``f`` one of them), with
+    ``implies(a, b)`` a sound test of ``a -> b`` (syntactic here, on automata in
+    :mod:`ltlkit.translation.containment`); None when none applies."""
     a, b = f.args
     if f.op in (Op.U, Op.W):
-        if _implies(a, b, atoms):
+        if implies(a, b):
             return b
-        if _implies(negation_nnf(a), b, atoms):
+        if implies(negation_nnf(a), b):
             return F(b) if f.op is Op.U else TRUE
-        if f.op is Op.U and is_eventual(a) and _implies(b, a, atoms):
+        if f.op is Op.U and is_eventual(a) and implies(b, a):
             return F(b)
-        return _nested(f, atoms)
-    if _implies(b, a, atoms):
+        return _nested(f, implies)
+    if implies(b, a):
         return b
-    if _implies(b, negation_nnf(a), atoms):
+    if implies(b, negation_nnf(a)):
         return G(b) if f.op is Op.R else FALSE
-    if f.op is Op.R and is_universal(a) and _implies(a, b, atoms):
+    if f.op is Op.R and is_universal(a) and implies(a, b):
         return G(b)
-    return _nested(f, atoms)
+    return _nested(f, implies)
 
 
-def _nested(f: Formula, atoms: tuple[str, ...]) -> Formula | None:
+def _nested(f: Formula, implies: Callable[[Formula, Formula], bool]) -> Formula | None:
     """Spot's rules for a ``U`` in a ``U`` (and the duals): ``a U (b U c) = b U c`` (also
     with ``b W c``) when ``a -> b``, ``a U (b U c) = a U c`` when ``b -> a``; ``a R (b R c)
     = b R c`` (also with ``b M c``) when ``b -> a``, ``a R (b R c) = a R c`` when ``a -> b``."""
     a, b = f.args
     if f.op is Op.U and b.op in (Op.U, Op.W):
-        if _implies(a, b.args[0], atoms):
+        if implies(a, b.args[0]):
             return b
-        if b.op is Op.U and _implies(b.args[0], a, atoms):
+        if b.op is Op.U and implies(b.args[0], a):
             return U(a, b.args[1])
     if f.op is Op.R and b.op in (Op.R, Op.M):
-        if _implies(b.args[0], a, atoms):
+        if implies(b.args[0], a):
             return b
-        if b.op is Op.R and _implies(a, b.args[0], atoms):
+        if b.op is Op.R and implies(a, b.args[0]):
             return R(a, b.args[1])
     return None
 

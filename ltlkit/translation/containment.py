@@ -1,22 +1,26 @@
 """Formula rewriting by language containment, decided with the translator itself.
 
-Syntactic implication (:mod:`ltlkit.ltl.implication_rules`) misses implications such as the
-validity of ``(X a U b) | !X(a U (a & b))``.  Spot's simplifier checks them on
-automata (its "containment checks", Duret-Lutz, *Manipulating LTL formulas
-using Spot 1.0*, ATVA 2013, after Somenzi & Bloem, CAV 2000): ``f -> g`` holds
-iff the automaton of ``f & !g`` is empty.  Here, bottom-up over the formula, on
-the ``&`` and ``|`` with at least two temporal operands,
+Syntactic implication (:mod:`ltlkit.ltl.implication_rules`) misses implications such as
+``G p1 R X p1 -> G F p1`` or the validity of ``(X a U b) | !X(a U (a & b))``.  Spot's
+simplifier checks them on automata (its "containment checks", Duret-Lutz,
+*Manipulating LTL formulas using Spot 1.0*, ATVA 2013, after Somenzi & Bloem, CAV
+2000): ``f -> g`` holds iff the automaton of ``f & !g`` is empty.  Here, bottom-up
+over the formula, on subformulas of at most :data:`MAX_SIZE` nodes:
 
-an ``|`` whose negation is unsatisfiable is ``true`` and an ``&`` that is
-unsatisfiable is ``false`` (pairwise implications between operands were tried
-as well and gained nothing on the benchmark families, at twice the cost).
+* an ``&`` with two temporal operands or more that is unsatisfiable is ``false``, an
+  ``|`` whose negation is unsatisfiable is ``true``;
+* an operand of ``|`` that implies the others' disjunction is dropped, and so is an
+  operand of ``&`` that the others' conjunction implies (Spot's rule for n-ary
+  operators: ``XXX((G p1 R X p1) | X G(F p1 U p1))`` is ``G F p1``);
+* the rules of :func:`ltlkit.ltl.implication_rules.binary_by` for ``U``, ``W``, ``R``
+  and ``M`` (``a U b = b`` when ``a -> b``, ...), with implication decided here.
 
-Each check first evaluates the formula on a few fixed words (a model found is
-the answer), and only then translates it
-(:func:`ltlkit.translation.translator.unsatisfiable_over`; no recursion into this module), over
-the alphabet of the formula being translated, so implications true of single events
-count under the event alphabet.  Subformulas larger than :data:`MAX_SIZE` nodes
-are not checked.
+Each check first looks at a few fixed words (:class:`Probe`: a word that satisfies
+``f & !g`` shows ``f -> g`` false at once; their verdicts on each subformula are kept,
+so that a check costs a few bit operations), and only then translates it
+(:func:`ltlkit.translation.translator.unsatisfiable_over`; no recursion into this
+module), over the alphabet of the formula being translated, so implications true of
+single events count under the event alphabet.
 """
 
 from __future__ import annotations
@@ -25,20 +29,23 @@ from collections.abc import Callable
 from functools import lru_cache
 
 from ltlkit.automata.alphabet import Alphabet
-from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op, rebuild
+from ltlkit.ltl.formula import FALSE, TRUE, And, Formula, Op, Or, rebuild
+from ltlkit.ltl.implication_rules import binary_by
 from ltlkit.ltl.nnf import negation_nnf
 from ltlkit.ltl.semantics import Lasso
+from ltlkit.ltl.word_bundle import WordBundle
 
 __all__ = [
     "simplify_by_containment",
     "probe_words",
+    "Probe",
     "MAX_SIZE",
     "CHECK_MAX_STATES",
     "PROBE_WORDS",
 ]
 
 #: Largest subformula (in nodes) that a containment check is tried on.
-MAX_SIZE = 20
+MAX_SIZE = 45
 #: Largest automaton built to decide one check.
 CHECK_MAX_STATES = 500
 
@@ -73,26 +80,47 @@ def _probe_words(letters: int, count: int) -> tuple[Lasso, ...]:
     return tuple(words)
 
 
-def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> Formula:
+class Probe:
+    """The probe words' verdicts on formulas: ``probe(g)`` is nonzero iff one of the
+    words of :func:`probe_words` satisfies ``g``, and ``probe(g) & ~probe(h)`` iff one
+    satisfies ``g & !h`` (verdicts at the words' first positions, evaluated all at
+    once by :class:`~ltlkit.ltl.word_bundle.WordBundle` and kept)."""
+
+    def __init__(self, sigma: Alphabet) -> None:
+        self._bundle = WordBundle(probe_words(sigma), sigma)
+
+    def __call__(self, g: Formula) -> int:
+        return self._bundle.at_start(g)
+
+
+def simplify_by_containment(
+    f: Formula, empty: Callable[[Formula], bool], probe: Probe | None = None
+) -> Formula:
     """``f`` (in NNF) with the rewritings of this module applied bottom-up.
 
     ``empty(g)`` must decide whether the NNF formula ``g`` is unsatisfiable over
     the alphabet of the translation (the translator passes its own automata);
-    it may answer False when it cannot tell.
+    it may answer False when it cannot tell.  ``probe``, over the same alphabet,
+    answers first where one of its words is a model.
     """
     memo: dict[Formula, bool] = {}
 
     def unsat(g: Formula) -> bool:
         found = memo.get(g)
         if found is None:
-            found = memo[g] = empty(g)
+            found = memo[g] = not (probe is not None and probe(g)) and empty(g)
         return found
 
     def walk(g: Formula) -> Formula:
         if g.is_boolean or not g.args:
             return g
         g = rebuild(g, (walk(a) for a in g.args))
-        if g.op not in (Op.AND, Op.OR) or g.size > MAX_SIZE:
+        if g.size > MAX_SIZE:
+            return g
+        if g.op in (Op.U, Op.W, Op.R, Op.M):
+            new = binary_by(g, implies)
+            return g if new is None else walk(new)
+        if g.op not in (Op.AND, Op.OR):
             return g
         if sum(not a.is_boolean for a in g.args) < 2:
             return g  # one temporal operand: left to the rules of ltlkit.ltl.implication_rules
@@ -100,6 +128,20 @@ def simplify_by_containment(f: Formula, empty: Callable[[Formula], bool]) -> For
             return FALSE
         if g.op is Op.OR and unsat(negation_nnf(g)):
             return TRUE
+        return drop_implied(g)
+
+    def implies(a: Formula, b: Formula) -> bool:
+        if probe is not None and probe(a) & ~probe(b):
+            return False  # a probe word satisfies a & !b
+        return unsat(And(a, negation_nnf(b)))
+
+    def drop_implied(g: Formula) -> Formula:
+        join = Or if g.op is Op.OR else And
+        for i, a in enumerate(g.args):
+            rest = join(*(b for j, b in enumerate(g.args) if j != i))
+            # a | rest = rest when a -> rest; a & rest = rest when rest -> a
+            if implies(a, rest) if g.op is Op.OR else implies(rest, a):
+                return walk(rest)
         return g
 
     return walk(f)

@@ -45,7 +45,6 @@ from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.printer import to_spot
-from ltlkit.ltl.semantics import satisfies
 from ltlkit.ltl.simplify import simplify
 from ltlkit.ltl.syntactic_implication import Implication
 from ltlkit.translation.alternating import (
@@ -61,7 +60,7 @@ from ltlkit.translation.alternating import (
 )
 from ltlkit.translation.containment import (
     CHECK_MAX_STATES,
-    probe_words,
+    Probe,
     simplify_by_containment,
 )
 from ltlkit.translation.postprocess import finish
@@ -324,16 +323,17 @@ def translate_tgba(
 
 
 def unsatisfiable_over(
-    sigma: Alphabet, implication: Implication | None = None
+    sigma: Alphabet, implication: Implication | None = None, probe: Probe | None = None
 ) -> Callable[[Formula], bool]:
     """A test of unsatisfiability of NNF formulas over ``sigma`` by the translator's
     own automata (False when the automaton grows beyond
-    :data:`~ltlkit.translation.containment.CHECK_MAX_STATES`),
+    :data:`~ltlkit.translation.containment.CHECK_MAX_STATES`), after the words of
+    ``probe`` (a new :class:`~ltlkit.translation.containment.Probe` when not given),
     sharing the translator's ``implication`` checker when given."""
-    words = probe_words(sigma)
+    models = Probe(sigma) if probe is None else probe
 
     def empty(g: Formula) -> bool:
-        if any(satisfies(g, word, sigma) for word in words):
+        if models(g):
             return False  # a model: no automaton needed
         try:
             aut = translate_tgba(
@@ -416,8 +416,9 @@ def translate(
             if split is not None:
                 return split.replace_unchecked(name=to_spot(f))
         if simplify_formula:
-            empty = unsatisfiable_over(sigma, implication)
-            g = simplify(simplify_by_containment(simplify(g), empty))
+            probe = Probe(sigma)
+            empty = unsatisfiable_over(sigma, implication, probe)
+            g = simplify(simplify_by_containment(simplify(g), empty, probe))
         tgba = reduce_automaton(
             translate_tgba(
                 g, sigma, max_states=max_states, progress=progress, implication=implication
