@@ -182,8 +182,15 @@ def fulfil(trans: Iterable[Trans], me: int) -> list[Trans]:
 
 def product_of(sigma: Alphabet, xs: Iterable[Trans], ys: Iterable[Trans]) -> list[Trans]:
     ys = tuple(ys)
-    conj, is_false = sigma.conj, sigma.is_false
     out = []
+    if not sigma.symbolic:  # bitset labels: the same products by integer operations
+        for c1, t1, f1 in xs:
+            for c2, t2, f2 in ys:
+                c = c1 & c2  # type: ignore[operator]
+                if c:
+                    out.append((c, t1 | t2, f1 | f2))
+        return out
+    conj, is_false = sigma.conj, sigma.is_false
     for c1, t1, f1 in xs:
         for c2, t2, f2 in ys:
             c = conj(c1, c2)
@@ -235,6 +242,13 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
     """
     if len(trans) < 2:
         return list(trans)  # nothing to merge or dominate
+    if not sigma.symbolic:
+        return _prune_bitsets(trans)
+    return _prune_labels(sigma, trans)
+
+
+def _prune_labels(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
+    """:func:`prune_alternating` for any label algebra."""
     implies, disj = sigma.implies, sigma.disj
     merged: dict[tuple[int, int], Label] = {}
     for c, t, f in trans:
@@ -261,6 +275,34 @@ def prune_alternating(sigma: Alphabet, trans: list[Trans]) -> list[Trans]:
             same.append(len(kept))
             kept.append((c, t, f))
     return [x for x in kept if x is not None]
+
+
+def _prune_bitsets(trans: list[Trans]) -> list[Trans]:
+    """:func:`prune_alternating` on bitset labels (the same transitions, in the same
+    order, by integer operations: ``c`` implies ``c2`` iff ``c & ~c2 == 0``)."""
+    merged: dict[tuple[int, int], int] = {}
+    for c, t, f in trans:
+        key = (t, f)
+        found = merged.get(key)
+        merged[key] = c if found is None else found | c  # type: ignore[operator]
+    items = sorted(((c, t, f) for (t, f), c in merged.items()), key=_target_count)
+    kept: list[tuple[int, int, int] | None] = []  # None: dropped since
+    with_targets: dict[int, list[int]] = {}  # the positions in kept of each target set
+    for c, t, f in items:
+        for x in kept:
+            if x is not None:
+                c2, t2, f2 = x
+                if not t2 & ~t and not f & ~f2 & t2 and not c & ~c2:
+                    break  # dominated by a kept transition
+        else:
+            same = with_targets.setdefault(t, [])
+            for i in same:
+                x = kept[i]
+                if x is not None and not x[2] & ~f & t and not x[0] & ~c:
+                    kept[i] = None
+            same.append(len(kept))
+            kept.append((c, t, f))
+    return [x for x in kept if x is not None]  # type: ignore[misc]
 
 
 def _waiting_conjuncts(f: Formula) -> tuple[Formula, ...]:
