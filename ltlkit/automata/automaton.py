@@ -138,6 +138,14 @@ class Automaton:
         if len(self.initial) > 1:
             return False
         sigma = self.alphabet
+        if not sigma.symbolic:  # bitset labels: the letters seen so far from each state
+            seen_from = [0] * self.num_states
+            for src, label, _, _ in self.edges:
+                seen_here = seen_from[src]
+                if seen_here & label:  # type: ignore[operator]
+                    return False
+                seen_from[src] = seen_here | label  # type: ignore[operator]
+            return True
         for edges in self.out:
             seen = sigma.false
             for e in edges:

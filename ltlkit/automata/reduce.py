@@ -69,9 +69,18 @@ def _keeping(aut: Automaton, changed: Automaton, facts: tuple[str, ...]) -> Auto
     return changed
 
 
+#: The cached views of an automaton that its edges' marks do not change.
+_MARK_FREE_VIEWS = ("is_deterministic", "targets")
+
+
 def _same_sccs(aut: Automaton, changed: Automaton) -> Automaton:
     """``changed`` (``aut`` with other marks, its SCCs and their acceptance the same)
-    with the facts of ``aut`` that still hold: its SCC information, and being trimmed."""
+    with the facts of ``aut`` that still hold: its SCC information, being trimmed, and
+    the views that marks do not change (determinism, the targets of each state)."""
+    views = aut.__dict__
+    for view in _MARK_FREE_VIEWS:
+        if view in views:
+            changed.__dict__[view] = views[view]
     return _keeping(aut, changed, ("scc_info", TRIMMED))
 
 
