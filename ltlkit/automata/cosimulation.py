@@ -22,8 +22,9 @@ from ltlkit.automata.simulation import (
     mutual_classes,
     simulation_reduce,
 )
+from ltlkit.automata.stable import StableShapes
 
-__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations", "forget_stable"]
+__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations", "STABLE"]
 
 
 def cosimulation(aut: Automaton) -> list[int]:
@@ -85,26 +86,8 @@ def _may_merge(aut: Automaton) -> bool:
     return len(keys) < aut.num_states
 
 
-#: Automata over bitset labels, by structure, that :func:`iterated_simulations` returns
-#: as they are (shown when neither reduction changed one): the translator's
-#: post-processing often builds a candidate equal to one reduced before.
-_STABLE: dict[tuple[object, ...], None] = {}
-#: At most this many structures are kept (all are forgotten when it is reached).
-STABLE_MEMO = 4096
-
-
-def _structure(aut: Automaton, keep_acceptance: bool) -> tuple[object, ...] | None:
-    """Everything :func:`iterated_simulations` decides by (names are only carried
-    along), or ``None`` for BDD labels (two managers' labels do not compare)."""
-    if aut.alphabet.symbolic:
-        return None
-    return (keep_acceptance, aut.alphabet, aut.semantics, aut.num_states, aut.initial,
-            aut.num_sets, aut.state_marks, aut.edges)
-
-
-def forget_stable() -> None:
-    """Forget every automaton known to be stable (for tests)."""
-    _STABLE.clear()
+#: The automata, by structure, that :func:`iterated_simulations` returned unchanged.
+STABLE = StableShapes()
 
 
 def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
@@ -112,10 +95,8 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
     turn, each followed by :func:`~ltlkit.automata.reduce.reduce_automaton`, until stable.
 
     An automaton equal in structure to one that both reductions left unchanged before
-    is returned at once: the reductions decide by structure alone, so they would
-    leave it unchanged too (property-tested)."""
-    key = _structure(aut, keep_acceptance)
-    if key is not None and key in _STABLE:
+    is returned at once (:mod:`ltlkit.automata.stable`, property-tested)."""
+    if STABLE.knows(aut, keep_acceptance):
         return aut
     while True:
         before = (aut.num_states, len(aut.edges), aut.num_sets)
@@ -126,17 +107,9 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
         merged = cosimulation_quotient(aut)
         if merged is aut:
             if aut is start:  # neither reduction changed it: iterated_simulations returns it
-                _remember(aut, keep_acceptance)
+                STABLE.remember(aut, keep_acceptance)
             return aut  # simulation_reduce is already stable
         aut = reduce_automaton(merged, keep_acceptance=keep_acceptance)
         if (aut.num_states, len(aut.edges), aut.num_sets) == before:
             return aut
 
-
-def _remember(aut: Automaton, keep_acceptance: bool) -> None:
-    key = _structure(aut, keep_acceptance)
-    if key is None:
-        return
-    if len(_STABLE) >= STABLE_MEMO:
-        _STABLE.clear()
-    _STABLE[key] = None
