@@ -284,7 +284,7 @@ def _prune_bitsets(trans: list[Trans]) -> list[Trans]:
     for c, t, f in trans:
         key = (t, f)
         found = merged.get(key)
-        merged[key] = c if found is None else found | c  # type: ignore[operator]
+        merged[key] = c if found is None else found | c  # type: ignore[operator, assignment]
     items = sorted(((c, t, f) for (t, f), c in merged.items()), key=_target_count)
     kept: list[tuple[int, int, int] | None] = []  # None: dropped since
     with_targets: dict[int, list[int]] = {}  # the positions in kept of each target set
