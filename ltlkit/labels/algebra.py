@@ -18,6 +18,7 @@ Algorithms never iterate over every letter of a propositional alphabet (there ma
 from __future__ import annotations
 
 from collections.abc import Hashable, Iterable, Iterator, Sequence
+from functools import cache
 from typing import TYPE_CHECKING, Any, Protocol, TypeAlias, TypeVar
 
 from ltlkit.errors import LimitError
@@ -152,4 +153,12 @@ def propositional_algebra(k: int, symbolic: bool | None = None) -> LabelAlgebra[
             f"{k} atomic propositions is more than the {MAX_TABLE_ATOMS} "
             "whose labels can be truth tables; let them be BDDs"
         )
+    return _truth_tables(k)
+
+
+@cache
+def _truth_tables(k: int) -> TruthTables:
+    """One :class:`TruthTables` per number of atoms for the process: its operations are
+    pure, and the covers it keeps (printed for every edge) then serve every alphabet
+    of ``k`` atoms."""
     return TruthTables(k)

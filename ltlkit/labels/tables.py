@@ -72,6 +72,10 @@ class BitsetAlgebra:
         return popcount(label)
 
 
+#: The covers one :class:`TruthTables` keeps at most (all are dropped when it is reached).
+MAX_COVERS = 65_536
+
+
 class TruthTables(BitsetAlgebra):
     """Labels over ``k`` atoms as truth tables: letter ``x`` is the valuation whose atom
     ``i`` is bit ``i`` of ``x``."""
@@ -100,6 +104,8 @@ class TruthTables(BitsetAlgebra):
         # (every edge printed, every label turned back into a formula): kept.
         found = self._covers.get(label)
         if found is None:
+            if len(self._covers) >= MAX_COVERS:  # one algebra serves a whole process
+                self._covers.clear()
             found = self._covers[label] = _isop(label, label, self.k - 1, self.atoms, self.true)[0]
         return list(found)
 
