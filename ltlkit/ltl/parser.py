@@ -155,14 +155,20 @@ _BUILD: dict[str, Callable[..., Formula]] = {
 }
 
 
-def _to_formula(tree: Tree[Token]) -> Formula:
-    """The hash-consed formula of a parse tree, children first, without recursion."""
+def _to_formula(tree: Tree[Token], max_depth: int) -> Formula | int:
+    """The hash-consed formula of a parse tree, children first, without recursion; or
+    the tree's nesting depth when it passes ``max_depth`` (nothing is built then)."""
     order = []
-    stack = [tree]
+    stack = [(tree, 1)]
+    deepest = 0
     while stack:  # pre-order: every node before its descendants
-        node = stack.pop()
+        node, depth = stack.pop()
         order.append(node)
-        stack.extend(c for c in node.children if isinstance(c, Tree))
+        if depth > deepest:
+            deepest = depth
+        stack.extend((c, depth + 1) for c in node.children if isinstance(c, Tree))
+    if deepest > max_depth:
+        return deepest
     value: dict[int, Formula] = {}
     for node in reversed(order):
         args = [value[id(c)] if isinstance(c, Tree) else c for c in node.children]
@@ -239,19 +245,6 @@ MAX_LENGTH = 100_000
 _SURROGATE = re.compile("[\ud800-\udfff]")
 
 
-def _depth(tree: Tree[Token]) -> int:
-    """The nesting depth of a parse tree, without recursion."""
-    deepest = 0
-    stack: list[tuple[Tree[Token], int]] = [(tree, 1)]
-    while stack:
-        node, d = stack.pop()
-        deepest = max(deepest, d)
-        for child in node.children:
-            if isinstance(child, Tree):
-                stack.append((child, d + 1))
-    return deepest
-
-
 def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Formula:
     """Parse one formula.
 
@@ -295,16 +288,15 @@ def parse(text: str, *, source: str | None = None, line_offset: int = 0) -> Form
         )
     try:
         tree = _lark().parse(text)
-        depth = _depth(tree)
-        if depth > MAX_DEPTH:
+        result = _to_formula(tree, MAX_DEPTH)
+        if isinstance(result, int):
             raise LtlSyntaxError(
-                f"the formula is nested {depth} operators deep, more than {MAX_DEPTH}; "
+                f"the formula is nested {result} operators deep, more than {MAX_DEPTH}; "
                 "split it into several formulas",
                 file=source,
                 line=1 + line_offset,
                 column=1,
             )
-        result = _to_formula(tree)
     except UnexpectedInput as exc:
         raise _error(text, exc, source, line_offset) from None
     except ValueError as exc:  # an atom that cannot be one
