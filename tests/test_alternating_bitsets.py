@@ -1,5 +1,6 @@
 """The bitset paths of the alternating automaton's transitions give what the plain
-definitions (any label algebra) give, on small random transitions."""
+definitions (any label algebra) give, on small random transitions; the implied masks of
+many states are those of each."""
 
 from __future__ import annotations
 
@@ -7,7 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Propositional
-from ltlkit.translation.alternating import _prune_bitsets, _prune_labels, product_of
+from ltlkit.ltl.formula import Formula
+from ltlkit.ltl.nnf import nnf
+from ltlkit.translation.alternating import Alternating, _prune_bitsets, _prune_labels, product_of
+from tests.formula_strategies import formulas
 
 SIGMA = Propositional(("a", "b", "c"))  # 8 letters, bitset labels
 
@@ -35,3 +39,20 @@ def test_product_on_bitsets_is_the_plain_product(
         if not SIGMA.is_false(SIGMA.conj(c1, c2))
     ]
     assert product_of(SIGMA, xs, ys) == plain
+
+
+@settings(max_examples=100, deadline=None)
+@given(formulas(("a", "b", "c"), 6), st.integers(0, (1 << 12) - 1))
+def test_implied_masks_are_implied_mask_of_each_state(f: Formula, among: int) -> None:
+    from ltlkit.ltl.syntactic_implication import Implication
+
+    def builder() -> Alternating:
+        b = Alternating(SIGMA, implication=Implication(SIGMA.formula_labels))
+        b.delta(nnf(f))  # its states: the temporal subformulas
+        return b
+
+    one, other = builder(), builder()
+    among &= (1 << len(one.states)) - 1
+    assert one.implied_masks(among) == [
+        (1 << g, other.implied_mask(g, among)) for g in range(len(other.states)) if among >> g & 1
+    ]

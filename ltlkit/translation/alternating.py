@@ -69,8 +69,24 @@ class Alternating:
     def implied_masks(self, among: int) -> list[tuple[int, int]]:
         """``(1 << g, implied_mask(g, among))`` for each state ``g`` of ``among``: with
         :func:`closure`, the conjunction of ``strong`` implies that of any ``weak``
-        within ``among`` iff ``weak & ~closure(strong, masks) == 0``."""
-        return [(1 << g, self.implied_mask(g, among)) for g in bits(among)]
+        within ``among`` iff ``weak & ~closure(strong, masks) == 0``.  (The loop of
+        :meth:`implied_mask`, written out: the translator asks for every state.)"""
+        if self.implication is None:
+            return [(1 << g, 1 << g) for g in bits(among)]
+        implied_by, states, implies = self.implied_by, self.states, self.implication.implies
+        out = []
+        for g in bits(among):
+            bit = 1 << g
+            checked, mask = implied_by.get(g, (bit, bit))
+            todo = among & ~checked
+            if todo:
+                goal = states[g]
+                for f in bits(todo):
+                    if implies(states[f], goal):
+                        mask |= 1 << f
+                implied_by[g] = (checked | todo, mask)
+            out.append((bit, mask))
+        return out
 
     def bit(self, f: Formula) -> int:
         i = self.index.get(f)
