@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from functools import cache
 from typing import TYPE_CHECKING
 
 from ltlkit.automata.alphabet import Alphabet, Cube, Label, bits
@@ -93,8 +94,31 @@ def _label_text(cubes: Iterable[Cube]) -> str:
     return " | ".join(_cube_text(p, n) for p, n in cubes) or "f"
 
 
+@cache
 def _marks_text(marks: int) -> str:
     return " {" + " ".join(str(i) for i in bits(marks)) + "}" if marks else ""
+
+
+#: The text of each label printed so far over bitset labels, by (kind of alphabet,
+#: number of names, label, the ``alive`` bit): it depends on nothing else.
+_LABEL_TEXTS: dict[tuple[str, int, Label, int], str] = {}
+#: At most this many are kept (all are forgotten when it is reached).
+MAX_LABEL_TEXTS = 65_536
+
+
+def _edge_label_text(alphabet: Alphabet, label: Label, alive: int) -> str:
+    """The HOA text of an edge label (``alive``: the bit of the finite-word atom)."""
+    if alphabet.symbolic:
+        return _label_text([(p | alive, m) for p, m in _cubes(alphabet, label)])
+    key = (alphabet.kind, len(alphabet.names), label, alive)
+    text = _LABEL_TEXTS.get(key)
+    if text is None:
+        if len(_LABEL_TEXTS) >= MAX_LABEL_TEXTS:
+            _LABEL_TEXTS.clear()
+        text = _LABEL_TEXTS[key] = _label_text(
+            [(p | alive, m) for p, m in _cubes(alphabet, label)]
+        )
+    return text
 
 
 def _alive_name(names: tuple[str, ...]) -> str:
@@ -169,8 +193,7 @@ def to_hoa(aut: Automaton) -> str:
         for e in aut.out[q]:
             text = label_texts.get(e.label)
             if text is None:
-                cubes = [(p | alive, m) for p, m in _cubes(alphabet, e.label)]
-                text = label_texts[e.label] = _label_text(cubes)
+                text = label_texts[e.label] = _edge_label_text(alphabet, e.label, alive)
             lines.append(f"[{text}] {e.dst}{_marks_text(e.marks)}")
         if finite and aut.state_marks[q] & 1:
             lines.append(f"[!{len(aps) - 1}] {aut.num_states}")
