@@ -105,36 +105,48 @@ def _values(
             out = [args[0][i] == args[1][i] for i in range(n)]
         elif op is Op.X:
             out = [args[0][succ[i]] for i in range(n)]
-        elif op is Op.F:
-            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: args[0][i] or nxt)
+        elif op is Op.F:  # a U' true: holds now or later
+            out = _until(n, succ, [True] * n, args[0], False)
         elif op is Op.G:
-            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: args[0][i] and nxt)
+            out = _until(n, succ, args[0], [False] * n, True)
         elif op is Op.U:
-            a, b = args
-            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: b[i] or (a[i] and nxt))
+            out = _until(n, succ, args[0], args[1], False)
         elif op is Op.W:
-            a, b = args
-            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: b[i] or (a[i] and nxt))
+            out = _until(n, succ, args[0], args[1], True)
         elif op is Op.R:
-            a, b = args
-            out = _fixpoint(n, succ, [True] * n, lambda i, nxt: b[i] and (a[i] or nxt))
+            out = _release(n, succ, args[0], args[1], True)
         elif op is Op.M:
-            a, b = args
-            out = _fixpoint(n, succ, [False] * n, lambda i, nxt: b[i] and (a[i] or nxt))
+            out = _release(n, succ, args[0], args[1], False)
         else:  # pragma: no cover
             raise AssertionError(op)
     memo[f] = out
     return out
 
 
-def _fixpoint(n: int, succ: list[int], init: list[bool], step) -> list[bool]:  # type: ignore[no-untyped-def]
-    """Iterate ``val[i] = step(i, val[succ(i)])`` from ``init`` until it is stable."""
-    val = list(init)
+def _until(n: int, succ: list[int], a: list[bool], b: list[bool], init: bool) -> list[bool]:
+    """The fixpoint of ``val[i] = b[i] or (a[i] and val[succ[i]])`` reached from ``init``
+    everywhere (``False``: the least, for U; ``True``: the greatest, for W)."""
+    val = [init] * n
     changed = True
     while changed:
         changed = False
         for i in range(n - 1, -1, -1):
-            v = step(i, val[succ[i]])
+            v = b[i] or (a[i] and val[succ[i]])
+            if v != val[i]:
+                val[i] = v
+                changed = True
+    return val
+
+
+def _release(n: int, succ: list[int], a: list[bool], b: list[bool], init: bool) -> list[bool]:
+    """The fixpoint of ``val[i] = b[i] and (a[i] or val[succ[i]])`` reached from ``init``
+    everywhere (``True``: the greatest, for R; ``False``: the least, for M)."""
+    val = [init] * n
+    changed = True
+    while changed:
+        changed = False
+        for i in range(n - 1, -1, -1):
+            v = b[i] and (a[i] or val[succ[i]])
             if v != val[i]:
                 val[i] = v
                 changed = True
