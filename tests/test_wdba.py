@@ -158,3 +158,26 @@ def test_the_subset_construction_is_complete_and_deterministic() -> None:
 def test_too_large_a_subset_construction_gives_up() -> None:
     sigma = Propositional(("a", "b"))
     assert powerset(_tgba(parse("F(a & XXXb)"), sigma), 2) is None
+
+
+@SETTINGS
+@given(nested_formulas(ATOMS, max_size=15), st.sampled_from(["propositional", "events"]))
+def test_a_candidate_refuted_in_the_subsets_is_never_equivalent(f: Formula, kind: str) -> None:
+    # minimize_wdba(refute=True) gives None where a cycle of the subset construction
+    # refutes its result: that result is then not equivalent, and the same otherwise.
+    sigma = _alphabet(kind)
+    aut = _tgba(f, sigma)
+    candidate = minimize_wdba(aut)
+    checked = minimize_wdba(aut, refute=True)
+    if checked is not None:
+        assert candidate is not None and checked.edges == candidate.edges
+    elif candidate is not None:
+        assert not equivalent(candidate, aut, _tgba(Not(f), sigma)), str(f)
+
+
+def test_refuting_in_the_subsets_keeps_an_obligation() -> None:
+    sigma = Propositional(("p0", "p1"))
+    for text in ("Fp0", "Gp0", "Fp0 -> (!p1 U p0)", "p0 U p1", "F(p0 & XXp1) | Gp1"):
+        aut = _tgba(parse(text), sigma)
+        assert minimize_wdba(aut, refute=True) is not None, text
+    assert minimize_wdba(_tgba(parse("FG p0"), sigma), refute=True) is None  # !p0 or p0 forever

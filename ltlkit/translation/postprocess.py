@@ -127,7 +127,11 @@ def finish(
             if better(via_ba, best):
                 best = via_ba
     limit = min(max_states, WDBA_MAX_STATES, WDBA_FACTOR * tgba.num_states + WDBA_FACTOR)
-    candidate = minimize_wdba(tgba, max_states=limit)
+    # A syntactic obligation's candidate is exact; any other is refuted as early as
+    # a cycle of the subset construction can (the same result: a refuted candidate
+    # fails the checks below).
+    obligation = is_syntactic_obligation(nnf_formula)
+    candidate = minimize_wdba(tgba, max_states=limit, refute=not obligation)
     if candidate is None:
         return best
     if kind == "tgba":
@@ -136,7 +140,7 @@ def finish(
         shaped = _reduce_ba(degeneralize(candidate))
     if not better(shaped, best):
         return best
-    if is_syntactic_obligation(nnf_formula):
+    if obligation:
         return shaped  # the subset construction is exact (Dax et al.), no check needed
     if refuted_by_cycles(candidate, tgba) or not included(tgba, candidate):
         return best

@@ -24,6 +24,10 @@ original automaton when they differ or the subset construction grows too large.
 Both inclusions are tried on a few words first (:func:`refuted_by_cycles`): on
 the random formulas of ``bench/``, a word of a cycle on which the original
 automaton and the candidate disagree spares most of the automata of negations.
+Earlier still, :func:`minimize_wdba` with ``refute`` tries words round cycles of the
+subset construction's SCCs, before the colouring and the minimisation: on the
+1,000 random formulas of ``bench/``, 395 of the 889 subset constructions are
+refuted there, which spares their minimisation and the checks of the candidate.
 """
 
 from __future__ import annotations
@@ -162,10 +166,11 @@ def _cycle_word(
     sigma: Alphabet,
     first: tuple[int, int] | None = None,
     initial: int = 0,
+    prefix: tuple[int, ...] | None = None,
 ) -> Lasso:
-    """A word reaching ``target`` from ``initial`` and then going round a cycle of its
-    SCC (the shortest one, or the shortest that starts with ``first``: a letter and
-    the successor it leads to)."""
+    """A word reaching ``target`` from ``initial`` (by ``prefix`` when given) and then
+    going round a cycle of its SCC (the shortest one, or the shortest that starts
+    with ``first``: a letter and the successor it leads to)."""
 
     def path(start: int, goal: int, inside: int | None) -> list[int]:
         # Breadth-first; ``start`` is left unseen when it is the goal (a non-empty cycle).
@@ -191,7 +196,8 @@ def _cycle_word(
                 queue.append(d)
         raise AssertionError("the goal is reachable")
 
-    prefix = [] if target == initial else path(initial, target, None)
+    if prefix is None:
+        prefix = () if target == initial else tuple(path(initial, target, None))
     if first is None:
         return Lasso(tuple(prefix), tuple(path(target, target, scc_of[target])))
     letter, d = first
@@ -277,14 +283,28 @@ def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES
     """
     if not candidate.initial:
         return False
-    init = candidate.initial[0]
-    sigma = aut.alphabet
     det: _Det = [[(e.label, e.dst) for e in edges] for edges in candidate.out]
     scc_of, count = _scc_index(det)
     accepting = [False] * count
     for e in candidate.edges:
         if scc_of[e.src] == scc_of[e.dst] and e.marks | candidate.state_marks[e.src]:
             accepting[scc_of[e.src]] = True  # weak: one marked cycle edge marks them all
+    return _disagrees(det, scc_of, count, accepting, aut, candidate.initial[0], cycles)
+
+
+def _disagrees(
+    det: _Det,
+    scc_of: list[int],
+    count: int,
+    accepting: list[bool],
+    aut: Automaton,
+    init: int,
+    cycles: int,
+) -> bool:
+    """Does ``aut`` accept, against ``accepting``, a word that goes round one of up to
+    ``cycles`` cycles of an SCC of the weak deterministic structure ``det`` (from
+    ``init``)?  The cycles of :func:`refuted_by_cycles`."""
+    sigma = aut.alphabet
     labels = list(dict.fromkeys(e.label for e in aut.edges))
     starts: list[list[tuple[int, int, int, int]]] = [[] for _ in range(count)]
     for q, row in enumerate(det):
@@ -307,13 +327,83 @@ def refuted_by_cycles(candidate: Automaton, aut: Automaton, cycles: int = CYCLES
     return False
 
 
-def minimize_wdba(aut: Automaton, max_states: int = 256) -> Automaton | None:
+#: Cycles tried per SCC of the subset construction by :func:`minimize_wdba` with ``refute``.
+SUBSET_CYCLES_PER_SCC = 5
+
+
+def _refuted_in_subsets(
+    det: _Det,
+    scc_of: list[int],
+    count: int,
+    accepting: list[bool],
+    sets: list[frozenset[int]],
+    aut: Automaton,
+) -> bool:
+    """Does ``aut`` accept, against ``accepting``, a word that reaches a non-empty set
+    of the subset construction ``det`` and goes round a cycle of its SCC starting with
+    one of the first :data:`SUBSET_CYCLES_PER_SCC` edges inside that SCC?"""
+    sigma = aut.alphabet
+    tried = [0] * count
+    parent = _first_steps(det, sigma)
+    for q, row in enumerate(det):
+        c = scc_of[q]
+        if tried[c] >= SUBSET_CYCLES_PER_SCC or not sets[q]:
+            continue
+        prefix = _steps_to(parent, q)
+        for label, d in row:
+            if scc_of[d] != c:
+                continue
+            word = _cycle_word(det, scc_of, q, sigma, (sigma.pick(label), d), prefix=prefix)
+            if accepts(aut, word) != accepting[c]:
+                return True
+            tried[c] += 1
+            if tried[c] >= SUBSET_CYCLES_PER_SCC:
+                break
+    return False
+
+
+def _first_steps(det: _Det, sigma: Alphabet) -> list[tuple[int, int] | None]:
+    """The breadth-first tree of ``det`` from state 0: for each state its parent and
+    the letter from it (``None`` for state 0), as :func:`_cycle_word`'s search finds
+    them (it stops at its goal, whose path is the same)."""
+    parent: list[tuple[int, int] | None] = [None] * len(det)
+    seen = [False] * len(det)
+    seen[0] = True
+    queue = deque([0])
+    while queue:
+        q = queue.popleft()
+        for label, d in det[q]:
+            if not seen[d]:
+                seen[d] = True
+                parent[d] = (q, sigma.pick(label))
+                queue.append(d)
+    return parent
+
+
+def _steps_to(parent: list[tuple[int, int] | None], q: int) -> tuple[int, ...]:
+    """The letters from state 0 to ``q`` along the tree of :func:`_first_steps`."""
+    letters: list[int] = []
+    while True:
+        step = parent[q]
+        if step is None:
+            return tuple(letters[::-1])
+        q, letter = step
+        letters.append(letter)
+
+
+def minimize_wdba(
+    aut: Automaton, max_states: int = 256, *, refute: bool = False
+) -> Automaton | None:
     """The minimal WDBA of ``L(aut)`` *if that language is WDBA-recognisable*.
 
     The result is deterministic, has one acceptance set carried by the edges that
     leave accepting states, and no rejecting sink.  It is only a candidate: check
     it with :func:`equivalent`.  ``None`` when the subset construction exceeds
-    ``max_states`` states.
+    ``max_states`` states, and with ``refute`` also when a word round a cycle of an
+    SCC of the subset construction (:func:`_refuted_in_subsets`) shows
+    that the result would not accept ``L(aut)``: the colouring and the minimisation
+    keep the language of the subset construction read as a weak automaton (each SCC
+    accepting as decided), so such a word is a counterexample for the result too.
     """
     built = powerset(aut, max_states)
     if built is None:
@@ -329,6 +419,8 @@ def minimize_wdba(aut: Automaton, max_states: int = 256) -> Automaton | None:
         if not decided[c] and sets[q] and any(scc_of[d] == c for _, d in det[q]):
             decided[c] = True
             accepting[c] = accepts(aut, _cycle_word(det, scc_of, q, aut.alphabet))
+    if refute and _refuted_in_subsets(det, scc_of, count, accepting, sets, aut):
+        return None
     colour = _colours(det, accepting, scc_of, count)
     sigma = aut.alphabet
     cls = _minimal_dfa_classes(det, [c % 2 == 0 for c in colour], sigma)
