@@ -22,8 +22,9 @@ from ltlkit.automata.simulation import (
     mutual_classes,
     simulation_reduce,
 )
+from ltlkit.automata.stable import StableShapes
 
-__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations"]
+__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations", "STABLE"]
 
 
 def cosimulation(aut: Automaton) -> list[int]:
@@ -85,17 +86,30 @@ def _may_merge(aut: Automaton) -> bool:
     return len(keys) < aut.num_states
 
 
+#: The automata, by structure, that :func:`iterated_simulations` returned unchanged.
+STABLE = StableShapes()
+
+
 def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
     """Forward (:func:`~ltlkit.automata.simulation.simulation_reduce`) and backward reductions in
-    turn, each followed by :func:`~ltlkit.automata.reduce.reduce_automaton`, until stable."""
+    turn, each followed by :func:`~ltlkit.automata.reduce.reduce_automaton`, until stable.
+
+    An automaton equal in structure to one that both reductions left unchanged before
+    is returned at once (:mod:`ltlkit.automata.stable`, property-tested)."""
+    if STABLE.knows(aut, keep_acceptance):
+        return aut
     while True:
         before = (aut.num_states, len(aut.edges), aut.num_sets)
+        start = aut
         aut = simulation_reduce(aut, keep_acceptance=keep_acceptance)
         if aut.num_states > MAX_SIMULATION_STATES:
             return aut
         merged = cosimulation_quotient(aut)
         if merged is aut:
+            if aut is start:  # neither reduction changed it: iterated_simulations returns it
+                STABLE.remember(aut, keep_acceptance)
             return aut  # simulation_reduce is already stable
         aut = reduce_automaton(merged, keep_acceptance=keep_acceptance)
         if (aut.num_states, len(aut.edges), aut.num_sets) == before:
             return aut
+
