@@ -1,23 +1,26 @@
 """The simulator's shortcuts change nothing that is simulated (docs/simulation.md, "Speed").
 
-Parked robots sleep, cruising robots coast over decisions that would repeat, and a
-travelling attempt whose box sleeps is not looked at until something can happen.
+Parked robots sleep, cruising robots coast over decisions that would repeat, a
+travelling attempt whose box sleeps is not looked at until something can happen, and
+a docking robot asks the solver's contacts only near its box.
 Each shortcut is checked against the plain way: the same runs, event for event.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import pytest
 
 import sim.executor.phases
 import sim.executor.stepping
+import sim.physics.behaviours
 from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
 from sim.executor.run import RunState
-from sim.physics.behaviours import Push, Travel
+from sim.physics.behaviours import TOUCH_GAP, Push, Travel
 from sim.physics.layout import make_layout
 from sim.physics.steering import drive_push, drive_travel
 from sim.physics.world import World
@@ -224,3 +227,25 @@ def test_the_attempts_look_ahead_changes_no_run(monkeypatch: pytest.MonkeyPatch)
     assert sum(passed) > 100  # idle attempts were passed over
     monkeypatch.setattr(sim.executor.stepping, "_look_ahead", every_step)
     assert run() == fast
+
+
+def test_docking_asks_the_contacts_only_near_the_box(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Asked at every step of docking, the solver's contacts never hold a robot
+    TOUCH_GAP or farther from its box; and a run that asks them at every step of
+    docking and one that asks them only nearer the box are the same."""
+    asked: list[tuple[float, bool]] = []
+    touching = World.touching
+
+    def recorded(self: World, i: int, k: int) -> bool:
+        asked.append((self.gap(i, k), touching(self, i, k)))
+        return asked[-1][1]
+
+    monkeypatch.setattr(World, "touching", recorded)
+    fast = fingerprint("seven_robots.toml", "reputation", 0)
+    near = len(asked)
+    asked.clear()
+    monkeypatch.setattr(sim.physics.behaviours, "TOUCH_GAP", math.inf)
+    assert fingerprint("seven_robots.toml", "reputation", 0) == fast
+    assert len(asked) > 5 * near  # the shortcut was taken
+    assert any(touched for _, touched in asked)
+    assert not any(touched for gap, touched in asked if gap >= TOUCH_GAP)

@@ -31,6 +31,7 @@ __all__ = [
     "Behaviour",
     "STANDOFF",
     "CREEP",
+    "TOUCH_GAP",
     "Stand",
     "Travel",
     "Dock",
@@ -47,6 +48,10 @@ Point = tuple[float, float]
 STANDOFF = 0.02
 #: m/s: the speed a docking robot touches the box with.
 CREEP = 0.002
+#: m: a docking robot's rim this far from the box or farther touches nothing of it
+#: (a contact needs the shapes to overlap), so :class:`Dock` asks the solver's
+#: contacts only nearer (a margin far above the rounding of the two distances).
+TOUCH_GAP = 1e-3
 #: 1/s: gains of the final approach, the docking and the lateral correction.
 ARRIVE_GAIN = 2.0
 DOCK_GAIN = 1.0
@@ -246,12 +251,15 @@ class Dock:
     effort = 1.0
 
     def velocity(self, world: World, i: int) -> Point:
-        if not self.touching and world.touching(i, self.box):
-            self.touching = True
         if self.touching:
             return (0.0, 0.0)
-        bx, by, ux, uy = frame(world, self.layout, self.box)
         gap = world.gap(i, self.box)
+        # the solver's contacts are asked only within TOUCH_GAP of the box: farther,
+        # the step's collision found none (the same positions; a contact needs overlap)
+        if gap < TOUCH_GAP and world.touching(i, self.box):
+            self.touching = True
+            return (0.0, 0.0)
+        bx, by, ux, uy = frame(world, self.layout, self.box)
         v = min(self.speed, max(CREEP, DOCK_GAIN * gap))
         lx, ly = _lateral(world, i, bx, by, ux, uy, self.offset, self.speed)
         return (ux * v + lx, uy * v + ly)

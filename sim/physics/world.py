@@ -52,6 +52,21 @@ __all__ = ["World"]
 
 Point = tuple[float, float]
 
+# The distance from a point to a shape: Chipmunk's point query, called on the shape's
+# handle (what ``Shape.point_query`` calls, without the query's record); pymunk's
+# own where its binding is not at hand.
+try:
+    from pymunk._chipmunk_cffi import ffi as _ffi
+    from pymunk._chipmunk_cffi import lib as _lib
+
+    def _point_distance(shape: pymunk.Shape, point: Point) -> float:
+        return float(_lib.cpShapePointQuery(shape._shape, point, _ffi.NULL))
+
+except (ImportError, AttributeError):  # pragma: no cover - another pymunk binding
+
+    def _point_distance(shape: pymunk.Shape, point: Point) -> float:
+        return float(shape.point_query(point).distance)
+
 
 class World(Drive):
     """The physics of one run: robots (by fleet index) and boxes (by box index).
@@ -195,8 +210,7 @@ class World(Drive):
 
     def gap(self, i: int, k: int) -> float:
         """Distance between robot i's rim and box k (negative when pressed into it)."""
-        query = self.box_shapes[k].point_query(self.robot_position(i))
-        return float(query.distance) - self.radius
+        return _point_distance(self.box_shapes[k], self.robot_position(i)) - self.radius
 
     # -- robots
 
