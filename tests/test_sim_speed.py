@@ -2,8 +2,7 @@
 
 Parked robots sleep, cruising robots coast over decisions that would repeat, a
 travelling attempt whose box sleeps is not looked at until something can happen, and
-a docking robot asks the solver's contacts only near its box; the world steps
-Chipmunk directly.
+a docking robot asks the solver's contacts only near its box.
 Each shortcut is checked against the plain way: the same runs, event for event.
 """
 
@@ -11,17 +10,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable
 from pathlib import Path
 
-import pymunk
 import pytest
 
 import sim.executor.phases
 import sim.executor.stepping
 import sim.physics.behaviours
-import sim.physics.bodies
-import sim.physics.world
 from ltlkit.spec import BoxSpec, RobotSpec, load_mission
 from sim import simulate
 from sim.executor.run import RunState
@@ -254,60 +249,3 @@ def test_docking_asks_the_contacts_only_near_the_box(monkeypatch: pytest.MonkeyP
     assert len(asked) > 5 * near  # the shortcut was taken
     assert any(touched for _, touched in asked)
     assert not any(touched for gap, touched in asked if gap >= TOUCH_GAP)
-
-
-def test_stepping_chipmunk_directly_changes_no_run(monkeypatch: pytest.MonkeyPatch) -> None:
-    """World.step calling Chipmunk's step directly (sim.physics.bodies.stepper) and
-    calling pymunk's Space.step give the same run."""
-    direct: list[float] = []
-    stepper = sim.physics.bodies.stepper
-
-    def counted(space: pymunk.Space) -> Callable[[float], None]:
-        step = stepper(space)
-
-        def count(dt: float) -> None:
-            direct.append(dt)
-            step(dt)
-
-        return count
-
-    monkeypatch.setattr(sim.physics.world, "stepper", counted)
-    fast = fingerprint("seven_robots.toml", "auction", 0)
-    assert len(direct) > 1000  # the direct step was taken
-    monkeypatch.setattr(sim.physics.world, "stepper", lambda space: space.step)
-    assert fingerprint("seven_robots.toml", "auction", 0) == fast
-
-
-def test_the_direct_step_leaves_pymunk_its_bookkeeping() -> None:
-    """A ball pressed into a wall, whose collision callback adds a body while the space
-    is locked: stepped directly (a body added since the last step goes through
-    Space.step, the body added by the callback is added after the step) and by
-    Space.step, the two spaces hold the same bodies at the same places."""
-
-    def scene() -> tuple[pymunk.Space, list[pymunk.Body]]:
-        space = pymunk.Space()
-        ball, late = pymunk.Body(), pymunk.Body()
-        ball.position = (-0.6, 0.0)  # touches the wall at the 11th step
-        late.position = (10.0, 0.0)
-        for body, radius in ((ball, 1.0), (late, 0.5)):
-            circle = pymunk.Circle(body, radius)
-            circle.mass = 1.0
-        wall = pymunk.Body(body_type=pymunk.Body.STATIC)
-
-        def begin(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
-            if late not in space.bodies:
-                space.add(late, *late.shapes)
-
-        space.on_collision(begin=begin)
-        space.add(ball, *ball.shapes, wall, pymunk.Circle(wall, 1.0, (1.5, 0.0)))
-        ball.velocity = (1.0, 0.5)
-        return space, [ball, late]
-
-    (space, bodies), (plain, plain_bodies) = scene(), scene()
-    step = sim.physics.bodies.stepper(space)
-    for _ in range(20):
-        step(0.01)
-        plain.step(0.01)
-    assert len(space.bodies) == len(plain.bodies) == 3  # the callback's body was added
-    assert [b.position for b in bodies] == [b.position for b in plain_bodies]
-    assert bodies[0].position.x > -0.5  # it has moved

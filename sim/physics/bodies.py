@@ -12,7 +12,6 @@ they are put down (:meth:`sim.physics.world.World.place_box`).
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import NamedTuple
 
 import pymunk
@@ -28,7 +27,6 @@ __all__ = [
     "RobotParts",
     "BoxParts",
     "new_space",
-    "stepper",
     "add_robot",
     "new_box",
     "report_touches",
@@ -88,41 +86,6 @@ def new_space(settings: SimSettings) -> pymunk.Space:
     space.sleep_time_threshold = SLEEP_TIME
     space.idle_speed_threshold = IDLE_SPEED
     return space
-
-
-def stepper(space: pymunk.Space) -> Callable[[float], None]:
-    """``space.step``, calling Chipmunk's step directly while nothing waits for
-    pymunk's bookkeeping around it (a body added since the last step, objects added
-    or removed while the space was locked, post-step callbacks): the same step without
-    the Python around it.  ``space.step(0.0)`` does that bookkeeping alone (Chipmunk
-    does nothing for a step of 0) after a step whose callbacks left some."""
-    try:
-        from pymunk._chipmunk_cffi import lib
-
-        handle = space._space
-        checks, adds = space._bodies_to_check, space._add_later
-        removes, posts = space._remove_later, space._post_step_callbacks
-        removed = space._removed_shapes
-    except (ImportError, AttributeError):  # pragma: no cover - another pymunk binding
-        return space.step
-    if space.threaded:  # pragma: no cover - not used here
-        return space.step
-    step_space = lib.cpSpaceStep
-
-    def step(dt: float) -> None:
-        if checks or adds or removes or posts:
-            space.step(dt)
-            return
-        space._locked = True
-        try:
-            step_space(handle, dt)
-            removed.clear()
-        finally:
-            space._locked = False
-        if adds or removes or posts:
-            space.step(0.0)
-
-    return step
 
 
 def add_robot(space: pymunk.Space, home: Point, thrust: float, settings: SimSettings) -> RobotParts:

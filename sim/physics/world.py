@@ -43,7 +43,7 @@ from collections.abc import Sequence
 
 import pymunk
 
-from sim.physics.bodies import BoxParts, add_robot, new_box, new_space, report_touches, stepper
+from sim.physics.bodies import BoxParts, add_robot, new_box, new_space, report_touches
 from sim.physics.drive import Drive
 from sim.physics.layout import Layout
 from sim.settings import SimSettings
@@ -107,8 +107,6 @@ class World(Drive):
         #: Robots that have started touching a box or a robot since the executor looked.
         self.bumped: set[int] = set()
         report_touches(space, self.robots, self.box_shapes, self.touched, self.bumped)
-        #: ``space.step`` (:func:`sim.physics.bodies.stepper`)
-        self._step_space = stepper(space)
         self.refresh()
 
     # -- boxes
@@ -226,7 +224,7 @@ class World(Drive):
 
     def step(self) -> None:
         """Advance by the fixed dt, then read every body's state once."""
-        self._step_space(self.dt)
+        self.space.step(self.dt)
         self.refresh()
 
     def snapshot(self) -> tuple[tuple[Point, ...], tuple[tuple[float, float, float] | None, ...]]:
