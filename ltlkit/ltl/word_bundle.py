@@ -80,17 +80,14 @@ class WordBundle:
 
     def _least(self, stay: int, done: int) -> int:
         """The least fixpoint of ``y = done | (stay & X y)`` (``stay U done``)."""
-        y = done
-        for _ in range(self._rounds):
-            nxt = done | (stay & self._next(y))
-            if nxt == y:
-                break
-            y = nxt
-        return y
+        return self._fixpoint(stay, done, done)
 
     def _greatest(self, stay: int, done: int) -> int:
         """The greatest fixpoint of ``y = done | (stay & X y)`` (``stay W done``)."""
-        y = self._all
+        return self._fixpoint(stay, done, self._all)
+
+    def _fixpoint(self, stay: int, done: int, y: int) -> int:
+        """``y = done | (stay & X y)`` iterated from ``y`` until it is stable."""
         for _ in range(self._rounds):
             nxt = done | (stay & self._next(y))
             if nxt == y:
