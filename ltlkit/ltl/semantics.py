@@ -140,14 +140,6 @@ def _until(n: int, succ: list[int], a: list[bool], b: list[bool], init: bool) ->
 
 def _release(n: int, succ: list[int], a: list[bool], b: list[bool], init: bool) -> list[bool]:
     """The fixpoint of ``val[i] = b[i] and (a[i] or val[succ[i]])`` reached from ``init``
-    everywhere (``True``: the greatest, for R; ``False``: the least, for M)."""
-    val = [init] * n
-    changed = True
-    while changed:
-        changed = False
-        for i in range(n - 1, -1, -1):
-            v = b[i] and (a[i] or val[succ[i]])
-            if v != val[i]:
-                val[i] = v
-                changed = True
-    return val
+    everywhere (``True``: the greatest, for R; ``False``: the least, for M): that of
+    :func:`_until` with ``b`` staying and ``a & b`` ending it."""
+    return _until(n, succ, b, [x and y for x, y in zip(a, b, strict=True)], init)
