@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Propositional
 from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.inclusion import equivalent
 from ltlkit.ltl.formula import And, Formula, Not
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import Lasso, satisfies
@@ -26,7 +27,7 @@ from ltlkit.planning.lasso import lasso_costs, primitive_period, recut
 from ltlkit.planning.single import NoWalk, Walk, optimal_walk
 from ltlkit.planning.workspace import Move, Region, Workspace
 from ltlkit.translation.translator import translate
-from ltlkit.translation.wdba import equivalent, minimize_wdba
+from ltlkit.translation.wdba import minimize_wdba
 from tests.formula_strategies import formulas
 from tests.plan_brute import least_lasso
 

@@ -16,12 +16,13 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
+from ltlkit.automata.inclusion import equivalent
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import And, F, Formula, G, M, Not, Or, R, U, W, X, ap
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.translation.translator import translate_tgba
-from ltlkit.translation.wdba import equivalent, minimize_wdba, powerset, refuted_by_cycles
+from ltlkit.translation.wdba import minimize_wdba, powerset, refuted_by_cycles
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(max_examples=settings().max_examples // 2)

@@ -28,20 +28,17 @@ from typing import Literal
 
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
+from ltlkit.automata.inclusion import included
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula
+from ltlkit.ltl.hierarchy import is_syntactic_obligation
 from ltlkit.translation.degeneralize import (
     degeneralize,
     degeneralize_tba,
     permute_sets,
     smallest_degeneralization,
 )
-from ltlkit.translation.wdba import (
-    included,
-    is_syntactic_obligation,
-    minimize_wdba,
-    refuted_by_cycles,
-)
+from ltlkit.translation.wdba import minimize_wdba, refuted_by_cycles
 
 __all__ = ["finish", "better", "WDBA_MAX_STATES", "TBA_ORDERED_SETS"]
 

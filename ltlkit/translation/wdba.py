@@ -19,7 +19,7 @@ steps:
 
 Whether the language is an obligation at all is not decided here: the caller
 checks the result against the automata of the formula and of its negation
-(:func:`equivalent`), as Spot's ``minimize_obligation`` does, and keeps the
+(:func:`ltlkit.automata.inclusion.equivalent`), as Spot's ``minimize_obligation`` does, and keeps the
 original automaton when they differ or the subset construction grows too large.
 Both inclusions are tried on a few words first (:func:`refuted_by_cycles`): on
 the random formulas of ``bench/``, a word of a cycle on which the original
@@ -37,26 +37,16 @@ from collections import deque
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Alphabet, Label, bits
 from ltlkit.automata.automaton import Automaton, Edge
-from ltlkit.automata.compose import product
-from ltlkit.automata.emptiness import complement_deterministic, is_empty
 from ltlkit.automata.scc import strongly_connected_components
 from ltlkit.automata.trim import useful_part
-from ltlkit.ltl.formula import Formula, Op
 from ltlkit.ltl.semantics import Lasso
 
 __all__ = [
     "powerset",
     "minimize_wdba",
     "refuted_by_cycles",
-    "included",
-    "equivalent",
-    "is_syntactic_safety",
-    "is_syntactic_guarantee",
-    "is_syntactic_obligation",
 ]
 
-_SAFETY = frozenset({Op.AND, Op.OR, Op.X, Op.G, Op.R, Op.W})
-_GUARANTEE = frozenset({Op.AND, Op.OR, Op.X, Op.F, Op.U, Op.M})
 
 # A complete deterministic transition structure: for each state, (label, successor) pairs
 # whose labels partition the alphabet.
@@ -444,42 +434,3 @@ def minimize_wdba(
         name=aut.name,
     )
     return useful_part(result)
-
-
-def included(small: Automaton, big: Automaton, *, disjoint: bool = False) -> bool:
-    """``L(small) ⊆ L(big)`` for a deterministic ``big``; with ``disjoint``,
-    ``L(small) ∩ L(big) = ∅`` instead (``big`` then accepts a complement)."""
-    if disjoint:
-        return is_empty(product(small, big))
-    return is_empty(product(small, complement_deterministic(big)))
-
-
-def equivalent(candidate: Automaton, positive: Automaton, negative: Automaton) -> bool:
-    """Does the deterministic ``candidate`` accept exactly ``L(positive)``, where
-    ``negative`` accepts the complement of ``L(positive)``?
-
-    ``L(candidate) ⊆ L(positive)`` iff ``candidate × negative`` is empty, and
-    ``L(positive) ⊆ L(candidate)`` iff ``positive × complement(candidate)`` is empty.
-    """
-    return included(positive, candidate) and included(candidate, negative, disjoint=True)
-
-
-def is_syntactic_safety(f: Formula) -> bool:
-    """An NNF formula built from Boolean ones with ``&``, ``|``, ``X``, ``G``, ``R``, ``W``."""
-    return all(n.is_boolean or n.op in _SAFETY for n in f.walk())
-
-
-def is_syntactic_guarantee(f: Formula) -> bool:
-    """An NNF formula built from Boolean ones with ``&``, ``|``, ``X``, ``F``, ``U``, ``M``."""
-    return all(n.is_boolean or n.op in _GUARANTEE for n in f.walk())
-
-
-def is_syntactic_obligation(f: Formula) -> bool:
-    """An NNF formula built from syntactic safety and guarantee formulas with ``&``,
-    ``|`` and ``X`` (Černá & Pelánek, *Relating hierarchy of temporal properties to
-    model checking*, MFCS 2003): its language is WDBA-recognisable."""
-    if is_syntactic_safety(f) or is_syntactic_guarantee(f):
-        return True
-    if f.op in (Op.AND, Op.OR, Op.X):
-        return all(is_syntactic_obligation(a) for a in f.args)
-    return False
