@@ -19,8 +19,8 @@ steps:
 
 Whether the language is an obligation at all is not decided here: the caller
 checks the result against the automata of the formula and of its negation
-(:func:`ltlkit.automata.inclusion.equivalent`), as Spot's ``minimize_obligation`` does, and keeps the
-original automaton when they differ or the subset construction grows too large.
+(:func:`ltlkit.automata.inclusion.equivalent`), as Spot's ``minimize_obligation``
+does, and keeps the original automaton when they differ or the subset construction grows too large.
 Both inclusions are tried on a few words first (:func:`refuted_by_cycles`): on
 the random formulas of ``bench/``, a word of a cycle on which the original
 automaton and the candidate disagree spares most of the automata of negations.
