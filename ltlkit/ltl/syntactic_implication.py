@@ -12,7 +12,6 @@ inclusion of obligation sets).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,7 +19,7 @@ from ltlkit.ltl.boolean_labels import BooleanLabels
 from ltlkit.ltl.eventual import is_universal
 from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op
 
-__all__ = ["Implication", "shared_implication", "SHARED_CHECKERS", "SHARED_MEMO"]
+__all__ = ["Implication"]
 
 
 @dataclass
@@ -107,28 +106,3 @@ class Implication:
                 return fo is Op.M or go is Op.R
             return False
         return False
-
-
-#: At most this many shared checkers are kept (the oldest is dropped first) ...
-SHARED_CHECKERS = 64
-#: ... and one whose memo passes this many pairs is started afresh.
-SHARED_MEMO = 500_000
-
-_shared: dict[Hashable, Implication] = {}
-
-
-def shared_implication(key: Hashable, labels: Callable[[], BooleanLabels[Any]]) -> Implication:
-    """One checker per ``key`` for the whole process, built with ``labels()`` the first
-    time: translations over alphabets that decide every Boolean implication alike (the
-    same ``key``) share its memo.
-
-    Sharing changes no answer: every rule decides a pair from pairs of strictly
-    smaller formulas, so no answer depends on the provisional ``False`` of
-    :meth:`Implication.implies` or on the order in which pairs are asked.
-    """
-    found = _shared.get(key)
-    if found is None or len(found.memo) > SHARED_MEMO:
-        if found is None and len(_shared) >= SHARED_CHECKERS:
-            del _shared[next(iter(_shared))]
-        found = _shared[key] = Implication(labels())
-    return found

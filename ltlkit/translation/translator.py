@@ -46,7 +46,7 @@ from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.printer import to_spot
 from ltlkit.ltl.simplify import simplify
-from ltlkit.ltl.syntactic_implication import Implication, shared_implication
+from ltlkit.ltl.syntactic_implication import Implication
 from ltlkit.translation.alternating import (
     MAX_CROSSED_GF,
     Alternating,
@@ -395,11 +395,8 @@ def translate(
     """
     f = parse(formula) if isinstance(formula, str) else formula
     sigma = make_alphabet(f, alphabet, events, symbolic_labels)
-    # One implication checker for every translation over sigma below, and for later
-    # ones over the same names in any order (which decide every implication alike).
-    implication = shared_implication(
-        (sigma.kind, frozenset(sigma.names), sigma.symbolic), lambda: sigma.formula_labels
-    )
+    # One implication checker for every translation over sigma below.
+    implication = Implication(sigma.formula_labels)
     try:
         g = nnf(f)
         if isinstance(sigma, Propositional):
