@@ -114,12 +114,16 @@ def simplify_by_containment(
     def walk(g: Formula) -> Formula:
         if g.is_boolean or not g.args:
             return g
-        g = rebuild(g, (walk(a) for a in g.args))
+        return at_top(rebuild(g, (walk(a) for a in g.args)))
+
+    def at_top(g: Formula) -> Formula:
+        """The rewritings at ``g``, whose operands are rewritten already (so is what
+        a rewriting of ``g`` keeps of them)."""
         if g.size > MAX_SIZE:
             return g
         if g.op in (Op.U, Op.W, Op.R, Op.M):
             new = binary_by(g, implies)
-            return g if new is None else walk(new)
+            return g if new is None else at_top(new)
         if g.op not in (Op.AND, Op.OR):
             return g
         if sum(not a.is_boolean for a in g.args) < 2:
@@ -141,7 +145,7 @@ def simplify_by_containment(
             rest = join(*(b for j, b in enumerate(g.args) if j != i))
             # a | rest = rest when a -> rest; a & rest = rest when rest -> a
             if implies(a, rest) if g.op is Op.OR else implies(rest, a):
-                return walk(rest)
+                return at_top(rest)
         return g
 
     return walk(f)
