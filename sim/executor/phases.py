@@ -103,13 +103,13 @@ def travel(run: RunState, attempt: Attempt) -> None:
         if moved and in_front_of(run.setup.layout, world, i, k):
             # it has come at its own box from the front and pushes it away from its
             # place: around the box instead (docs/simulation.md, "Attempts")
-            run.motion.coasting.discard(i)
+            run.motion.wake(i)
             head_for(run, robot, job)
             arrived = False
             continue
         if behaviour.k == len(behaviour.points) - 1 and (moved or not behaviour.final):
             behaviour.final = True
-            run.motion.coasting.discard(i)
+            run.motion.wake(i)
             if behaviour.retarget(place(world, run.setup.layout, k, attempt.offsets[i])):
                 run.motion.start(i)
         arrived = arrived and behaviour.arrived

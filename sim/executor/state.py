@@ -28,11 +28,14 @@ class Motion:
     """Which robots the step loop drives.  ``movers``: the robots driven every step
     (a robot at rest and holding still is parked, not driven, until its behaviour
     changes); ``coasting``: the movers not asked for a velocity until their
-    behaviour's ``until``; ``wakes``: when each coasting robot is asked again,
-    ``(step, robot)`` in a heap (:mod:`sim.executor.stepping`)."""
+    behaviour's ``until``; ``driven``: the movers that do not coast (the ones the
+    step loop asks, kept so that it does not pass over the coasting ones at every
+    step); ``wakes``: when each coasting robot is asked again, ``(step, robot)`` in
+    a heap (:mod:`sim.executor.stepping`)."""
 
     movers: set[int] = field(default_factory=set)
     coasting: set[int] = field(default_factory=set)
+    driven: set[int] = field(default_factory=set)
     wakes: list[tuple[int, int]] = field(default_factory=list)
 
     def moving(self, i: int) -> bool:
@@ -42,17 +45,32 @@ class Motion:
     def start(self, i: int) -> None:
         """Drive robot i every step from the next one on."""
         self.movers.add(i)
+        if i not in self.coasting:
+            self.driven.add(i)
 
     def park(self, i: int) -> None:
         """Robot i is at rest: not driven again until its behaviour changes."""
         self.movers.discard(i)
         self.coasting.discard(i)
+        self.driven.discard(i)
 
     def follow(self, robot: RobotState, behaviour: Behaviour) -> None:
         """``robot`` does ``behaviour`` from the next step on."""
         robot.behaviour = behaviour
         self.movers.add(robot.index)
         self.coasting.discard(robot.index)
+        self.driven.add(robot.index)
+
+    def coast(self, i: int) -> None:
+        """Mover i coasts: it is not asked for a velocity until it is woken."""
+        self.coasting.add(i)
+        self.driven.discard(i)
+
+    def wake(self, i: int) -> None:
+        """Robot i, if it coasts, is asked for a velocity again from now on."""
+        if i in self.coasting:
+            self.coasting.discard(i)
+            self.driven.add(i)
 
 
 @dataclass(eq=False)

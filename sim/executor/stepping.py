@@ -53,17 +53,14 @@ def drive_movers(run: RunState) -> None:
     robots = run.robots
     step = run.clock.step_count
     motion = run.motion
-    coasting = motion.coasting
     wakes = motion.wakes
     while wakes and wakes[0][0] <= step:
         until, i = heapq.heappop(wakes)
         behaviour = robots[i].behaviour
         if isinstance(behaviour, Travel) and behaviour.until == until:
-            coasting.discard(i)
+            motion.wake(i)
     drive = world.drive
-    for i in motion.movers:  # not changed in this loop (coasting is)
-        if i in coasting:
-            continue
+    for i in tuple(motion.driven):  # (a copy: robots start coasting in this loop)
         behaviour = robots[i].behaviour
         if type(behaviour) is Push:
             drive_push(world, i, behaviour)
@@ -72,7 +69,7 @@ def drive_movers(run: RunState) -> None:
                 n = behaviour.cruise_steps(world, i)
                 if n:
                     behaviour.until = step + n + 1
-                    coasting.add(i)
+                    motion.coast(i)
                     heapq.heappush(wakes, (behaviour.until, i))
         else:
             vx, vy = behaviour.velocity(world, i)
@@ -121,7 +118,7 @@ def notice_touches(run: RunState) -> None:
     world = run.world
     robots = run.robots
     for i in world.bumped:
-        run.motion.coasting.discard(i)
+        run.motion.wake(i)
         touched = robots[i].attempt
         if touched is not None:
             touched.idle_until = 0
@@ -199,9 +196,8 @@ def after_step(run: RunState) -> None:
         watch_boxes(run)
     robots = run.robots
     motion = run.motion
-    coasting = motion.coasting  # cruising: neither arrived nor holding
     robot_speed = world.robot_speed
-    for i in [i for i in motion.movers if i not in coasting]:
+    for i in tuple(motion.driven):  # (coasting ones cruise: neither arrived nor holding)
         robot = robots[i]
         behaviour = robot.behaviour
         if type(behaviour) is Travel:
