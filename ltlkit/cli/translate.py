@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import argparse
-import gc
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 from ltlkit.cli._common import (
@@ -24,7 +21,7 @@ from ltlkit.cli._common import (
     write_output,
 )
 from ltlkit.errors import LimitError, LtlkitError
-from ltlkit.planning.gc_pause import paused_gc
+from ltlkit.planning.gc_pause import frozen_gc, paused_gc
 from ltlkit.progress import ProgressBar
 
 #: Default of ``--max-states`` (the library's ``ltlkit.translation.translator.MAX_STATES``, spelt
@@ -110,20 +107,6 @@ def translate_input(  # type: ignore[no-untyped-def]
     return aut, time.perf_counter() - start
 
 
-@contextmanager
-def _collector_for_batches() -> Iterator[None]:
-    """Within the block, the cyclic garbage collector leaves alone what exists when it
-    starts (the modules and the parsed formulas, which live to the end: ``gc.freeze``);
-    with no collection within one formula (:func:`paused_gc` around each), the
-    collector visits only what a formula leaves behind, once (docs/translator.md,
-    "Throughput")."""
-    gc.freeze()
-    try:
-        yield
-    finally:
-        gc.unfreeze()
-
-
 def command_line_events(values: list[str]) -> list[str] | None:
     """The names of ``--events``; a name given twice is bad input on the command line."""
     events = list(iter_nonempty(values))
@@ -206,7 +189,10 @@ def _run(args: argparse.Namespace) -> int:
     out_dir = _output_dir(args, fmt, len(inputs))
     outputs: list[str | bytes] = []
     done: list[FormulaInput] = []
-    with _collector_for_batches(), ProgressBar(
+    # The collector leaves alone what exists now (the modules, the parsed formulas,
+    # which live to the end); with no collection within one formula, it visits only
+    # what a formula leaves behind, once (docs/translator.md, "Throughput").
+    with frozen_gc(), ProgressBar(
         len(inputs), label="translate", enabled=len(inputs) > 1, erase=True
     ) as progress:
         for item in inputs:

@@ -27,6 +27,7 @@ step at which their condition holds, with its time.  Randomness comes only from
 
 from __future__ import annotations
 
+from ltlkit.planning.gc_pause import frozen_gc
 from ltlkit.spec import Mission
 from reputation.allocators import Allocator, Plan, Problem
 from reputation.ledger import Ledger
@@ -129,30 +130,31 @@ def execute(run: RunState) -> SimulationResult:
     max_time = run.setup.max_time
     housekeep(run)
     finished = False
-    while True:
-        if log.frame_every and clock.step_count % log.frame_every == 0:
-            log.frames.append(frame(run))
-        if run.stopped is not None:
-            break
-        if run.boxes.open == 0 and settled(run):
-            gate = run.gate
-            if gate is not None and gate.owns(ev.RETURNED) and not gate.ready(ev.RETURNED):
-                run.stopped = "every robot is home, but " + gate.blocked_by(ev.RETURNED)
+    with frozen_gc():  # the set-up lives through the loop: out of the collector's passes
+        while True:
+            if log.frame_every and clock.step_count % log.frame_every == 0:
+                log.frames.append(frame(run))
+            if run.stopped is not None:
                 break
-            finished = True
-            emit(run, ev.RETURNED)
-            break
-        if clock.t >= max_time:
-            break
-        if at_rest(run):
-            skip(run)
-        drive_movers(run)
-        world.step()
-        if world.bumped:  # a touch: whoever was cruising decides again
-            notice_touches(run)
-        clock.step_count += 1
-        clock.t = clock.step_count * clock.dt
-        after_step(run)
-        if clock.dirty or clock.t >= clock.next_check:
-            housekeep(run)
+            if run.boxes.open == 0 and settled(run):
+                gate = run.gate
+                if gate is not None and gate.owns(ev.RETURNED) and not gate.ready(ev.RETURNED):
+                    run.stopped = "every robot is home, but " + gate.blocked_by(ev.RETURNED)
+                    break
+                finished = True
+                emit(run, ev.RETURNED)
+                break
+            if clock.t >= max_time:
+                break
+            if at_rest(run):
+                skip(run)
+            drive_movers(run)
+            world.step()
+            if world.bumped:  # a touch: whoever was cruising decides again
+                notice_touches(run)
+            clock.step_count += 1
+            clock.t = clock.step_count * clock.dt
+            after_step(run)
+            if clock.dirty or clock.t >= clock.next_check:
+                housekeep(run)
     return assemble(run, finished)
