@@ -130,7 +130,7 @@ def execute(run: RunState) -> SimulationResult:
     max_time = run.setup.max_time
     housekeep(run)
     finished = False
-    with frozen_gc():  # the set-up lives through the loop: out of the collector's passes
+    with frozen_gc():  # the set-up lives through the run: out of the collector's passes
         while True:
             if log.frame_every and clock.step_count % log.frame_every == 0:
                 log.frames.append(frame(run))
@@ -157,4 +157,4 @@ def execute(run: RunState) -> SimulationResult:
             after_step(run)
             if clock.dirty or clock.t >= clock.next_check:
                 housekeep(run)
-    return assemble(run, finished)
+        return assemble(run, finished)

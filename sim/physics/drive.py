@@ -75,9 +75,14 @@ class Drive(BodyState):
         self.command: list[list[float]] = [[0.0, 0.0] for _ in thrusts]
         self.controls: list[pymunk.Body] = [parts.control for parts in robots]
         self.drives: list[pymunk.PivotJoint] = [parts.pivot for parts in robots]
-        #: the handles the two writes of :meth:`drive` take
-        self._control_handles = [_handle(parts.control) for parts in robots]
-        self._drive_handles = [_constraint_handle(parts.pivot) for parts in robots]
+        #: what :meth:`write_drive` reads of robot i, in one record: the acceleration
+        #: step, the no-load speed, the thrust and the handles its two writes take
+        self._drive_constants: list[tuple[float, float, float, Any, Any]] = [
+            (dv, no_load, thrust, _handle(parts.control), _constraint_handle(parts.pivot))
+            for dv, no_load, thrust, parts in zip(
+                self.dv, self.no_load, self.thrust, robots, strict=True
+            )
+        ]
         self._drive_parts: list[tuple[pymunk.Body, pymunk.Constraint, pymunk.Constraint]] = [
             (parts.control, parts.pivot, parts.gear) for parts in robots
         ]
@@ -114,10 +119,10 @@ class Drive(BodyState):
         state = self._state
         rx = state[at + 3]
         ry = state[at + 4]
+        limit, no_load, thrust, control, joint = self._drive_constants[i]
         dx = vx - rx
         dy = vy - ry
         step = hypot(dx, dy)
-        limit = self.dv[i]
         if step > limit:
             dx, dy = dx * limit / step, dy * limit / step
         unchanged = True
@@ -127,13 +132,14 @@ class Drive(BodyState):
         if abs(cx - command[0]) + abs(cy - command[1]) > NO_OP:  # skip no-op writes
             command[0] = cx
             command[1] = cy
-            _SET_VELOCITY(self._control_handles[i], (cx, cy))
+            _SET_VELOCITY(control, (cx, cy))
             unchanged = False
-        line = 1.0 - hypot(rx, ry) / self.no_load[i]
-        force = effort * self.thrust[i] * (line if line > 0.0 else 0.0)
-        if abs(force - self.force[i]) > NO_OP * self.thrust[i]:
-            self.force[i] = force
-            _SET_MAX_FORCE(self._drive_handles[i], force)
+        line = 1.0 - hypot(rx, ry) / no_load
+        force = effort * thrust * (line if line > 0.0 else 0.0)
+        forces = self.force
+        if abs(force - forces[i]) > NO_OP * thrust:
+            forces[i] = force
+            _SET_MAX_FORCE(joint, force)
             unchanged = False
         return unchanged
 
