@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+import sim.executor.executor
 import sim.executor.phases
 import sim.executor.stepping
 import sim.physics.behaviours
@@ -249,3 +250,26 @@ def test_docking_asks_the_contacts_only_near_the_box(monkeypatch: pytest.MonkeyP
     assert len(asked) > 5 * near  # the shortcut was taken
     assert any(touched for _, touched in asked)
     assert not any(touched for gap, touched in asked if gap >= TOUCH_GAP)
+
+
+def test_the_driven_robots_are_the_movers_that_do_not_coast(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """After every step of a run, Motion.driven is exactly the movers that do not
+    coast, with robots starting, stopping, coasting and being woken on the way."""
+    after_step = sim.executor.stepping.after_step
+    seen = {"steps": 0, "coasting": 0, "driven": 0}
+
+    def checked(run: RunState) -> None:
+        after_step(run)
+        motion = run.motion
+        assert motion.driven == motion.movers - motion.coasting
+        assert motion.coasting <= motion.movers
+        seen["steps"] += 1
+        seen["coasting"] += bool(motion.coasting)
+        seen["driven"] += bool(motion.driven)
+
+    monkeypatch.setattr(sim.executor.executor, "after_step", checked)
+    simulate(load_mission(SPECS / "seven_robots.toml"), method="reputation", seed=0)
+    assert seen["steps"] > 1000
+    assert seen["coasting"] > 100 and seen["driven"] > 100  # both kinds were there
