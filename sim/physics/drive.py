@@ -150,10 +150,10 @@ class Drive(BodyState):
         if self.parked[i]:
             return
         self.drive(i, 0.0, 0.0)
-        control, pivot, gear = self._drive_parts[i]
+        _, pivot, gear = self._drive_parts[i]
         hold, hold_turn = self._holds[i]
         hold.max_force = pivot.max_force
-        self.space.remove(control, pivot, gear)
+        self.space.remove(pivot, gear)
         self.space.add(hold, hold_turn)
         self.parked[i] = True
         self._reindex = True
@@ -162,7 +162,7 @@ class Drive(BodyState):
         control, pivot, gear = self._drive_parts[i]
         self.space.remove(*self._holds[i])
         control.velocity = (0.0, 0.0)  # = self.command[i] (see park)
-        self.space.add(control, pivot, gear)
+        self.space.add(pivot, gear)
         self.parked[i] = False
         self._reindex = True
 
