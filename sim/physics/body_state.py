@@ -91,7 +91,7 @@ class BodyState:
             self._sleeping.clear()
             order = memoryview(ids).cast("q").tolist()
             where = dict(zip(order, range(0, 5 * len(order), 5), strict=True))  # id: its start
-            self._robot_at = [where[b] for b in self._robot_ids]
+            self._robot_at = list(map(where.__getitem__, self._robot_ids))
             at, box_ids = self._box_at, self._box_ids
             for k in self._awake:  # the others are absent (-1) or dozing (-2)
                 at[k] = where[box_ids[k]]

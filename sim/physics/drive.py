@@ -155,8 +155,7 @@ class Drive(BodyState):
         hold.max_force = pivot.max_force
         self.space.remove(pivot, gear)
         self.space.add(hold, hold_turn)
-        self.parked[i] = True
-        self._reindex = True
+        self.parked[i] = True  # (joints only: the bodies and their order are the same)
 
     def _unpark(self, i: int) -> None:
         control, pivot, gear = self._drive_parts[i]
@@ -164,7 +163,6 @@ class Drive(BodyState):
         control.velocity = (0.0, 0.0)  # = self.command[i] (see park)
         self.space.add(pivot, gear)
         self.parked[i] = False
-        self._reindex = True
 
     def stopped(self, i: int) -> bool:
         """Robot i is commanded to stand still and has stopped."""
