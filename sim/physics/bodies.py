@@ -2,10 +2,7 @@
 bodies and joints, and the collision handlers that report touches.
 
 A robot is a dynamic disc that follows a kinematic control body through a pivot and a
-gear joint (``max_bias`` 0: on velocities only), capped at its thrust.  The joints hold
-the control body's velocity only (their anchors are the two centres and they correct no
-position), so the control body is not added to the space: nothing integrates or reads
-its position, and it costs the step and the reading of the bodies nothing.  A second pair of
+gear joint (``max_bias`` 0: on velocities only), capped at its thrust; a second pair of
 joints to the floor (``space.static_body``), built here and used by
 :meth:`sim.physics.drive.Drive.park`, holds it when it is parked.  A box is a dynamic square
 tied to the floor the same way, for friction: the pivot's cap is its need, the gear's
@@ -110,7 +107,7 @@ def add_robot(space: pymunk.Space, home: Point, thrust: float, settings: SimSett
     gear = pymunk.GearJoint(control, body, 0.0, 1.0)
     gear.max_bias = 0.0
     gear.max_force = thrust * r
-    space.add(body, shape, pivot, gear)  # the control body: its velocity only (module docs)
+    space.add(body, shape, control, pivot, gear)
     hold = pymunk.PivotJoint(space.static_body, body, (0.0, 0.0), (0.0, 0.0))
     hold.max_bias = 0.0
     hold_turn = pymunk.GearJoint(space.static_body, body, 0.0, 1.0)

@@ -150,10 +150,10 @@ class Drive(BodyState):
         if self.parked[i]:
             return
         self.drive(i, 0.0, 0.0)
-        _, pivot, gear = self._drive_parts[i]
+        control, pivot, gear = self._drive_parts[i]
         hold, hold_turn = self._holds[i]
         hold.max_force = pivot.max_force
-        self.space.remove(pivot, gear)
+        self.space.remove(control, pivot, gear)
         self.space.add(hold, hold_turn)
         self.parked[i] = True  # (joints only: the bodies and their order are the same)
 
@@ -161,7 +161,7 @@ class Drive(BodyState):
         control, pivot, gear = self._drive_parts[i]
         self.space.remove(*self._holds[i])
         control.velocity = (0.0, 0.0)  # = self.command[i] (see park)
-        self.space.add(pivot, gear)
+        self.space.add(control, pivot, gear)
         self.parked[i] = False
 
     def stopped(self, i: int) -> bool:
