@@ -155,7 +155,8 @@ class Drive(BodyState):
         hold.max_force = pivot.max_force
         self.space.remove(control, pivot, gear)
         self.space.add(hold, hold_turn)
-        self.parked[i] = True  # (joints only: the bodies and their order are the same)
+        self.parked[i] = True
+        self._reindex = True
 
     def _unpark(self, i: int) -> None:
         control, pivot, gear = self._drive_parts[i]
@@ -163,6 +164,7 @@ class Drive(BodyState):
         control.velocity = (0.0, 0.0)  # = self.command[i] (see park)
         self.space.add(control, pivot, gear)
         self.parked[i] = False
+        self._reindex = True
 
     def stopped(self, i: int) -> bool:
         """Robot i is commanded to stand still and has stopped."""
