@@ -60,6 +60,14 @@ SIGMA = Propositional(NAMES)
         ("(a | c) R (a R b)", "a R b"),
         ("(a & c) R (a R b)", "(a & c) R b"),
         ("G(a M b)", "G b & G F a"),
+        ("G F(a | X b)", "G F(a | b)"),
+        ("F G(a & X(b U c))", "F G(a & (b U c))"),
+        ("F(a | X G b)", "F(a | G b)"),
+        ("F(a | G(b | X G c))", "F(a | G b | G c)"),
+        ("F G(b | G c)", "F(G b | G c)"),
+        ("F G a U X(b U c)", "X(F G a U (b U c))"),
+        ("G F a R X(b U c)", "X(G F a R (b U c))"),
+        ("a U X b", "a U X b"),  # a is not suspendable
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -73,6 +81,9 @@ EVENTUAL: tuple[Callable[[Formula, Formula], Formula], ...] = (
 )
 UNIVERSAL: tuple[Callable[[Formula, Formula], Formula], ...] = (
     lambda a, b: G(a), lambda a, b: X(G(a)), lambda a, b: R(a, G(b)), lambda a, b: F(G(a)),
+)
+SUSPENDABLE: tuple[Callable[[Formula, Formula], Formula], ...] = (
+    lambda a, b: G(F(a)), lambda a, b: F(G(a)), lambda a, b: Or(G(F(a)), F(G(b))),
 )
 RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     "X a W X b = X(a W b)": lambda d: (W(X(a := d(operands)), X(b := d(operands))), X(W(a, b))),
@@ -123,6 +134,29 @@ RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     ),
     "a R (b R c) = a R c when a -> b": lambda d: (
         R(a := And(b := d(operands), d(operands)), R(b, c := d(operands))), R(a, c)
+    ),
+    "G F(a | X b) = G F(a | b)": lambda d: (
+        G(F(Or(a := d(operands), X(b := d(operands))))), G(F(Or(a, b)))
+    ),
+    "F G(a & X b) = F G(a & b)": lambda d: (
+        F(G(And(a := d(operands), X(b := d(operands))))), F(G(And(a, b)))
+    ),
+    "F(a | X u) = F(a | u)": lambda d: (
+        F(Or(a := d(operands), X(u := d(st.sampled_from(UNIVERSAL))(d(operands), d(operands))))),
+        F(Or(a, u)),
+    ),
+    "F(a | G(b | u)) = F(a | G b | u)": lambda d: (
+        F(Or(a := d(operands), G(Or(b := d(operands), u := d(st.sampled_from(UNIVERSAL))(
+            d(operands), d(operands)))))),
+        F(Or(a, G(b), u)),
+    ),
+    "q U X b = X(q U b)": lambda d: (
+        U(q := d(st.sampled_from(SUSPENDABLE))(d(operands), d(operands)), X(b := d(operands))),
+        X(U(q, b)),
+    ),
+    "q R X b = X(q R b)": lambda d: (
+        R(q := d(st.sampled_from(SUSPENDABLE))(d(operands), d(operands)), X(b := d(operands))),
+        X(R(q, b)),
     ),
     "F a | X F b = F(a | X b)": lambda d: (
         Or(F(a := d(operands)), X(F(b := d(operands)))), F(Or(a, X(b)))

@@ -42,6 +42,7 @@ from ltlkit.ltl.formula import (
     rebuild,
 )
 from ltlkit.ltl.implication_rules import IMPLIED_RULES
+from ltlkit.ltl.limit_rules import LIMIT_RULES
 
 __all__ = ["simplify", "RULES", "is_gf"]
 
@@ -271,6 +272,7 @@ RULES: tuple[Rule, ...] = (
     _and_rules,
     _or_rules,
     *EVENTUAL_RULES,
+    *LIMIT_RULES,
     *IMPLIED_RULES,
 )
 
