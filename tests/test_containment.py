@@ -109,3 +109,15 @@ def test_the_probe_answers_as_the_semantics(f: Formula, kind: str) -> None:
     g = nnf(f)
     models = any(satisfies(g, w, sigma) for w in probe_words(sigma))
     assert (Probe(sigma)(g) != 0) == models, str(f)
+
+
+def test_the_stronger_checks_keep_the_right_operand() -> None:
+    sigma = Propositional(("a", "b"))
+    cases = {
+        "a U (a R Fb)": "a R Fb",  # a U b -> b, and a -> b does not hold
+        "GF!a R Fa": "Fa",  # b -> a R b
+        "F(Fb R Fa)": "Fb R Fa",  # F a -> a
+        "G(Fa U Gb)": "Fa U Gb",  # a -> G a
+    }
+    for before, after in cases.items():
+        assert _rewrite(nnf(parse(before)), sigma) is nnf(parse(after)), before

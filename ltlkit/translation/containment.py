@@ -13,7 +13,10 @@ over the formula, on subformulas of at most :data:`MAX_SIZE` nodes:
   operand of ``&`` that the others' conjunction implies (Spot's rule for n-ary
   operators: ``XXX((G p1 R X p1) | X G(F p1 U p1))`` is ``G F p1``);
 * the rules of :func:`ltlkit.ltl.implication_rules.binary_by` for ``U``, ``W``, ``R``
-  and ``M`` (``a U b = b`` when ``a -> b``, ...), with implication decided here.
+  and ``M`` (``a U b = b`` when ``a -> b``, ...), with implication decided here;
+* Spot's stronger checks: ``a U b = b`` when ``a U b -> b`` (also ``W``), ``a R b =
+  b`` when ``b -> a R b`` (also ``M``), ``F a = a`` when ``F a -> a`` and ``G a = a``
+  when ``a -> G a``.
 
 Each check first looks at a few fixed words (:class:`Probe`: a word that satisfies
 ``f & !g`` shows ``f -> g`` false at once; their verdicts on each subformula are kept,
@@ -123,7 +126,13 @@ def simplify_by_containment(
             return g
         if g.op in (Op.U, Op.W, Op.R, Op.M):
             new = binary_by(g, implies)
+            if new is None and absorbed_by_right(g):
+                new = g.args[1]
             return g if new is None else at_top(new)
+        if g.op is Op.F or g.op is Op.G:
+            a = g.args[0]  # (a Boolean a holds so only when it is constant over sigma)
+            if not a.is_boolean and (implies(g, a) if g.op is Op.F else implies(a, g)):
+                return a  # F a = a when F a -> a, G a = a when a -> G a
         if g.op not in (Op.AND, Op.OR):
             return g
         if sum(not a.is_boolean for a in g.args) < 2:
@@ -138,6 +147,12 @@ def simplify_by_containment(
         if probe is not None and probe(a) & ~probe(b):
             return False  # a probe word satisfies a & !b
         return unsat(And(a, negation_nnf(b)))
+
+    def absorbed_by_right(g: Formula) -> bool:
+        """``a U b = b`` when ``a U b -> b`` (also ``W``); ``a R b = b`` when ``b -> a R
+        b`` (also ``M``): Spot's stronger containment checks."""
+        b = g.args[1]
+        return implies(g, b) if g.op in (Op.U, Op.W) else implies(b, g)
 
     def drop_implied(g: Formula) -> Formula:
         join = Or if g.op is Op.OR else And
