@@ -68,6 +68,7 @@ SIGMA = Propositional(NAMES)
         ("F G a U X(b U c)", "X(F G a U (b U c))"),
         ("G F a R X(b U c)", "X(G F a R (b U c))"),
         ("a U X b", "a U X b"),  # a is not suspendable
+        ("F G a & c & F G b", "c & F G(a & b)"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -157,6 +158,9 @@ RULES: dict[str, Callable[[Callable[..., Any]], tuple[Formula, Formula]]] = {
     "q R X b = X(q R b)": lambda d: (
         R(q := d(st.sampled_from(SUSPENDABLE))(d(operands), d(operands)), X(b := d(operands))),
         X(R(q, b)),
+    ),
+    "F G a & F G b = F G(a & b)": lambda d: (
+        And(F(G(a := d(operands))), F(G(b := d(operands)))), F(G(And(a, b)))
     ),
     "F a | X F b = F(a | X b)": lambda d: (
         Or(F(a := d(operands)), X(F(b := d(operands)))), F(Or(a, X(b)))

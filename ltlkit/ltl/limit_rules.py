@@ -8,7 +8,8 @@ at every position or at none:
 * ``G F(a | X b) = G F(a | b)`` and ``F G(a & X b) = F G(a & b)``;
 * ``F(a | X u) = F(a | u)`` and ``F(a | G(b | u)) = F(a | G b | u)`` for a pure
   universality ``u`` (``X u`` is one as well, and is stripped to ``u``);
-* ``q U X b = X(q U b)`` and ``q R X b = X(q R b)`` for a suspendable ``q``.
+* ``q U X b = X(q U b)`` and ``q R X b = X(q R b)`` for a suspendable ``q``;
+* ``F G a & F G b = F G(a & b)`` (as ``G F a | G F b = G F(a | b)``).
 """
 
 from __future__ import annotations
@@ -72,5 +73,15 @@ def _suspended_left(f: Formula) -> Formula | None:
     return None
 
 
+def _fg_merged(f: Formula) -> Formula | None:
+    """F G a & F G b = F G(a & b)."""
+    if f.op is not Op.AND:
+        return None
+    fgs = [x for x in f.args if x.op is Op.F and x.args[0].op is Op.G]
+    if len(fgs) < 2:
+        return None
+    return And(F(G(And(*(x.args[0].args[0] for x in fgs)))), *(x for x in f.args if x not in fgs))
+
+
 #: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
-LIMIT_RULES = (_unshifted, _universal_once, _suspended_left)
+LIMIT_RULES = (_unshifted, _universal_once, _suspended_left, _fg_merged)
