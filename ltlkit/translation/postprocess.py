@@ -6,7 +6,8 @@ module picks what :func:`ltlkit.translation.translator.translate` returns (see
 
 * for a BA, the smallest degeneralisation over the orders of the acceptance sets
   (:func:`ltlkit.translation.degeneralize.smallest_degeneralization`), each reduced by
-  :func:`ltlkit.automata.cosimulation.iterated_simulations`; for a TGBA, a one-set
+  :func:`ltlkit.automata.cosimulation.iterated_simulations`, or the BA of the one-set
+  TGBA below when that has fewer states than the TGBA; for a TGBA, a one-set
   TGBA when smaller: its BA read as a one-set TGBA (with one set or more: the
   state-based simulations of the BA sometimes merge what the edge marks keep apart)
   or, with two sets or more, its transition-based degeneralisation
@@ -89,6 +90,26 @@ def _tba_orders(k: int) -> list[tuple[int, ...]]:
     return [tuple(range(k)), tuple(reversed(range(k)))]
 
 
+def _smallest_tba(tgba: Automaton) -> Automaton:
+    """The smallest transition-based degeneralisation over :func:`_tba_orders`, reduced."""
+    # Every order is degeneralised and trimmed; only the smallest go on to the
+    # simulations, which cost the most (on the 1,094 formulas of bench/, none of the
+    # others would have given a smaller automaton).
+    tbas = [
+        reduce_automaton(degeneralize_tba(permute_sets(tgba, order)))
+        for order in _tba_orders(tgba.num_sets)
+    ]
+    smallest = min(t.num_states for t in tbas)
+    best: Automaton | None = None
+    for tba in tbas:
+        if tba.num_states == smallest:
+            via_tba = iterated_simulations(tba)
+            if best is None or better(via_tba, best):
+                best = via_tba
+    assert best is not None
+    return best
+
+
 def finish(
     nnf_formula: Formula,
     tgba: Automaton,
@@ -104,21 +125,16 @@ def finish(
         best = tgba
     if _unbeatable(best):
         return best
+    if tgba.num_sets >= 2:  # a one-set degeneralisation is sometimes smaller
+        tba = _smallest_tba(tgba)
+        if kind == "tgba":
+            if better(tba, best):
+                best = tba
+        elif tba.num_states < tgba.num_states:  # its BA may be smaller too
+            via_tba = _reduce_ba(degeneralize(tba))
+            if better(via_tba, best):
+                best = via_tba
     if kind == "tgba":
-        if tgba.num_sets >= 2:  # a one-set degeneralisation is sometimes smaller
-            # Every order is degeneralised and trimmed; only the smallest go on to
-            # the simulations, which cost the most (on the 1,094 formulas of bench/,
-            # none of the others would have given a smaller automaton).
-            tbas = [
-                reduce_automaton(degeneralize_tba(permute_sets(tgba, order)))
-                for order in _tba_orders(tgba.num_sets)
-            ]
-            smallest = min(t.num_states for t in tbas)
-            for tba in tbas:
-                if tba.num_states == smallest:
-                    via_tba = iterated_simulations(tba)
-                    if better(via_tba, best):
-                        best = via_tba
         if tgba.num_sets >= 1:
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
