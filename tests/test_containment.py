@@ -20,7 +20,7 @@ from ltlkit.automata.emptiness import is_empty
 from ltlkit.ltl.formula import FALSE, TRUE, Formula
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
-from ltlkit.ltl.semantics import satisfies
+from ltlkit.ltl.semantics import Lasso, satisfies
 from ltlkit.ltl.simplify import simplify
 from ltlkit.translation.containment import (
     PROBE_WORDS,
@@ -107,8 +107,25 @@ def test_until_and_release_fold_by_implications_on_automata() -> None:
 def test_the_probe_answers_as_the_semantics(f: Formula, kind: str) -> None:
     sigma: Alphabet = Propositional(ATOMS) if kind == "propositional" else Events(ATOMS)
     g = nnf(f)
-    models = any(satisfies(g, w, sigma) for w in probe_words(sigma))
+    models = any(satisfies(g, w, sigma) for w in _suffixes(probe_words(sigma)))
     assert (Probe(sigma)(g) != 0) == models, str(f)
+
+
+def _suffixes(words: list[Lasso]) -> list[Lasso]:
+    """Every word starting at some position of one of ``words``."""
+    out = []
+    for w in words:
+        out += [Lasso(w.prefix[i:], w.cycle) for i in range(len(w.prefix))]
+        out += [Lasso((), w.cycle[j:] + w.cycle[:j]) for j in range(len(w.cycle))]
+    return out
+
+
+def test_the_probe_refutes_at_later_positions() -> None:
+    sigma = Propositional(("a",))
+    probe = Probe(sigma)
+    # no probe word satisfies a & X a & X X !a at its first position (prefixes of at
+    # most 2 letters, cycles of at most 3), but a later position of one does
+    assert probe(parse("X(a & X(a & X !a))")) != 0
 
 
 def test_the_stronger_checks_keep_the_right_operand() -> None:

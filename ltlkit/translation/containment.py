@@ -49,8 +49,10 @@ __all__ = [
 
 #: Largest subformula (in nodes) that a containment check is tried on.
 MAX_SIZE = 45
-#: Largest automaton built to decide one check.
-CHECK_MAX_STATES = 500
+#: Largest automaton built to decide one check (500 before 2026-12-24: the same automata
+#: on the random sets of bench/ and of docs/translator.md, with 100 as well; 64 loses 13
+#: TGBA states on one of them).
+CHECK_MAX_STATES = 128
 
 #: Words tried on a formula before its automaton is built: one that satisfies it shows
 #: it satisfiable (717 of the 720 satisfiable checks on the random formulas of bench/).
@@ -84,16 +86,17 @@ def _probe_words(letters: int, count: int) -> tuple[Lasso, ...]:
 
 
 class Probe:
-    """The probe words' verdicts on formulas: ``probe(g)`` is nonzero iff one of the
-    words of :func:`probe_words` satisfies ``g``, and ``probe(g) & ~probe(h)`` iff one
-    satisfies ``g & !h`` (verdicts at the words' first positions, evaluated all at
-    once by :class:`~ltlkit.ltl.word_bundle.WordBundle` and kept)."""
+    """The probe words' verdicts on formulas: ``probe(g)`` is nonzero iff ``g`` holds at
+    some position of one of the words of :func:`probe_words` (the word's suffix from
+    there is a model), and ``probe(g) & ~probe(h)`` iff ``g & !h`` does (verdicts at
+    every position, evaluated all at once by
+    :class:`~ltlkit.ltl.word_bundle.WordBundle` and kept)."""
 
     def __init__(self, sigma: Alphabet) -> None:
         self._bundle = WordBundle(probe_words(sigma), sigma)
 
     def __call__(self, g: Formula) -> int:
-        return self._bundle.at_start(g)
+        return self._bundle.values(g)
 
 
 def simplify_by_containment(
