@@ -68,20 +68,20 @@ class Drive(BodyState):
         settings: SimSettings,
     ) -> None:
         super().__init__(space, [parts.body for parts in robots], boxes)
-        self.thrust = [float(t) for t in thrusts]
+        thrust = [float(t) for t in thrusts]
         self.speed = [float(v) for v in speeds]
-        self.no_load = [settings.no_load * v for v in self.speed]
-        self.dv = [v / settings.accel_time * settings.dt for v in self.speed]
         self.command: list[list[float]] = [[0.0, 0.0] for _ in thrusts]
-        self.controls: list[pymunk.Body] = [parts.control for parts in robots]
-        self.drives: list[pymunk.PivotJoint] = [parts.pivot for parts in robots]
         #: what :meth:`write_drive` reads of robot i, in one record: the acceleration
         #: step, the no-load speed, the thrust and the handles its two writes take
         self._drive_constants: list[tuple[float, float, float, Any, Any]] = [
-            (dv, no_load, thrust, _handle(parts.control), _constraint_handle(parts.pivot))
-            for dv, no_load, thrust, parts in zip(
-                self.dv, self.no_load, self.thrust, robots, strict=True
+            (
+                v / settings.accel_time * settings.dt,
+                settings.no_load * v,
+                t,
+                _handle(parts.control),
+                _constraint_handle(parts.pivot),
             )
+            for v, t, parts in zip(self.speed, thrust, robots, strict=True)
         ]
         self._drive_parts: list[tuple[pymunk.Body, pymunk.Constraint, pymunk.Constraint]] = [
             (parts.control, parts.pivot, parts.gear) for parts in robots
@@ -93,7 +93,7 @@ class Drive(BodyState):
         #: robots parked (see :meth:`park`)
         self.parked = [False] * len(thrusts)
         #: the drive force in effect
-        self.force = list(self.thrust)
+        self.force = thrust
 
     def drive(self, i: int, vx: float, vy: float, effort: float = 1.0) -> bool:
         """Command robot i's velocity: capped at its speed and at most one step of its
