@@ -1,14 +1,23 @@
-"""Backward direct simulation (cosimulation): merge states that co-simulate each other.
+"""Backward direct simulation (cosimulation): merge states that co-simulate each
+other, and prune the edges whose source another source strictly dominates.
 
 ``q`` *co-simulates* ``p`` when ``q`` is initial if ``p`` is, carries at least
 the state marks of ``p``, and every edge ``p' --a, M--> p`` into ``p`` is matched
 by edges ``q' --a, M'--> q`` into ``q`` with ``M ⊆ M'`` and ``q'`` co-simulating
 ``p'``: the direct simulation of the reversed automaton, initial states marked.
-States that co-simulate each other can be merged without changing the language
-(Somenzi & Bloem, *Efficient Büchi automata from LTL formulae*, CAV 2000,
-"reverse simulation"; Clemente & Mayr, LMCS 2019, backward direct simulation;
-Spot alternates it with forward simulation).  Only the quotient is used: pruning
-edges with a backward simulation is not sound on its own.
+Two reductions follow (Somenzi & Bloem, *Efficient Büchi automata from LTL
+formulae*, CAV 2000, "reverse simulation"; Clemente & Mayr, LMCS 2019, backward
+direct simulation; Spot alternates both with forward simulation):
+
+* states that co-simulate each other are merged (the quotient keeps every edge);
+* on each letter an edge ``p --a, M--> d`` is dropped when another edge
+  ``p' --a, M'--> d`` into the same state has ``M ⊆ M'`` and a source ``p'`` that
+  strictly co-simulates ``p`` (Clemente & Mayr's pruning with the pair (strict
+  backward direct simulation, identity); docs/translator.md, step 4, says why
+  the language stays the same).
+
+The two are applied one after the other, each on the relation of the automaton it
+changes; pruning with a backward and a forward relation at once is not sound.
 """
 
 from __future__ import annotations
@@ -18,13 +27,20 @@ from ltlkit.automata.automaton import Automaton, new_edge
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.automata.simulation import (
     MAX_SIMULATION_STATES,
+    class_relation,
     direct_simulation,
     mutual_classes,
     simulation_reduce,
 )
 from ltlkit.automata.stable import StableShapes
 
-__all__ = ["cosimulation", "cosimulation_quotient", "iterated_simulations", "STABLE"]
+__all__ = [
+    "cosimulation",
+    "cosimulation_quotient",
+    "cosimulation_reduce",
+    "iterated_simulations",
+    "STABLE",
+]
 
 
 def cosimulation(aut: Automaton) -> list[int]:
@@ -45,17 +61,31 @@ def cosimulation(aut: Automaton) -> list[int]:
 
 def cosimulation_quotient(aut: Automaton) -> Automaton:
     """The quotient of ``aut`` by mutual cosimulation (every member's edges kept)."""
+    return _cosimulation_round(aut, prune=False)
+
+
+def cosimulation_reduce(aut: Automaton) -> Automaton:
+    """The quotient of ``aut`` by mutual cosimulation, then its edges pruned where a
+    strictly co-simulating source has an edge to the same state with at least the
+    marks (one round; ``aut`` itself when nothing changes)."""
+    return _cosimulation_round(aut, prune=True)
+
+
+def _cosimulation_round(aut: Automaton, *, prune: bool) -> Automaton:
     if aut.semantics != "omega" or aut.num_states < 2:
         return aut
     if aut.is_deterministic:
-        # Each reachable state is reached by one run per word, so two reachable
-        # states never co-simulate each other: nothing to merge (property-tested).
+        # Each reachable state is reached by one run per word, so a reachable state
+        # co-simulates no other one: nothing to merge or prune (property-tested).
         return aut
     n = aut.num_states
-    if not _may_merge(aut):
+    may_prune = prune and _may_prune(aut)
+    if not may_prune and not _may_merge(aut):
         return aut
-    cls, reps = mutual_classes(cosimulation(aut))
-    if len(reps) == n:
+    relation = cosimulation(aut)
+    cls, reps = mutual_classes(relation)
+    k = len(reps)
+    if k == n and not may_prune:
         return aut
     sigma = aut.alphabet
     grouped: dict[tuple[int, int, int], Label] = {}
@@ -64,13 +94,75 @@ def cosimulation_quotient(aut: Automaton) -> Automaton:
         key = (cls[src], cls[dst], marks)
         found = grouped.get(key)
         grouped[key] = label if found is None else disj(found, label)
+    pruned = False
+    if may_prune:
+        # The relation between classes (members of a class co-simulate the same
+        # states): a co-simulation of the quotient, so it prunes the quotient.
+        above = relation if k == n else class_relation(relation, cls, reps)
+        grouped, pruned = _prune_sources(aut, grouped, above)
+    if k == n and not pruned:
+        return aut
     return aut.replace_unchecked(
-        num_states=len(reps),
+        num_states=k,
         initial=tuple(dict.fromkeys(cls[q] for q in aut.initial)),
         edges=tuple(new_edge((s, label, d, m)) for (s, d, m), label in grouped.items()),
         state_marks=tuple(aut.state_marks[p] for p in reps),
         state_names=tuple(aut.state_label(p) for p in reps) if aut.state_names else None,
     )
+
+
+def _prune_sources(
+    aut: Automaton, grouped: dict[tuple[int, int, int], Label], above: list[int]
+) -> tuple[dict[tuple[int, int, int], Label], bool]:
+    """The edges ``(source, target, marks): label`` with the letters removed that an
+    edge into the same target, with at least the marks, from a source strictly
+    above (``above[s]``: the sources co-simulating ``s``), also reads; and whether
+    any letter was removed.  Every decision is taken on the edges as given, so an
+    edge that loses letters still prunes others with them (the argument of
+    docs/translator.md, step 4, needs only the edges of the automaton pruned)."""
+    sigma = aut.alphabet
+    into: dict[int, list[tuple[int, int, Label]]] = {}
+    for (s, d, m), label in grouped.items():
+        into.setdefault(d, []).append((s, m, label))
+    out: dict[tuple[int, int, int], Label] = {}
+    pruned = False
+    bitset = not sigma.symbolic
+    for d, row in into.items():
+        for s, m, label in row:
+            if len(row) > 1:
+                better = above[s] & ~(1 << s)
+                for s2, m2, label2 in row:
+                    if s2 == s or m & ~m2 or not better >> s2 & 1:
+                        continue
+                    if bitset:
+                        if label & label2:  # type: ignore[operator]
+                            label &= ~label2  # type: ignore[operator]
+                            pruned = True
+                    elif sigma.overlaps(label, label2):
+                        label = sigma.diff(label, label2)
+                        pruned = True
+                if label == 0 if bitset else sigma.is_false(label):
+                    continue
+            out[(s, d, m)] = label
+    return out, pruned
+
+
+def _may_prune(aut: Automaton) -> bool:
+    """Can an edge be pruned?  Only if two edges from different sources into the
+    same state share a letter."""
+    sigma = aut.alphabet
+    seen: dict[int, tuple[int, Label]] = {}
+    overlaps = sigma.overlaps
+    for src, label, dst, _ in aut.edges:
+        found = seen.get(dst)
+        if found is None:
+            seen[dst] = (src, label)
+            continue
+        first, letters = found
+        if first != src and overlaps(letters, label):
+            return True
+        seen[dst] = (first if first == src else -1, sigma.disj(letters, label))
+    return False
 
 
 def _may_merge(aut: Automaton) -> bool:
@@ -104,7 +196,7 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
         aut = simulation_reduce(aut, keep_acceptance=keep_acceptance)
         if aut.num_states > MAX_SIMULATION_STATES:
             return aut
-        merged = cosimulation_quotient(aut)
+        merged = cosimulation_reduce(aut)
         if merged is aut:
             if aut is start:  # neither reduction changed it: iterated_simulations returns it
                 STABLE.remember(aut, keep_acceptance)

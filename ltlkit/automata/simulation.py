@@ -32,7 +32,13 @@ from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.bisimulation import MAX_SIGNATURE_BITS, mark_width, quotient
 from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 
-__all__ = ["direct_simulation", "mutual_classes", "simulation_quotient", "simulation_reduce"]
+__all__ = [
+    "class_relation",
+    "direct_simulation",
+    "mutual_classes",
+    "simulation_quotient",
+    "simulation_reduce",
+]
 
 #: Automata larger than this are left alone (the fixpoint is quadratic in states).
 MAX_SIMULATION_STATES = 400
@@ -262,6 +268,17 @@ def mutual_classes(sim: list[int]) -> tuple[list[int], list[int]]:
     return cls, reps
 
 
+def class_relation(sim: list[int], cls: list[int], reps: list[int]) -> list[int]:
+    """The preorder ``sim`` between the classes of :func:`mutual_classes` (``cls``,
+    ``reps``), as bitsets of classes: the members of a class are related to the
+    same states, so its smallest member speaks for it."""
+    above = [0] * len(reps)
+    for c, p in enumerate(reps):
+        for q in bits(sim[p]):
+            above[c] |= 1 << cls[q]
+    return above
+
+
 def simulation_quotient(aut: Automaton) -> Automaton:
     """Merge mutually simulating states and prune dominated edges (one round)."""
     sim = direct_simulation(aut)
@@ -269,13 +286,7 @@ def simulation_quotient(aut: Automaton) -> Automaton:
     cls, reps = mutual_classes(sim)
     k = len(reps)
     # The simulation between classes (members of a class simulate the same states).
-    if k == n:
-        above = sim  # every class one state, numbered as the states
-    else:
-        above = [0] * k
-        for c, p in enumerate(reps):
-            for q in bits(sim[p]):
-                above[c] |= 1 << cls[q]
+    above = sim if k == n else class_relation(sim, cls, reps)  # (k == n: one state each)
     sigma = aut.alphabet
     disj = sigma.disj
     sm = aut.state_marks
