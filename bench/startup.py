@@ -6,7 +6,11 @@ Prints the wall-time medians of ``python -c pass``, ``ltlkit --help`` and
 ``ltlkit translate a`` (each a fresh process, pinned to one core where the system
 allows it), then the time of one ``ltlkit translate -F FILE`` process over
 ``--count`` seeded random formulas (size 15, 4 atoms: ``bench/randformulas.py``).
-Targets: 0.25 s for the two commands, 5 s for the file.  The commands run with
+Targets: 0.25 s for the two commands, 5 s for the file.  When Spot's ``ltl2tgba``
+is found (``--spot PATH``, else on ``PATH``), the two translate the file in turns,
+``--turns`` times each, and the medians and their ratio are printed beside the
+target of 1.5 × Spot's time (a rival measured on the same machine, never a
+dependency).  The commands run with
 bytecode caching on, as an installed package has it.  See ``docs/cli.md``.
 """
 
@@ -63,13 +67,16 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=21, help="processes per command (default 21)")
     p.add_argument("--count", type=int, default=1000, help="formulas in the file (default 1000)")
+    p.add_argument("--spot", default=None, help="Spot's ltl2tgba (default: the one on PATH)")
+    p.add_argument("--turns", type=int, default=3, help="side-by-side runs each (default 3)")
     args = p.parse_args()
-    report(args.runs, args.count)
+    report(args.runs, args.count, args.spot, args.turns)
 
 
-def report(runs: int, count: int) -> None:
+def report(runs: int, count: int, spot: str | None = None, turns: int = 3) -> None:
     """Print the startup medians over ``runs`` processes and the throughput on ``count``
-    formulas (also a section of ``bench/translate.py``)."""
+    formulas (also a section of ``bench/translate.py``), and beside Spot's when its
+    ``ltl2tgba`` is found."""
     pin = _one_core()
     py = [*pin, sys.executable]
     cli = [*py, "-m", "ltlkit"]
@@ -97,10 +104,38 @@ def report(runs: int, count: int) -> None:
                 stdout=fh,
                 check=True,
             )
-        wall, cpu = _wall([*cli, "translate", "-F", str(path), "--stats", "%s"], 1)
+        ours = [*cli, "translate", "-F", str(path), "--stats", "%s"]
+        wall, cpu = _wall(ours, 1)
+        print(
+            f"throughput: {count} random formulas (size 15, 4 atoms, seed 0) in one "
+            f"process: {wall:.2f} s wall, {cpu:.2f} s CPU ({count / wall:.0f} formulas/s)"
+        )
+        _beside_spot(ours, path, spot, turns, pin)
+
+
+def _beside_spot(ours: list[str], path: Path, spot: str | None, turns: int, pin: list[str]) -> None:
+    """Time ``ours`` and Spot's ``ltl2tgba -F path`` in turns; print the CPU medians."""
+    from shutil import which
+
+    found = spot or which("ltl2tgba")
+    if not found:
+        print("side by side: no ltl2tgba found (--spot PATH); the target is read against "
+              "the figure of the issue, 1.69 s for Spot 2.12")
+        return
+    theirs = [*pin, found, "-F", str(path), "--stats=%s"]
+    version = subprocess.run([found, "--version"], capture_output=True, text=True, check=False)
+    mine, spots = [], []
+    for _ in range(turns):
+        mine.append(_wall(ours, 1)[1])
+        spots.append(_wall(theirs, 1)[1])
+    a, b = statistics.median(mine), statistics.median(spots)
+    label = (version.stdout.splitlines() or ["ltl2tgba"])[0]
+    met = "met" if a <= 1.5 * b else "not met"
+    runs_of = ", ".join(f"{x:.2f}" for x in mine), ", ".join(f"{x:.2f}" for x in spots)
     print(
-        f"throughput: {count} random formulas (size 15, 4 atoms, seed 0) in one "
-        f"process: {wall:.2f} s wall, {cpu:.2f} s CPU ({count / wall:.0f} formulas/s)"
+        f"side by side ({turns} turns, CPU medians): ltlkit {a:.2f} s, {label} {b:.2f} s, "
+        f"ratio {a / b:.2f} (target 1.5: {met}); ltlkit runs {runs_of[0]}, "
+        f"Spot runs {runs_of[1]}"
     )
 
 
