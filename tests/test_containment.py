@@ -96,6 +96,14 @@ def test_an_operand_implied_on_automata_is_dropped() -> None:
     assert _rewrite(nnf(parse("(Gp1 R Xp1) | FGp1 | p2")), sigma) is nnf(parse("FGp1 | p2"))
 
 
+def test_of_two_equivalent_operands_the_smaller_stays() -> None:
+    # F p1 W X p1 is X F p1: each implies the other, and the smaller one is kept
+    # whichever comes first
+    sigma = Propositional(("p1",))
+    for text in ("XFp1 & (Fp1 W Xp1)", "(Fp1 W Xp1) & XFp1", "XFp1 | (Fp1 W Xp1)"):
+        assert _rewrite(nnf(parse(text)), sigma) is nnf(parse("XFp1")), text
+
+
 def test_until_and_release_fold_by_implications_on_automata() -> None:
     sigma = Propositional(("p1",))
     assert _rewrite(nnf(parse("(Gp1 R Xp1) U GFp1")), sigma) is nnf(parse("GFp1"))

@@ -159,7 +159,11 @@ def simplify_by_containment(
 
     def drop_implied(g: Formula) -> Formula:
         join = Or if g.op is Op.OR else And
-        for i, a in enumerate(g.args):
+        # The largest operands first: of two equivalent ones, the smaller stays
+        # (Spot's rule: f & g = f when f <-> g and f is the smaller).
+        order = sorted(range(len(g.args)), key=lambda i: -g.args[i].size)
+        for i in order:
+            a = g.args[i]
             rest = join(*(b for j, b in enumerate(g.args) if j != i))
             # a | rest = rest when a -> rest; a & rest = rest when rest -> a
             if implies(a, rest) if g.op is Op.OR else implies(rest, a):
