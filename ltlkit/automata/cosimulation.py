@@ -148,20 +148,37 @@ def _prune_sources(
 
 
 def _may_prune(aut: Automaton) -> bool:
-    """Can an edge be pruned?  Only if two edges from different sources into the
-    same state share a letter."""
+    """Can an edge be pruned?  Only if two edges into the same state share a letter
+    and come from sources ``p``, ``p'`` that pass the first approximation of
+    ``p'`` co-simulating ``p``: ``p'`` initial if ``p`` is, with at least its state
+    marks and the letters of the edges into it."""
     sigma = aut.alphabet
-    seen: dict[int, tuple[int, Label]] = {}
-    overlaps = sigma.overlaps
+    overlaps, implies, disj = sigma.overlaps, sigma.implies, sigma.disj
+    into: list[Label] = [sigma.false] * aut.num_states
+    sources: dict[int, dict[int, Label]] = {}
     for src, label, dst, _ in aut.edges:
-        found = seen.get(dst)
-        if found is None:
-            seen[dst] = (src, label)
+        into[dst] = disj(into[dst], label)
+        row = sources.setdefault(dst, {})
+        found = row.get(src)
+        row[src] = label if found is None else disj(found, label)
+    init = set(aut.initial)
+    sm = aut.state_marks
+
+    def below(p: int, q: int) -> bool:
+        return (
+            (p not in init or q in init)
+            and not sm[p] & ~sm[q]
+            and implies(into[p], into[q])
+        )
+
+    for row in sources.values():
+        if len(row) < 2:
             continue
-        first, letters = found
-        if first != src and overlaps(letters, label):
-            return True
-        seen[dst] = (first if first == src else -1, sigma.disj(letters, label))
+        items = list(row.items())
+        for k, (p, a) in enumerate(items):
+            for q, b in items[k + 1 :]:
+                if overlaps(a, b) and (below(p, q) or below(q, p)):
+                    return True
     return False
 
 
