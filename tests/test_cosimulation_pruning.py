@@ -105,14 +105,13 @@ def _labels_by_key(aut: Automaton) -> dict[tuple[int, int, int], int]:
 def test_only_edges_dominated_by_a_strictly_co_simulating_source_lose_letters(
     aut: Automaton,
 ) -> None:
-    # On an automaton where no two states co-simulate each other, even with the
-    # marks of edges between SCCs left aside (so the quotient is the automaton
-    # itself and the loose relation prunes it), every letter removed from an edge is read by
+    # On an automaton where no two states co-simulate each other (so the quotient
+    # is the automaton itself), every letter removed from an edge is read by
     # another edge into the same state, with at least its marks, from a source
     # that co-simulates the pruned edge's source.  (Reachable states only: a
     # deterministic automaton is left alone, which loses nothing there.)
     aut = reachable_part(aut)
-    relation = cosimulation(aut, loose=True)  # what prunes when nothing merges
+    relation = cosimulation(aut)
     if any(relation[p] >> q & 1 and relation[q] >> p & 1
            for p in range(aut.num_states) for q in range(p)):
         return

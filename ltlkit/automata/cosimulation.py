@@ -33,7 +33,6 @@ from ltlkit.automata.simulation import (
     simulation_reduce,
 )
 from ltlkit.automata.stable import StableShapes
-from ltlkit.automata.trim import scc_info
 
 __all__ = [
     "cosimulation",
@@ -44,33 +43,20 @@ __all__ = [
 ]
 
 
-def cosimulation(aut: Automaton, *, loose: bool = False) -> list[int]:
-    """For each state ``p`` the bitset of the states that co-simulate it.
-
-    ``loose``: an edge between two SCCs, which a run takes at most once, is matched
-    whatever its marks and matches with every mark.  That relation prunes ``aut``
-    (its SCCs stay as they are), but its classes must not be merged: a merge can
-    close a cycle through such an edge (docs/translator.md, step 4)."""
+def cosimulation(aut: Automaton) -> list[int]:
+    """For each state ``p`` the bitset of the states that co-simulate it."""
     flag = 1 << aut.num_sets
     init = set(aut.initial)
-    offered = None
-    edges = aut.edges
-    if loose and aut.num_sets and not any(aut.state_marks):
-        scc_of, _ = scc_info(aut)
-        full = (1 << aut.num_sets) - 1
-        across = [scc_of[e.src] != scc_of[e.dst] for e in edges]
-        offered = [full if x else e.marks for x, e in zip(across, edges, strict=True)]
-        edges = tuple(e._replace(marks=0) if x else e for x, e in zip(across, edges, strict=True))
     reverse = aut.replace_unchecked(
         initial=tuple(range(min(1, aut.num_states))),
-        edges=tuple(new_edge((dst, label, src, marks)) for src, label, dst, marks in edges),
+        edges=tuple(new_edge((dst, label, src, marks)) for src, label, dst, marks in aut.edges),
         num_sets=aut.num_sets + 1,
         state_marks=tuple(
             m | (flag if q in init else 0) for q, m in enumerate(aut.state_marks)
         ),
         state_names=None,
     )
-    return direct_simulation(reverse, offered)
+    return direct_simulation(reverse)
 
 
 def cosimulation_quotient(aut: Automaton) -> Automaton:
@@ -96,17 +82,11 @@ def _cosimulation_round(aut: Automaton, *, prune: bool) -> Automaton:
     may_prune = prune and _may_prune(aut)
     if not may_prune and not _may_merge(aut):
         return aut
-    relation = cosimulation(aut, loose=may_prune)
+    relation = cosimulation(aut)
     cls, reps = mutual_classes(relation)
     k = len(reps)
     if k == n and not may_prune:
         return aut
-    if k < n and may_prune:
-        # The loose relation merges: the classes come from the strict one (each
-        # loose class holds strict ones, so with no loose class no strict one).
-        relation = cosimulation(aut)
-        cls, reps = mutual_classes(relation)
-        k = len(reps)
     sigma = aut.alphabet
     grouped: dict[tuple[int, int, int], Label] = {}
     disj = sigma.disj

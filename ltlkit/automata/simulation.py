@@ -52,12 +52,8 @@ __all__ = [
 MAX_SIMULATION_STATES = 400
 
 
-def direct_simulation(aut: Automaton, offered: Sequence[int] | None = None) -> list[int]:
+def direct_simulation(aut: Automaton) -> list[int]:
     """For each state ``p`` the bitset of the states ``q`` with ``p ≤ q``.
-
-    ``offered``, one per edge of ``aut.edges``: the marks an edge offers when it
-    matches another edge, where they differ from those it requires when it is
-    matched (its own marks); None: its own marks both ways.
 
     By signatures (:func:`_signature_simulation`) when the labels are bitsets and a
     signature fits in :data:`MAX_SIGNATURE_BITS` bits, else by a worklist of pairs
@@ -65,11 +61,11 @@ def direct_simulation(aut: Automaton, offered: Sequence[int] | None = None) -> l
     """
     sigma = aut.alphabet
     if sigma.symbolic:
-        return _worklist_simulation(aut, offered)
+        return _worklist_simulation(aut)
     bits_needed = aut.num_states * (1 << mark_width(aut)) * sigma.num_letters
     if bits_needed > MAX_SIGNATURE_BITS:
-        return _worklist_simulation(aut, offered)
-    return _signature_simulation(aut, offered)
+        return _worklist_simulation(aut)
+    return _signature_simulation(aut)
 
 
 def _first_approximation(aut: Automaton, enabled: Sequence[Label]) -> list[int]:
@@ -104,7 +100,7 @@ def _submask_shifts(marks: int, width: int) -> tuple[int, ...]:
         s = (s - 1) & marks
 
 
-def _signature_simulation(aut: Automaton, offered: Sequence[int] | None = None) -> list[int]:
+def _signature_simulation(aut: Automaton) -> list[int]:
     """:func:`direct_simulation` on bitset labels, by signatures of big integers.
 
     With ``K = 2**sets`` (:func:`~.bisimulation.mark_width`) and ``L`` letters, bit
@@ -126,12 +122,11 @@ def _signature_simulation(aut: Automaton, offered: Sequence[int] | None = None) 
     req = [0] * n
     preds = [0] * n
     shifts_of: dict[int, tuple[int, ...]] = {}
-    for n_edge, (src, label, dst, marks) in enumerate(aut.edges):
+    for src, label, dst, marks in aut.edges:
         m = marks | sm[src]
-        o = m if offered is None else offered[n_edge] | sm[src]
-        shifts = shifts_of.get(o)
+        shifts = shifts_of.get(m)
         if shifts is None:
-            shifts = shifts_of[o] = _submask_shifts(o, width)
+            shifts = shifts_of[m] = _submask_shifts(m, width)
         group = out[src].get(shifts)
         if group is None:
             out[src][shifts] = [(label, dst)]
@@ -222,7 +217,7 @@ def _first_approximation_spread(
     return sim, spread
 
 
-def _worklist_simulation(aut: Automaton, offered: Sequence[int] | None = None) -> list[int]:
+def _worklist_simulation(aut: Automaton) -> list[int]:
     """:func:`direct_simulation` for any label algebra: a pair is checked again only
     when a pair of successors of its two states has just been removed (the usual
     worklist refinement of the greatest fixpoint)."""
@@ -230,14 +225,11 @@ def _worklist_simulation(aut: Automaton, offered: Sequence[int] | None = None) -
     sm = aut.state_marks
     sigma = aut.alphabet
     disj = sigma.disj
-    gives = [e.marks if offered is None else offered[k] for k, e in enumerate(aut.edges)]
-    out: list[list[tuple[Label, int, int, int]]] = [[] for _ in range(n)]
-    for k, e in enumerate(aut.edges):
-        out[e.src].append((e.label, e.marks | sm[e.src], gives[k] | sm[e.src], e.dst))
+    out = [[(e.label, e.marks | sm[e.src], e.dst) for e in aut.out[p]] for p in range(n)]
     preds: list[set[int]] = [set() for _ in range(n)]
     for e in aut.edges:
         preds[e.dst].add(e.src)
-    enabled = [sigma.disj_all(label for label, _, _, _ in out[p]) for p in range(n)]
+    enabled = [sigma.disj_all(label for label, _, _ in out[p]) for p in range(n)]
     sim = _first_approximation(aut, enabled)
 
     false = sigma.false
@@ -247,10 +239,10 @@ def _worklist_simulation(aut: Automaton, offered: Sequence[int] | None = None) -
         p, q = work.popleft()
         queued[p] &= ~(1 << q)
         out_q = out[q]
-        for label, marks, _, dst in out[p]:  # is every edge of p matched by edges of q?
+        for label, marks, dst in out[p]:  # is every edge of p matched by edges of q?
             better = sim[dst]
             cover = false
-            for label2, _, marks2, dst2 in out_q:
+            for label2, marks2, dst2 in out_q:
                 if better >> dst2 & 1 and not marks & ~marks2:
                     cover = disj(cover, label2)
             if disj(label, cover) != cover:  # some letter of label is not covered
