@@ -158,3 +158,19 @@ def test_incomparable_sources_keep_their_edges() -> None:
                Edge(3, sigma.full, 3, 1)),
     )
     assert cosimulation_reduce(aut) is aut
+
+
+def test_the_marks_between_sccs_are_tried_both_ways() -> None:
+    # The TGBA of this formula has 30 states before the simulations; with every set
+    # on the edges between SCCs the backward relation prunes nothing more than the
+    # forward one leaves (28 states), with none there it gets Spot's 24.
+    from ltlkit.ltl.parser import parse
+    from ltlkit.ltl.simplify import simplify
+
+    f = parse("(Fp3 U (p3 W p2)) W X(XXFp2 U Xp1)")
+    sigma = Propositional(tuple(sorted(f.atoms())))
+    aut = reduce_automaton(translate_tgba(simplify(nnf(f)), sigma))
+    small = iterated_simulations(aut)
+    assert small.num_states == 24
+    neg = reduce_automaton(translate_tgba(simplify(nnf(Not(f))), sigma))
+    assert is_empty(product(small, neg))

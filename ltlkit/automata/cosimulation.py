@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from ltlkit.automata.alphabet import Label
 from ltlkit.automata.automaton import Automaton, new_edge
-from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.reduce import normalize_transient_marks, reduce_automaton
 from ltlkit.automata.simulation import (
     MAX_SIMULATION_STATES,
     class_relation,
@@ -214,6 +214,16 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
         if aut.num_states > MAX_SIMULATION_STATES:
             return aut
         merged = cosimulation_reduce(aut)
+        # The marks of edges between SCCs do not matter; with none there instead of
+        # all (step 3's choice), the relation differs: the smaller result is kept.
+        normal = normalize_transient_marks(aut, transient="none")
+        if normal is not aut:
+            other = cosimulation_reduce(normal)
+            if other is not normal and (other.num_states, len(other.edges)) < (
+                merged.num_states,
+                len(merged.edges),
+            ):
+                merged = other
         if merged is aut:
             if aut is start:  # neither reduction changed it: iterated_simulations returns it
                 STABLE.remember(aut, keep_acceptance)
