@@ -1,4 +1,4 @@
-"""Merging a transient state into a state of a cycle (automata.simulation.merge_transient_state).
+"""Merging a transient state into a state of a cycle (automata.transient.merge_transient_state).
 
 Checked by brute force on tiny random automata (every lasso of up to three letters
 before and three in the cycle is judged alike before and after the merge, and
@@ -17,12 +17,11 @@ from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.reduce import normalize_transient_marks
-from ltlkit.automata.simulation import (
+from ltlkit.automata.simulation import direct_simulation, simulation_reduce
+from ltlkit.automata.transient import (
     _reaching,
     _redirect,
-    direct_simulation,
     merge_transient_state,
-    simulation_reduce,
     transient_states,
 )
 from tests.automaton_strategies import automata
