@@ -130,3 +130,17 @@ def test_states_told_apart_by_their_first_approximation_never_co_simulate(
     if not _may_merge(aut):
         cls, reps = mutual_classes(cosimulation(aut))
         assert len(reps) == aut.num_states
+
+
+def test_the_simulations_stop_at_their_state_bound_only() -> None:
+    # Two states entered alike and simulating each other: merged when the bound
+    # admits the automaton, left alone when it has more states than the bound.
+    sigma = Propositional(("a",))
+    a = sigma.atom("a")
+    aut = Automaton(
+        alphabet=sigma, num_states=3, initial=(0,), num_sets=1,
+        edges=(Edge(0, a, 1, 1), Edge(0, a, 2, 1),
+               Edge(1, sigma.full, 1, 1), Edge(2, sigma.full, 2, 1)),
+    )
+    assert iterated_simulations(aut, max_states=3).num_states < 3
+    assert iterated_simulations(aut, max_states=2).num_states == 3

@@ -199,7 +199,9 @@ def _may_merge(aut: Automaton) -> bool:
 STABLE = StableShapes()
 
 
-def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
+def iterated_simulations(
+    aut: Automaton, *, keep_acceptance: bool = False, max_states: int = MAX_SIMULATION_STATES
+) -> Automaton:
     """Forward (:func:`~ltlkit.automata.simulation.simulation_reduce`) and backward reductions in
     turn, each followed by :func:`~ltlkit.automata.reduce.reduce_automaton`, until stable.
 
@@ -210,8 +212,8 @@ def iterated_simulations(aut: Automaton, *, keep_acceptance: bool = False) -> Au
     while True:
         before = (aut.num_states, len(aut.edges), aut.num_sets)
         start = aut
-        aut = simulation_reduce(aut, keep_acceptance=keep_acceptance)
-        if aut.num_states > MAX_SIMULATION_STATES:
+        aut = simulation_reduce(aut, keep_acceptance=keep_acceptance, max_states=max_states)
+        if aut.num_states > max_states:
             return aut
         merged = cosimulation_reduce(aut)
         # The marks of edges between SCCs do not matter; with none there instead of

@@ -378,7 +378,9 @@ def _prune_bitsets(
     return edges, pruned
 
 
-def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:
+def simulation_reduce(
+    aut: Automaton, *, keep_acceptance: bool = False, max_states: int = MAX_SIMULATION_STATES
+) -> Automaton:
     """Alternate :func:`simulation_quotient` and :func:`~.reduce.reduce_automaton` while the
     clean-up after a round removes states (a round whose clean-up removed none left
     nothing for another round to find on the 1,000 random formulas and the 94 of the
@@ -399,7 +401,7 @@ def simulation_reduce(aut: Automaton, *, keep_acceptance: bool = False) -> Autom
     """
     if aut.semantics != "omega":
         return aut
-    while aut.num_states <= MAX_SIMULATION_STATES:
+    while aut.num_states <= max_states:
         normal = normalize_transient_marks(aut, transient="none")
         # On a deterministic automaton each edge can only be matched by the one edge
         # of the other state on each letter, so mutual direct simulation is

@@ -73,6 +73,7 @@ __all__ = [
     "make_alphabet",
     "MAX_STATES",
     "EDGES_PER_STATE",
+    "MAX_TGBA_SIMULATION_STATES",
 ]
 
 #: Default bound on TGBA states before the translation gives up with a LimitError.
@@ -88,6 +89,14 @@ STATE_SHARE = 48
 
 #: A small ``max_states`` bounds the states, not the edges: never fewer edges than this.
 MIN_EDGES = 48_000
+
+#: The formula's TGBA is reduced by simulation up to this many states (the automata
+#: of the post-processing's candidates, up to
+#: :data:`~ltlkit.automata.simulation.MAX_SIMULATION_STATES`).  Measured on 2026-12-24
+#: on 3,000 random formulas of Spot's ``randltl`` (sizes 15-35, 4 and 6 atoms): with
+#: 400 here one TGBA of 603 states was left unreduced (Spot's: 459 states); with 1,000
+#: it has 460 states, in 4 s instead of 0.7 s, and no other automaton changed.
+MAX_TGBA_SIMULATION_STATES = 1_000
 
 def make_alphabet(
     formula: Formula,
@@ -424,7 +433,7 @@ def translate(
                 g, sigma, max_states=max_states, progress=progress, implication=implication
             )
         )
-        tgba = iterated_simulations(tgba)
+        tgba = iterated_simulations(tgba, max_states=MAX_TGBA_SIMULATION_STATES)
 
         def negation() -> Automaton:  # built only if a check of postprocess needs it
             h = simplify(nnf(Not(f))) if simplify_formula else nnf(Not(f))
