@@ -23,6 +23,7 @@ from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import Lasso, satisfies
 from ltlkit.ltl.simplify import simplify
 from ltlkit.translation.containment import (
+    MAX_SIZE,
     PROBE_WORDS,
     Probe,
     probe_words,
@@ -94,6 +95,17 @@ def test_an_operand_implied_on_automata_is_dropped() -> None:
     assert simplify(_rewrite(parse("XXX((Gp1 R Xp1) | XG(Fp1 U p1))"), sigma)) is nnf(parse("GFp1"))
     assert simplify(_rewrite(nnf(parse("(Gp1 R Xp1) & GFp1")), sigma)) is nnf(parse("XGp1"))
     assert _rewrite(nnf(parse("(Gp1 R Xp1) | FGp1 | p2")), sigma) is nnf(parse("FGp1 | p2"))
+
+
+def test_an_operand_is_dropped_from_a_formula_of_50_nodes() -> None:
+    # p3 & XX(p1 M ...) implies the first disjunct (p3 now, and p2 or X p3 later):
+    # Spot drops it too; the whole disjunction has 50 nodes
+    sigma = Propositional(("p1", "p2", "p3"))
+    a = "(XF(p2 | Xp3) & (Fp3 | G!p2))"
+    b = "(!p3 & XX(!p1 W ((p3 & Gp2) | (!p3 & F!p2))))"
+    f = nnf(parse(f"{a} | (p3 & XX(p1 M ((!p3 & Gp2) | (p3 & F!p2)))) | {b}"))
+    assert 50 == f.size <= MAX_SIZE
+    assert _rewrite(f, sigma) is nnf(parse(f"{a} | {b}"))
 
 
 def test_of_two_equivalent_operands_the_smaller_stays() -> None:

@@ -47,8 +47,11 @@ __all__ = [
     "PROBE_WORDS",
 ]
 
-#: Largest subformula (in nodes) that a containment check is tried on.
-MAX_SIZE = 45
+#: Largest subformula (in nodes) that a containment check is tried on (45 before
+#: 2026-12-24: the same automata on the random sets of bench/translate.py; on 3,000
+#: larger random formulas of bench/spot_crosscheck.py 3 TGBAs smaller by 104 states in
+#: all, none larger, 120 the same as 80, no time told apart from the noise).
+MAX_SIZE = 80
 #: Largest automaton built to decide one check (500 before 2026-12-24: the same automata
 #: on the random sets of bench/ and of docs/translator.md, with 100 as well; 64 loses 13
 #: TGBA states on one of them).
