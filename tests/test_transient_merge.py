@@ -24,7 +24,7 @@ from ltlkit.automata.transient import (
     merge_transient_state,
     transient_states,
 )
-from tests.automaton_strategies import automata
+from tests.automaton_strategies import automata, made_deterministic
 from tests.test_cosimulation_pruning import _SMALL_ALPHABETS, _all_lassos
 
 
@@ -43,6 +43,35 @@ def test_the_merge_keeps_every_short_lasso_of_tiny_random_automata(data: st.Data
         expected = accepts(aut, w)
         assert accepts(merged, w) == expected, w.text(sigma)
         assert accepts(reduced, w) == expected, w.text(sigma)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.data())
+def test_deterministic_automata_keep_every_short_lasso_too(data: st.DataObject) -> None:
+    # simulation_reduce takes the bisimulation quotient of a deterministic automaton
+    # and then tries the merge with the direct simulation: brute force on that path
+    sigma = data.draw(_SMALL_ALPHABETS)
+    aut = made_deterministic(
+        data.draw(automata(alphabet=sigma, max_states=5, max_edges=14, num_sets=None,
+                           state_based=False, max_initial=1))
+    )
+    assert aut.is_deterministic
+    reduced = simulation_reduce(aut)
+    for w in _all_lassos(sigma.num_letters):
+        assert accepts(reduced, w) == accepts(aut, w), w.text(sigma)
+
+
+def test_a_deterministic_chain_into_a_loop_goes_into_it() -> None:
+    # 0 -> 1 -> 2 on every letter, then 2 loops, marked on b: G F b after two
+    # letters, which is G F b; every state of the chain goes into the loop.
+    sigma = Events(("a", "b"))
+    a, b = sigma.atom("a"), sigma.atom("b")
+    aut = Automaton(
+        alphabet=sigma, num_states=3, initial=(0,), num_sets=1,
+        edges=(Edge(0, a | b, 1, 1), Edge(1, a | b, 2, 1), Edge(2, a, 2, 0), Edge(2, b, 2, 1)),
+    )
+    assert aut.is_deterministic
+    assert simulation_reduce(aut).num_states == 1
 
 
 @settings(max_examples=200, deadline=None)

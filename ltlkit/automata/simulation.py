@@ -407,8 +407,12 @@ def simulation_reduce(
         # of the other state on each letter, so mutual direct simulation is
         # bisimulation, and no two edges of a state share a letter to prune: the
         # bisimulation quotient is the same result, without the quadratic fixpoint.
+        # A transient state may still go into a state of a cycle: the relation is
+        # computed for that only when there is one.
         if normal.is_deterministic:
             reduced = quotient(normal)
+            if reduced is normal and may_merge_transient(normal):
+                reduced = merge_transient_state(normal, direct_simulation(normal))
         else:
             reduced, sim = _simulation_quotient(normal)
             if reduced is normal:
