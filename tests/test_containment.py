@@ -97,6 +97,14 @@ def test_an_operand_implied_on_automata_is_dropped() -> None:
     assert _rewrite(nnf(parse("(Gp1 R Xp1) | FGp1 | p2")), sigma) is nnf(parse("FGp1 | p2"))
 
 
+def test_a_valid_or_unsatisfiable_temporal_subformula_is_a_constant() -> None:
+    # F(p | G !p): p some day, or never again; G(p & F !p): p always and not always
+    sigma = Propositional(("p", "q"))
+    assert _rewrite(parse("q & XF(p | G!p)"), sigma) is parse("q")
+    assert _rewrite(parse("q | XG(p & F!p)"), sigma) is parse("q")
+    assert _rewrite(parse("(Fq R p) M (q & FX(!p xor Fp))"), sigma) is nnf(parse("(Fq R p) M q"))
+
+
 def test_an_operand_is_dropped_from_a_formula_of_50_nodes() -> None:
     # p3 & XX(p1 M ...) implies the first disjunct (p3 now, and p2 or X p3 later):
     # Spot drops it too; the whole disjunction has 50 nodes

@@ -7,6 +7,9 @@ simplifier checks them on automata (its "containment checks", Duret-Lutz,
 2000): ``f -> g`` holds iff the automaton of ``f & !g`` is empty.  Here, bottom-up
 over the formula, on subformulas of at most :data:`MAX_SIZE` nodes:
 
+* a subformula headed by a temporal operator that is valid is ``true``, one that
+  is unsatisfiable is ``false`` (``F(p | G !p)`` is ``true``, ``G(p & F !p)`` is
+  ``false``);
 * an ``&`` with two temporal operands or more that is unsatisfiable is ``false``, an
   ``|`` whose negation is unsatisfiable is ``true``;
 * an operand of ``|`` that implies the others' disjunction is dropped, and so is an
@@ -56,6 +59,9 @@ MAX_SIZE = 80
 #: on the random sets of bench/ and of docs/translator.md, with 100 as well; 64 loses 13
 #: TGBA states on one of them).
 CHECK_MAX_STATES = 128
+
+#: The temporal operators whose subformulas are checked for validity and unsatisfiability.
+_TEMPORAL = frozenset((Op.X, Op.F, Op.G, Op.U, Op.W, Op.R, Op.M))
 
 #: Words tried on a formula before its automaton is built: one that satisfies it shows
 #: it satisfiable (717 of the 720 satisfiable checks on the random formulas of bench/).
@@ -130,6 +136,12 @@ def simplify_by_containment(
         a rewriting of ``g`` keeps of them)."""
         if g.size > MAX_SIZE:
             return g
+        if g.op in _TEMPORAL:
+            # F(p | G!p) is valid: Spot sees it as F p | F G !p, whose operands it checks
+            if unsat(negation_nnf(g)):
+                return TRUE
+            if unsat(g):
+                return FALSE
         if g.op in (Op.U, Op.W, Op.R, Op.M):
             new = binary_by(g, implies)
             if new is None and absorbed_by_right(g):
