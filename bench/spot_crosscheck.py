@@ -1,7 +1,7 @@
 """ltlkit's automata checked against Spot's, formula by formula: an independent oracle.
 
     python bench/spot_crosscheck.py --spot DIR [--kind tgba|ba] [--sets NAME,...]
-        [--limit N] [--timeout S] [--workers K] [--list N]
+        [--limit N] [--timeout S] [--check-timeout S] [--workers K] [--list N]
 
 ``DIR`` holds Spot's ``randltl``, ``ltl2tgba`` and ``autfilt`` (a rival built on
 the same machine, never a dependency).  For each set of random formulas
@@ -10,8 +10,8 @@ translates every formula in this process; Spot's ``ltl2tgba`` translates each on
 in a process of its own (``-B`` for ``--kind ba``), and Spot's ``autfilt
 --equivalent-to`` decides whether the two automata accept the same words.  When
 Spot's translation passes ``--timeout`` seconds, its translation without
-simulations (``-x simul=0``) is the reference instead; a check that passes the
-timeout is counted as unchecked, never as agreeing.
+simulations (``-x simul=0``) is the reference instead; a check that passes
+``--check-timeout`` seconds is counted as unchecked, never as agreeing.
 
 Printed per set: the formulas, how many automata are equivalent to Spot's, how
 many differ (which must be 0: each is listed with its formula), how many were
@@ -98,9 +98,11 @@ def _spot_automaton(spot: Path, formula: str, kind: str, timeout: float) -> tupl
 
 
 def _compare(
-    spot: Path, folder: Path, index: int, formula: str, ours_hoa: str, kind: str, timeout: float
+    spot: Path, folder: Path, index: int, formula: str, ours_hoa: str, kind: str,
+    timeouts: tuple[float, float],
 ) -> Outcome:
     ours = int(_STATES.search(ours_hoa).group(1))  # type: ignore[union-attr]
+    timeout, check_timeout = timeouts
     reference, why, seconds = _spot_automaton(spot, formula, kind, timeout)
     out = Outcome(formula, ours, why=why, spot_seconds=seconds)
     if not reference:
@@ -114,7 +116,7 @@ def _compare(
     spot_file.write_text(reference)
     check = _run(
         [str(spot / "autfilt"), str(ours_file), f"--equivalent-to={spot_file}", "--stats=%s"],
-        timeout,
+        check_timeout,
     )
     if check is None:
         out.why = "the equivalence check passed the timeout"
@@ -126,7 +128,8 @@ def _compare(
 
 
 def cross_check(
-    spot: Path, rset: RandomSet, kind: str, limit: int | None, timeout: float, workers: int
+    spot: Path, rset: RandomSet, kind: str, limit: int | None, timeouts: tuple[float, float],
+    workers: int,
 ) -> tuple[list[Outcome], float]:
     """Every formula of ``rset`` compared; and ltlkit's CPU seconds for the translations."""
     made = subprocess.run(
@@ -141,7 +144,7 @@ def cross_check(
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(workers) as pool:
         outcomes = list(
             pool.map(
-                lambda i: _compare(spot, Path(tmp), i, formulas[i], ours[i], kind, timeout),
+                lambda i: _compare(spot, Path(tmp), i, formulas[i], ours[i], kind, timeouts),
                 range(len(formulas)),
             )
         )
@@ -184,17 +187,21 @@ def main() -> None:
     p.add_argument("--kind", choices=("tgba", "ba"), default="tgba")
     p.add_argument("--sets", default=",".join(SETS), help="comma-separated names of SETS")
     p.add_argument("--limit", type=int, default=None, help="first N formulas of each set")
-    p.add_argument("--timeout", type=float, default=30.0, help="seconds per Spot process")
+    p.add_argument("--timeout", type=float, default=30.0, help="seconds per translation by Spot")
+    p.add_argument("--check-timeout", type=float, default=600.0,
+                   help="seconds per equivalence check (default 600)")
     p.add_argument("--workers", type=int, default=2, help="Spot processes at once")
     p.add_argument("--list", type=int, default=10, help="largest excesses listed")
     args = p.parse_args()
     for name in args.sets.split(","):
         if name not in SETS:
             p.error(f"unknown set {name!r} (sets: {', '.join(SETS)})")
-    print(f"kind {args.kind}, Spot from {args.spot.name}/, timeout {args.timeout:.0f} s")
+    print(f"kind {args.kind}; timeouts: {args.timeout:.0f} s per translation by Spot, "
+          f"{args.check_timeout:.0f} s per check")
     for name in args.sets.split(","):
         outcomes, cpu = cross_check(
-            args.spot, SETS[name], args.kind, args.limit, args.timeout, args.workers
+            args.spot, SETS[name], args.kind, args.limit, (args.timeout, args.check_timeout),
+            args.workers,
         )
         report(name, outcomes, cpu, args.list)
 
