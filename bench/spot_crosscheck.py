@@ -1,6 +1,6 @@
 """ltlkit's automata checked against Spot's, formula by formula: an independent oracle.
 
-    python bench/spot_crosscheck.py --spot DIR [--kind tgba|ba] [--sets NAME,...]
+    python bench/spot_crosscheck.py --spot DIR [--kind tgba|ba] [--events] [--sets NAME,...]
         [--limit N] [--timeout S] [--check-timeout S] [--workers K] [--list N]
 
 ``DIR`` holds Spot's ``randltl``, ``ltl2tgba`` and ``autfilt`` (a rival built on
@@ -11,7 +11,11 @@ in a process of its own (``-B`` for ``--kind ba``), and Spot's ``autfilt
 --equivalent-to`` decides whether the two automata accept the same words.  When
 Spot's translation passes ``--timeout`` seconds, its translation without
 simulations (``-x simul=0``) is the reference instead; a check that passes
-``--check-timeout`` seconds is counted as unchecked, never as agreeing.
+``--check-timeout`` seconds is counted as unchecked, never as agreeing.  With
+``--events`` ltlkit translates over single events (``--alphabet events``: one
+atom holds at each step), and Spot translates the formula conjoined with
+``G`` of "exactly one atom holds"; ltlkit's HOA labels spell the one event out,
+so the two automata are over the same words.
 
 Printed per set: the formulas, how many automata are equivalent to Spot's, how
 many differ (which must be 0: each is listed with its formula), how many were
@@ -83,6 +87,21 @@ def _run(argv: list[str], timeout: float) -> subprocess.CompletedProcess[str] | 
         return None
 
 
+def one_event(formula: str, events: list[str]) -> str:
+    """``formula`` conjoined with ``G`` of "exactly one of ``events`` holds" (Spot's text)."""
+    cubes = " | ".join(
+        "(" + " & ".join(f'"{a}"' if a == b else f'!"{a}"' for a in events) + ")"
+        for b in events
+    )
+    return f"({formula}) & G({cubes})"
+
+
+def _aps(hoa: str) -> list[str]:
+    """The atomic propositions of an HOA automaton, in order."""
+    line = next(x for x in hoa.splitlines() if x.startswith("AP:"))
+    return re.findall(r'"((?:[^"\\]|\\.)*)"', line)
+
+
 def _spot_automaton(spot: Path, formula: str, kind: str, timeout: float) -> tuple[str, str, float]:
     """Spot's automaton (HOA text, or '' and why not) and the seconds it took."""
     kind_flag = ["-B"] if kind == "ba" else []
@@ -99,11 +118,12 @@ def _spot_automaton(spot: Path, formula: str, kind: str, timeout: float) -> tupl
 
 def _compare(
     spot: Path, folder: Path, index: int, formula: str, ours_hoa: str, kind: str,
-    timeouts: tuple[float, float],
+    timeouts: tuple[float, float], events: bool,
 ) -> Outcome:
     ours = int(_STATES.search(ours_hoa).group(1))  # type: ignore[union-attr]
     timeout, check_timeout = timeouts
-    reference, why, seconds = _spot_automaton(spot, formula, kind, timeout)
+    spot_formula = one_event(formula, _aps(ours_hoa)) if events else formula
+    reference, why, seconds = _spot_automaton(spot, spot_formula, kind, timeout)
     out = Outcome(formula, ours, why=why, spot_seconds=seconds)
     if not reference:
         return out
@@ -129,7 +149,7 @@ def _compare(
 
 def cross_check(
     spot: Path, rset: RandomSet, kind: str, limit: int | None, timeouts: tuple[float, float],
-    workers: int,
+    workers: int, events: bool = False,
 ) -> tuple[list[Outcome], float]:
     """Every formula of ``rset`` compared; and ltlkit's CPU seconds for the translations."""
     made = subprocess.run(
@@ -139,12 +159,18 @@ def cross_check(
     )
     formulas = [line for line in made.stdout.splitlines() if line.strip()][:limit]
     start = time.process_time()
-    ours = [to_hoa(translate(f, kind=kind)) for f in formulas]  # type: ignore[arg-type]
+    alphabet = "events" if events else "propositional"
+    ours = [
+        to_hoa(translate(f, kind=kind, alphabet=alphabet))  # type: ignore[arg-type]
+        for f in formulas
+    ]
     cpu = time.process_time() - start
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(workers) as pool:
         outcomes = list(
             pool.map(
-                lambda i: _compare(spot, Path(tmp), i, formulas[i], ours[i], kind, timeouts),
+                lambda i: _compare(
+                    spot, Path(tmp), i, formulas[i], ours[i], kind, timeouts, events
+                ),
                 range(len(formulas)),
             )
         )
@@ -185,6 +211,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--spot", required=True, type=Path, help="folder of Spot's binaries")
     p.add_argument("--kind", choices=("tgba", "ba"), default="tgba")
+    p.add_argument("--events", action="store_true", help="over single events")
     p.add_argument("--sets", default=",".join(SETS), help="comma-separated names of SETS")
     p.add_argument("--limit", type=int, default=None, help="first N formulas of each set")
     p.add_argument("--timeout", type=float, default=30.0, help="seconds per translation by Spot")
@@ -196,12 +223,13 @@ def main() -> None:
     for name in args.sets.split(","):
         if name not in SETS:
             p.error(f"unknown set {name!r} (sets: {', '.join(SETS)})")
-    print(f"kind {args.kind}; timeouts: {args.timeout:.0f} s per translation by Spot, "
-          f"{args.check_timeout:.0f} s per check")
+    alphabet = "events" if args.events else "propositional"
+    print(f"kind {args.kind}, {alphabet} alphabet; timeouts: {args.timeout:.0f} s per "
+          f"translation by Spot, {args.check_timeout:.0f} s per check")
     for name in args.sets.split(","):
         outcomes, cpu = cross_check(
             args.spot, SETS[name], args.kind, args.limit, (args.timeout, args.check_timeout),
-            args.workers,
+            args.workers, args.events,
         )
         report(name, outcomes, cpu, args.list)
 
