@@ -177,11 +177,28 @@ def test_a_pure_eventuality_is_equivalent_to_eventually_itself(
         _equivalent_on(g, G(g), data)
 
 
+@settings(max_examples=300)
+@given(formulas(max_leaves=4), formulas(max_leaves=4),
+       st.sampled_from([Op.U, Op.R, Op.W, Op.M]), st.data())
+def test_binary_operators_of_two_eventualities_or_universalities(
+    a: Formula, b: Formula, op: Op, data: st.DataObject
+) -> None:
+    # The operands made pure eventualities (F a) or universalities (G a): each
+    # operator of two of them classified as one is equivalent to F / G of itself.
+    for wrap, test, outer in ((F, is_eventual, F), (G, is_universal, G)):
+        f = nnf(Formula(op, (wrap(a), wrap(b))))
+        if test(f):
+            _equivalent_on(f, outer(f), data)
+
+
 def test_eventuality_classes() -> None:
     assert is_eventual(parse("F a & X F b & (c U F d)"))
     assert not is_eventual(parse("a U b"))
     assert is_universal(parse("G a | X G b | (c R G d)"))
     assert not is_universal(parse("a R b"))
+    assert all(is_eventual(parse(f"Fa {op} Fb")) for op in "RWM")
+    assert all(is_universal(parse(f"Ga {op} Gb")) for op in "UWM")
+    assert not is_eventual(parse("a W Fb")) and not is_universal(parse("Ga M b"))
     assert is_suspendable(parse("G F a")) and is_suspendable(parse("F G a"))
     assert not is_suspendable(parse("F a"))
 

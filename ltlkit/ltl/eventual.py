@@ -43,6 +43,8 @@ def is_eventual(f: Formula) -> bool:
         return is_eventual(f.args[1])
     if op is Op.G:  # G e for an eventuality e is G F ..., a suspendable formula
         return is_eventual(f.args[0])
+    if op in (Op.R, Op.W, Op.M):  # both operands hold from the start if ever
+        return is_eventual(f.args[0]) and is_eventual(f.args[1])
     return False
 
 
@@ -59,6 +61,8 @@ def is_universal(f: Formula) -> bool:
         return is_universal(f.args[1])
     if op is Op.F:  # F u for a universality u is F G ..., a suspendable formula
         return is_universal(f.args[0])
+    if op in (Op.U, Op.W, Op.M):  # both operands hold forever once they hold
+        return is_universal(f.args[0]) and is_universal(f.args[1])
     return False
 
 
