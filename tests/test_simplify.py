@@ -52,7 +52,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("a U (b | G a)", "a W b"),
         ("X a W (b | G X a)", "X a W b"),
         ("a R (b & F a)", "a M b"),
-        ("X a M (b & F X a)", "X a M b"),
+        ("X a M (b & F X a)", "b & X(b U a)"),  # X a M b, then b Boolean
         ("a W true", "true"),
         ("true W a", "true"),
         ("false W a", "a"),
@@ -63,6 +63,8 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("true M a", "a"),
         ("a M true", "F a"),
         ("a M a", "a"),
+        ("X c M b", "b & X(b U c)"),
+        ("X c M (b & G d)", "X c M (b & G d)"),  # b must be Boolean
         ("G a & G b & c", "G(a & b) & c"),
         ("G a & G F b", "G a & G F b"),  # GF terms stay apart
         ("X a & X b", "X(a & b)"),

@@ -208,6 +208,22 @@ def _strong_release_rules(f: Formula) -> Formula | None:
     return _weakened(f)
 
 
+def _next_left_rules(f: Formula) -> Formula | None:
+    """X c M b = b & X(b U c) for a Boolean ``b`` (Spot's rule).
+
+    Spot rewrites ``U``, ``W`` and ``R`` with ``X`` on the left the same way; measured
+    on 2026-12-24 (TGBA states), those three grew the reference sets of
+    ``bench/translate.py --section random`` (+1 and +8 with all four rules), while
+    this one alone took them down by 5 and 3 and the 3,000 formulas of
+    ``bench/spot_crosscheck.py`` by 23 (docs/translator.md, step 1)."""
+    if f.op is not Op.M:
+        return None
+    a, b = f.args
+    if a.op is not Op.X or not b.is_boolean:
+        return None
+    return And(b, X(U(b, a.args[0])))
+
+
 def _and_rules(f: Formula) -> Formula | None:
     """G a & G b = G(a & b) (not for G F terms); X a & X b = X(a & b)."""
     if f.op is not Op.AND:
@@ -269,6 +285,7 @@ RULES: tuple[Rule, ...] = (
     _release_rules,
     _weak_until_rules,
     _strong_release_rules,
+    _next_left_rules,
     _and_rules,
     _or_rules,
     *EVENTUAL_RULES,
