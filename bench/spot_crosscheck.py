@@ -17,8 +17,13 @@ atom holds at each step), and Spot translates the formula conjoined with
 ``G`` of "exactly one atom holds"; ltlkit's HOA labels spell the one event out,
 so the two automata are over the same words.
 
+When the two differ, a word that one accepts and the other rejects (Spot's
+``autfilt --complement`` and ``--product``, ``%w``) is judged on the formula by
+Spot's ``ltlfilt --accept-word``, which says whose automaton is wrong.
+
 Printed per set: the formulas, how many automata are equivalent to Spot's, how
-many differ (which must be 0: each is listed with its formula), how many were
+many differ (each listed with its formula, the word and whose automaton is
+wrong on it: ltlkit's must never be), how many were
 left unchecked and why, the state totals of both tools over the formulas both
 translated in time, how many of ltlkit's are above / equal to / below Spot's and
 more than 2 states above, ltlkit's CPU time in process and Spot's summed over its
@@ -142,9 +147,41 @@ def _compare(
         out.why = "the equivalence check passed the timeout"
     elif check.returncode not in (0, 1):
         out.why = f"autfilt failed: {check.stderr.strip()[:200]}"
+    elif check.stdout.strip():
+        out.verdict = "equivalent"
     else:
-        out.verdict = "equivalent" if check.stdout.strip() else "DIFFER"
+        out.verdict = "DIFFER"
+        out.why = _who_is_wrong(spot, folder, index, spot_formula, check_timeout)
     return out
+
+
+def _who_is_wrong(spot: Path, folder: Path, index: int, formula: str, timeout: float) -> str:
+    """A word accepted by one automaton of a disagreement and not by the other, and
+    which one is wrong on it: the formula's verdict on the word is Spot's
+    ``ltlfilt --accept-word``, which works on the formula, not on an automaton."""
+    ours, theirs = folder / f"{index}-ltlkit.hoa", folder / f"{index}-spot.hoa"
+    for one, other, name in ((ours, theirs, "ltlkit"), (theirs, ours, "Spot")):
+        complement = folder / f"{index}-complement.hoa"
+        made = _run([str(spot / "autfilt"), "--complement", str(other)], timeout)
+        if made is None or made.returncode != 0:
+            return "no word found (complement failed)"
+        complement.write_text(made.stdout)
+        found = _run(
+            [str(spot / "autfilt"), str(one), f"--product={complement}", "--stats=%w"],
+            timeout,
+        )
+        word = found.stdout.strip() if found is not None else ""
+        if word:
+            judged = _run(
+                [str(spot / "ltlfilt"), "-f", formula, f"--accept-word={word}"], timeout
+            )
+            if judged is None:
+                return f"{name}'s automaton alone accepts {word}; not judged in time"
+            holds = bool(judged.stdout.strip())
+            wrong = other.name if holds else one.name
+            wrong_tool = "Spot" if wrong.endswith("spot.hoa") else "ltlkit"
+            return f"{name}'s automaton alone accepts {word}: {wrong_tool}'s is wrong"
+    return "no word found"
 
 
 def cross_check(
@@ -191,8 +228,6 @@ def report(name: str, outcomes: list[Outcome], cpu: float, listed: int) -> None:
     spot_seconds = sum(o.spot_seconds for o in outcomes)
     print(f"\n{name}: {len(outcomes)} formulas, {equivalent} equivalent to Spot's, "
           f"{len(differ)} differ, {len(unchecked)} unchecked")
-    for o in differ:
-        print(f"  DIFFER: {o.formula}")
     for o in outcomes:
         if o.why:
             print(f"  {o.verdict}: {o.why}: {o.formula}")
