@@ -90,12 +90,9 @@ STATE_SHARE = 48
 #: A small ``max_states`` bounds the states, not the edges: never fewer edges than this.
 MIN_EDGES = 48_000
 
-#: The formula's TGBA is reduced by simulation up to this many states (the automata
-#: of the post-processing's candidates, up to
-#: :data:`~ltlkit.automata.simulation.MAX_SIMULATION_STATES`).  Measured on 2026-12-24
-#: on 3,000 random formulas of Spot's ``randltl`` (sizes 15-35, 4 and 6 atoms): with
-#: 400 here one TGBA of 603 states was left unreduced (Spot's: 459 states); with 1,000
-#: it has 460 states, in 4 s instead of 0.7 s, and no other automaton changed.
+#: The formula's TGBA is reduced by simulation up to this many states, the
+#: post-processing's candidates up to ``MAX_SIMULATION_STATES`` (400): a 603-state
+#: TGBA of a random formula gets 460 states in 4 s (docs/translator.md, step 4).
 MAX_TGBA_SIMULATION_STATES = 1_000
 
 def make_alphabet(
