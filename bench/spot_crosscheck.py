@@ -132,9 +132,7 @@ def _compare(
     out = Outcome(formula, ours, why=why, spot_seconds=seconds)
     if not reference:
         return out
-    if why:  # the states of Spot's default are unknown: keep it out of the totals
-        out.spot = None
-    else:
+    if not why:  # else the states of Spot's default are unknown: out of the totals
         out.spot = int(_STATES.search(reference).group(1))  # type: ignore[union-attr]
     ours_file, spot_file = folder / f"{index}-ltlkit.hoa", folder / f"{index}-spot.hoa"
     ours_file.write_text(ours_hoa)
@@ -151,17 +149,19 @@ def _compare(
         out.verdict = "equivalent"
     else:
         out.verdict = "DIFFER"
-        out.why = _who_is_wrong(spot, folder, index, spot_formula, check_timeout)
+        out.why = _who_is_wrong(spot, ours_file, spot_file, spot_formula, check_timeout)
     return out
 
 
-def _who_is_wrong(spot: Path, folder: Path, index: int, formula: str, timeout: float) -> str:
+def _who_is_wrong(spot: Path, ours: Path, theirs: Path, formula: str, timeout: float) -> str:
     """A word accepted by one automaton of a disagreement and not by the other, and
     which one is wrong on it: the formula's verdict on the word is Spot's
     ``ltlfilt --accept-word``, which works on the formula, not on an automaton."""
-    ours, theirs = folder / f"{index}-ltlkit.hoa", folder / f"{index}-spot.hoa"
-    for one, other, name in ((ours, theirs, "ltlkit"), (theirs, ours, "Spot")):
-        complement = folder / f"{index}-complement.hoa"
+    complement = ours.with_name(ours.stem + "-complement.hoa")
+    for one, other, name, other_name in (
+        (ours, theirs, "ltlkit", "Spot"),
+        (theirs, ours, "Spot", "ltlkit"),
+    ):
         made = _run([str(spot / "autfilt"), "--complement", str(other)], timeout)
         if made is None or made.returncode != 0:
             return "no word found (complement failed)"
@@ -177,10 +177,8 @@ def _who_is_wrong(spot: Path, folder: Path, index: int, formula: str, timeout: f
             )
             if judged is None:
                 return f"{name}'s automaton alone accepts {word}; not judged in time"
-            holds = bool(judged.stdout.strip())
-            wrong = other.name if holds else one.name
-            wrong_tool = "Spot" if wrong.endswith("spot.hoa") else "ltlkit"
-            return f"{name}'s automaton alone accepts {word}: {wrong_tool}'s is wrong"
+            wrong = other_name if judged.stdout.strip() else name  # the formula holds?
+            return f"{name}'s automaton alone accepts {word}: {wrong}'s is wrong"
     return "no word found"
 
 
