@@ -219,8 +219,8 @@ def _edges_of_state(builder: Alternating, state: int, budget: int) -> list[tuple
 
 def _reduced_targets(builder: Alternating, trans: list[Trans]) -> dict[int, int]:
     """The target sets of ``trans`` that lose an obligation implied by a smaller one of
-    theirs (``a & b`` is ``a`` when ``a -> b``), each mapped to what is left, as Spot's
-    translator simplifies the formula of each destination (docs/translator.md)."""
+    theirs (``a & b`` is ``a`` when ``a -> b``), each mapped to what is left; Spot's
+    translator merges such states by their expansions (docs/translator.md)."""
     among = 0
     for _, t, _ in trans:
         if t & (t - 1):
