@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.alphabet import Propositional
 from ltlkit.ltl.eventual import is_eventual, is_suspendable, is_universal
-from ltlkit.ltl.formula import F, Formula, G, Not, Op
+from ltlkit.ltl.formula import And, F, Formula, G, Not, Op, Or, X
 from ltlkit.ltl.nnf import negation_nnf, nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.semantics import satisfies
@@ -95,6 +95,9 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F(a & F(b & F c))", "!a U (a & (!b U (b & F c)))"),
         ("G !a | F(a & F b)", "!a W (a & F b)"),
         ("G F(a & F b)", "G F a & G F b"),
+        ("G F(a & X G b)", "G F a & F G b"),  # a pure universality only has to hold once
+        ("G F(a & G b & F c)", "G F a & F G b & G F c"),
+        ("F G(a | X F b)", "F(G a | G F b)"),
         ("a U F b", "F b"),
         ("a U X F b", "X F b"),
         ("(a M b) U G F c", "G F c"),
@@ -191,6 +194,24 @@ def test_binary_operators_of_two_eventualities_or_universalities(
         f = nnf(Formula(op, (wrap(a), wrap(b))))
         if test(f):
             _equivalent_on(f, outer(f), data)
+
+
+@settings(max_examples=300)
+@given(formulas(max_leaves=4), formulas(max_leaves=3), st.sampled_from(["G", "XG", "F", "XF"]),
+       st.data())
+def test_limits_of_an_operand_with_a_pure_eventuality_or_universality(
+    a: Formula, b: Formula, wrap: str, data: st.DataObject
+) -> None:
+    # G F(a & u) = G F a & F u and F G(a | e) = F G a | G F e (u a pure
+    # universality, e a pure eventuality) hold, and simplify keeps the semantics of
+    # both shapes, whatever the operand.
+    x = {"G": G(b), "XG": X(G(b)), "F": F(b), "XF": X(F(b))}[wrap]
+    if wrap.endswith("G"):
+        _equivalent_on(G(F(And(a, x))), And(G(F(a)), F(x)), data)
+    else:
+        _equivalent_on(F(G(Or(a, x))), Or(F(G(a)), G(F(x))), data)
+    for f in (G(F(And(a, x))), F(G(Or(a, x)))):
+        _equivalent_on(f, simplify(f), data)
 
 
 def test_eventuality_classes() -> None:

@@ -15,7 +15,9 @@ fewer states (``G F a`` costs no state at all, only an acceptance set):
 
 * ``G(a & e) = G a & G F e`` and ``G X e = G F X e`` for a pure eventuality ``e``;
 * ``F X u = F G X u`` for a pure universality ``u``;
-* ``G F(a & e) = G F a & G F e``;
+* ``G F(a & e) = G F a & G F e``, ``F G(a | e) = F G a | G F e`` and ``G F(a & u) =
+  G F a & F u`` (a pure universality needs to hold only once, and then holds for
+  good);
 * ``G F X a = G F a``, ``F G X a = F G a`` (``X`` is suspended under ``GF``/``FG``),
   ``G F(a U b) = G F b``;
 * ``X s = s``, ``F(a & s) = F a & s``, ``G(a | s) = G a | s`` for a suspendable ``s``;
@@ -99,6 +101,7 @@ def _f_universal(f: Formula) -> Formula | None:
 
 def _gf_fg(f: Formula) -> Formula | None:
     """G F X a = G F a; F G X a = F G a; G F(a U b) = G F b; G F(a & e) = G F a & G F e;
+    G F(a & u) = G F a & F u; F G(a | e) = F G a | G F e;
     G F(a | s) = G F a | s for a suspendable ``s``."""
     if f.op not in (Op.G, Op.F) or f.args[0].op not in (Op.F, Op.G) or f.args[0].op is f.op:
         return None
@@ -118,6 +121,15 @@ def _gf_fg(f: Formula) -> Formula | None:
         if picked and len(picked) < len(inner.args) or len(picked) > 1:
             rest = [x for x in inner.args if x not in picked]
             return And(G(F(And(*rest))), *(G(F(x)) for x in picked))
+        held = [x for x in inner.args if _temporal(x) and is_universal(x)]
+        if held and len(held) < len(inner.args):  # G F(a & u) = G F a & F u
+            rest = [x for x in inner.args if x not in held]
+            return And(G(F(And(*rest))), *(F(x) for x in held))
+    if f.op is Op.F and inner.op is Op.OR:
+        picked = [x for x in inner.args if _temporal(x) and is_eventual(x)]
+        if picked and len(picked) < len(inner.args):  # F G(a | e) = F G a | G F e
+            rest = [x for x in inner.args if x not in picked]
+            return Or(F(G(Or(*rest))), *(G(F(x)) for x in picked))
     return None
 
 
