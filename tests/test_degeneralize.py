@@ -23,8 +23,16 @@ from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
-from ltlkit.translation.degeneralize import degeneralize, degeneralize_tba, permute_sets
+from ltlkit.automata.automaton import Edge
+from ltlkit.translation.degeneralize import (
+    degeneralize,
+    degeneralize_tba,
+    ordered_per_scc,
+    permute_sets,
+    saturate_marks,
+)
 from ltlkit.translation.translator import translate_tgba
+from tests.automaton_strategies import automata
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(max_examples=settings().max_examples // 2)
@@ -66,3 +74,58 @@ def test_the_transition_based_automaton_needs_no_accepting_copy() -> None:
     tba = degeneralize_tba(aut)
     assert (tba.num_states, tba.num_sets) == (2, 1)
     assert any(e.marks for e in tba.edges) and not any(tba.state_marks)
+
+
+@settings(max_examples=300)
+@given(automata(max_states=4, num_sets=None, state_based=None, max_edges=10, max_initial=2),
+       st.data())
+def test_saturated_and_reordered_marks_keep_the_language(aut: Automaton, data: st.DataObject) -> None:
+    # Brute force on small random generalized automata (marks on states and edges,
+    # 0-3 sets): the saturated marks and the per-SCC order accept the same lassos,
+    # and so does the degeneralisation of each.
+    words = [data.draw(lassos(aut.alphabet)) for _ in range(12)]
+    for changed in (saturate_marks(aut), ordered_per_scc(aut)):
+        assert changed.num_sets == aut.num_sets and changed.num_states == aut.num_states
+        for w in words:
+            want = accepts(aut, w)
+            assert accepts(changed, w) == want, w.text(aut.alphabet)
+            assert accepts(degeneralize(changed), w) == want, w.text(aut.alphabet)
+
+
+def _one_state(marks: list[int], k: int) -> Automaton:
+    """One state, a self-loop per letter a, b, c with the given marks."""
+    sigma = Events(ATOMS)
+    return Automaton(
+        alphabet=sigma,
+        num_states=1,
+        initial=(0,),
+        edges=tuple(Edge(0, 1 << n, 0, m) for n, m in enumerate(marks)),
+        num_sets=k,
+    )
+
+
+def test_a_set_carried_wherever_another_is_needs_no_level() -> None:
+    # Set 1 is on every edge that carries set 0: visiting 0 infinitely often visits
+    # 1 as often, so only 0 is counted (2 copies instead of 3).
+    aut = _one_state([0b01 | 0b10, 0b10, 0b00], 2)
+    assert saturate_marks(aut).edges[2].marks == 0b10
+    assert degeneralize(aut).num_states == 2
+    apart = _one_state([0b01, 0b10, 0b00], 2)  # here both sets need a visit
+    assert saturate_marks(apart) is apart and degeneralize(apart).num_states == 3
+
+
+def test_each_scc_counts_its_sets_in_an_order_of_its_own() -> None:
+    # Two SCCs of two states each, whose marks favour different orders of the three
+    # sets (found by a search over random automata of this shape): the best global
+    # order keeps 7 copies, an order for each SCC 6.
+    sigma = Events(("a", "b"))
+    a, b = 1, 2
+    edges = (
+        Edge(0, a, 1, 0b100), Edge(1, a, 0, 0b010), Edge(1, a, 1, 0b001),
+        Edge(2, a, 3, 0b010), Edge(3, a, 2, 0b101), Edge(3, a, 3, 0b100),
+        Edge(0, b, 2, 0),
+    )
+    aut = Automaton(alphabet=sigma, num_states=4, initial=(0,), edges=edges, num_sets=3)
+    best_global = min(degeneralize(permute_sets(aut, o)).num_states for o in permutations(range(3)))
+    assert best_global == 7
+    assert degeneralize(ordered_per_scc(aut)).num_states == 6

@@ -30,16 +30,70 @@ from itertools import permutations
 from ltlkit.automata.automaton import Automaton, Edge, new_edge
 from ltlkit.automata.trim import reachable_part, scc_info
 
-__all__ = ["degeneralize", "degeneralize_tba", "permute_sets", "smallest_degeneralization"]
+__all__ = [
+    "degeneralize",
+    "degeneralize_tba",
+    "permute_sets",
+    "ordered_per_scc",
+    "saturate_marks",
+    "smallest_degeneralization",
+]
 
 #: Up to this many acceptance sets, every order of the sets is tried.
 MAX_ORDERED_SETS = 4
 
 
+def saturate_marks(aut: Automaton) -> Automaton:
+    """``aut`` with every edge inside an accepting SCC also carrying the sets that
+    need no visit of their own there: a set on every edge of the SCC, or one carried
+    by every edge that carries another set (keep one set of those on the same edges).
+
+    A run that stays in the SCC visits every set infinitely often iff it visits the
+    sets left (each of the others is on every edge, or on every edge of a set left),
+    so the language is the same; the degeneralization's level counter then jumps
+    over the saturated sets and keeps no copy for them (Spot's degeneralization
+    ignores such sets per SCC as well).  ``aut`` itself when nothing changes."""
+    k = aut.num_sets
+    if k < 2 or aut.semantics != "omega":
+        return aut
+    scc_of, accepting = scc_info(aut)
+    on: dict[int, list[int]] = {}  # accepting SCC -> per set, its inner edges as a bitset
+    edges = aut.edges
+    for n, e in enumerate(edges):
+        c = scc_of[e.src]
+        if accepting[c] and scc_of[e.dst] == c:
+            per_set = on.setdefault(c, [0] * k)
+            marks = aut.visited_sets(e)
+            for i in range(k):
+                if marks >> i & 1:
+                    per_set[i] |= 1 << n
+    extra: dict[int, int] = {}
+    for c, per_set in on.items():
+        added = 0
+        for i, mine in enumerate(per_set):
+            for j, other in enumerate(per_set):
+                if j != i and other & ~mine == 0 and (other != mine or j < i):
+                    added |= 1 << i  # j visited infinitely often visits i as often
+                    break
+        if added:
+            extra[c] = added
+    if not extra:
+        return aut
+    new_edges = tuple(
+        Edge(e.src, e.label, e.dst, e.marks | extra[scc_of[e.src]])
+        if scc_of[e.src] in extra and scc_of[e.dst] == scc_of[e.src]
+        else e
+        for e in edges
+    )
+    return aut.replace_unchecked(edges=new_edges)
+
+
 def degeneralize(aut: Automaton) -> Automaton:
-    """A state-based Büchi automaton (one set, on states) with the language of ``aut``."""
+    """A state-based Büchi automaton (one set, on states) with the language of ``aut``
+    (its marks saturated first: :func:`saturate_marks`)."""
     if aut.semantics != "omega":
         raise ValueError("degeneralize() needs an ω-automaton")
+    aut = saturate_marks(aut)
     k = aut.num_sets
     if k == 0:
         # Every infinite run accepts: every state is accepting.
@@ -86,6 +140,7 @@ def degeneralize_tba(aut: Automaton) -> Automaton:
     k = aut.num_sets
     if k <= 1:
         return aut
+    aut = saturate_marks(aut)
     scc_of, accepting = scc_info(aut)
 
     def step(level: int, marks: int) -> tuple[int, int]:
@@ -198,21 +253,104 @@ def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
     )
 
 
+def ordered_per_scc(aut: Automaton) -> Automaton:
+    """``aut`` with the marks of each accepting SCC's inner edges renamed so that its
+    level counter visits the sets in the order that leaves it the fewest copies of
+    its states (:func:`_copies`; every order up to :data:`MAX_ORDERED_SETS` + 1 sets,
+    else the sets picked one at a time).  The levels are counted afresh in each SCC
+    and a run that stays in one visits every set infinitely often whatever their
+    names, so each SCC may have an order of its own: the language is the same."""
+    aut = saturate_marks(aut)
+    k = aut.num_sets
+    if k < 2:
+        return aut
+    scc_of, accepting = scc_info(aut)
+    entered: dict[int, list[int]] = {}
+    for q in aut.initial:
+        entered.setdefault(scc_of[q], []).append(q)
+    for e in aut.edges:
+        if scc_of[e.dst] != scc_of[e.src]:
+            entered.setdefault(scc_of[e.dst], []).append(e.dst)
+    orders: dict[int, tuple[int, ...]] = {}  # SCC -> its order, when not the given one
+    for c, entries in entered.items():
+        if accepting[c]:
+            order = _best_order(aut, c, scc_of, list(dict.fromkeys(entries)))
+            if order != tuple(range(k)):
+                orders[c] = order
+    if not orders:
+        return aut
+    edges = tuple(
+        Edge(e.src, e.label, e.dst, _renamed(aut.visited_sets(e), orders[scc_of[e.src]]))
+        if scc_of[e.src] in orders and scc_of[e.dst] == scc_of[e.src]
+        else Edge(e.src, e.label, e.dst, aut.visited_sets(e))
+        for e in aut.edges
+    )
+    return aut.replace_unchecked(edges=edges, state_marks=(0,) * aut.num_states)
+
+
+def _renamed(marks: int, order: Sequence[int]) -> int:
+    """``marks`` with set ``order[i]`` renamed ``i``."""
+    return sum(1 << new for new, old in enumerate(order) if marks >> old & 1)
+
+
+def _best_order(aut: Automaton, scc: int, scc_of: list[int], entries: list[int]) -> tuple[int, ...]:
+    """The order of the sets for which :func:`degeneralize` keeps the fewest copies of
+    the states of SCC ``scc`` (entered at ``entries``): the construction run on that
+    SCC alone; ties go to the first order."""
+    states = [q for q, c in enumerate(scc_of) if c == scc]
+    number = {q: n for n, q in enumerate(states)}
+    part = aut.replace_unchecked(
+        num_states=len(states),
+        initial=tuple(number[q] for q in entries),
+        edges=tuple(
+            Edge(number[e.src], e.label, number[e.dst], aut.visited_sets(e))
+            for e in aut.edges
+            if scc_of[e.src] == scc and scc_of[e.dst] == scc
+        ),
+        state_marks=(0,) * len(states),
+        state_names=None,
+    )
+    k = aut.num_sets
+    everywhere = (1 << k) - 1
+    for e in part.edges:
+        everywhere &= e.marks
+    # Sets on every edge (saturated) are passed at once wherever they stand: last.
+    needed = [i for i in range(k) if not everywhere >> i & 1]
+    tail = [i for i in range(k) if everywhere >> i & 1]
+    if len(needed) < 2:
+        return tuple(range(k))
+
+    def cost(order: Sequence[int]) -> int:
+        return degeneralize(permute_sets(part, [*order, *tail])).num_states
+
+    if len(needed) <= MAX_ORDERED_SETS + 1:
+        return (*min(permutations(needed), key=cost), *tail)
+    chosen: list[int] = []
+    while len(chosen) < len(needed):
+        rest = [i for i in needed if i not in chosen]
+        chosen.append(min(rest, key=lambda i: cost([*chosen, i, *(j for j in rest if j != i)])))
+    return (*chosen, *tail)
+
+
 def smallest_degeneralization(
     aut: Automaton, reduce: Callable[[Automaton], Automaton]
 ) -> Automaton:
     """The smallest ``reduce(degeneralize(...))`` over every order of the acceptance
     sets (the level counter visits them in that order; up to :data:`MAX_ORDERED_SETS`
-    sets, otherwise the given order); ties go to the deterministic one, then to the
-    first order."""
+    sets, otherwise the given order and an order of each SCC's own:
+    :func:`ordered_per_scc`); ties go to the deterministic one, then to the first
+    order."""
     orders = (
         list(permutations(range(aut.num_sets)))
         if 2 <= aut.num_sets <= MAX_ORDERED_SETS
         else [tuple(range(aut.num_sets))]
     )
+    candidates = [permute_sets(aut, order) for order in orders]
+    if aut.num_sets > MAX_ORDERED_SETS:  # (with fewer, every global order is tried)
+        candidates.append(ordered_per_scc(aut))
     best: Automaton | None = None
-    for order in orders:
-        ba = reduce(degeneralize(permute_sets(aut, order)))
+    for candidate in candidates:
+        ba = reduce(degeneralize(candidate))
         if best is None or (ba.num_states, not ba.is_deterministic) < (
             best.num_states,
             not best.is_deterministic,
