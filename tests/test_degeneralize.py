@@ -16,14 +16,13 @@ from hypothesis import strategies as st
 
 from ltlkit.automata.acceptance import accepts
 from ltlkit.automata.alphabet import Events, Propositional
-from ltlkit.automata.automaton import Automaton
+from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.compose import product
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
-from ltlkit.automata.automaton import Edge
 from ltlkit.translation.degeneralize import (
     degeneralize,
     degeneralize_tba,
@@ -79,7 +78,9 @@ def test_the_transition_based_automaton_needs_no_accepting_copy() -> None:
 @settings(max_examples=300)
 @given(automata(max_states=4, num_sets=None, state_based=None, max_edges=10, max_initial=2),
        st.data())
-def test_saturated_and_reordered_marks_keep_the_language(aut: Automaton, data: st.DataObject) -> None:
+def test_saturated_and_reordered_marks_keep_the_language(
+    aut: Automaton, data: st.DataObject
+) -> None:
     # Brute force on small random generalized automata (marks on states and edges,
     # 0-3 sets): the saturated marks and the per-SCC order accept the same lassos,
     # and so does the degeneralisation of each.
