@@ -257,9 +257,10 @@ def ordered_per_scc(aut: Automaton) -> Automaton:
     """``aut`` with the marks of each accepting SCC's inner edges renamed so that its
     level counter visits the sets in the order that leaves it the fewest copies of
     its states (:func:`_best_order`: every order of the sets it needs up to
-    :data:`MAX_ORDERED_SETS` + 1 of them, else the sets picked one at a time).  The levels are counted afresh in each SCC
-    and a run that stays in one visits every set infinitely often whatever their
-    names, so each SCC may have an order of its own: the language is the same."""
+    :data:`MAX_ORDERED_SETS` + 1 of them, else the sets picked one at a time).  The
+    levels are counted afresh in each SCC and a run that stays in one visits every
+    set infinitely often whatever their names, so each SCC may have an order of its
+    own: the language is the same."""
     aut = saturate_marks(aut)
     k = aut.num_sets
     if k < 2:
