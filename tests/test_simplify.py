@@ -74,6 +74,10 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
         ("F(b | F a)", "F(a | b)"),
+        ("F(a | (b U c))", "F(a | c)"),  # a disjunct under F: where it holds, c does
+        ("F(a | (b M c))", "F(a | (b & c))"),
+        ("G(a & (b R c))", "G(a & c)"),
+        ("G(a & (b W c))", "G(a & (b | c))"),
         # F and suspendable terms only, no X: one F (an initial self-loop)
         ("F a | G F b", "F(a | G F b)"),
         ("F G a | G F b", "F(G a | G F b)"),
@@ -212,6 +216,19 @@ def test_limits_of_an_operand_with_a_pure_eventuality_or_universality(
         _equivalent_on(F(G(Or(a, x))), Or(F(G(a)), G(F(x))), data)
     for f in (G(F(And(a, x))), F(G(Or(a, x)))):
         _equivalent_on(f, simplify(f), data)
+
+
+@settings(max_examples=300)
+@given(formulas(max_leaves=3), formulas(max_leaves=3), formulas(max_leaves=3),
+       st.sampled_from([Op.U, Op.M, Op.R, Op.W]), st.data())
+def test_an_until_or_release_under_f_or_g_keeps_the_semantics(
+    a: Formula, b: Formula, c: Formula, op: Op, data: st.DataObject
+) -> None:
+    # F(a | (b U c)) and F(a | (b M c)), G(a & (b R c)) and G(a & (b W c)), and what
+    # simplify makes of them, on random lassos.
+    inner = Formula(op, (b, c))
+    f = F(Or(a, inner)) if op in (Op.U, Op.M) else G(And(a, inner))
+    _equivalent_on(f, simplify(f), data)
 
 
 def test_eventuality_classes() -> None:

@@ -64,7 +64,8 @@ def _x_constant(f: Formula) -> Formula | None:
 
 def _f_rules(f: Formula) -> Formula | None:
     """F true = true; F false = false; F F a = F a; F(a U b) = F b; F(a M b) = F(a & b);
-    F(a W b) = F(b | G a); F G F a = G F a; F(a | F b) = F(a | b)."""
+    F(a W b) = F(b | G a); F G F a = G F a; F(a | F b) = F(a | b), F(a | (b U c)) =
+    F(a | c), F(a | (b M c)) = F(a | (b & c))."""
     if f.op is not Op.F:
         return None
     a = f.args[0]
@@ -80,14 +81,32 @@ def _f_rules(f: Formula) -> Formula | None:
         return F(Or(a.args[1], G(a.args[0])))
     if a.op is Op.G and a.args[0].op is Op.F:
         return a
-    if a.op is Op.OR and any(x.op is Op.F for x in a.args):  # F(a | F b) = F(a | b)
-        return F(Or(*(x.args[0] if x.op is Op.F else x for x in a.args)))
+    if a.op is Op.OR and any(x.op in _F_OPENED for x in a.args):
+        return F(Or(*(_opened_under_f(x) for x in a.args)))  # F(a | F b) = F(a | b), ...
     return None
+
+
+#: The operators a disjunct of ``F``'s operand loses: F(a | F b) = F(a | b),
+#: F(a | (b U c)) = F(a | c), F(a | (b M c)) = F(a | (b & c)) (the disjunct holds
+#: at some position iff what replaces it does).  ``W`` (F(a | (b W c)) = F(a | c |
+#: G b)) was measured with them on 2026-12-24 and left out (docs/translator.md).
+_F_OPENED = (Op.F, Op.U, Op.M)
+
+
+def _opened_under_f(x: Formula) -> Formula:
+    if x.op is Op.F:
+        return x.args[0]
+    if x.op is Op.U:
+        return x.args[1]
+    if x.op is Op.M:
+        return And(*x.args)
+    return x
 
 
 def _g_rules(f: Formula) -> Formula | None:
     """G true = true; G false = false; G G a = G a; G(a R b) = G b; G(a W b) = G(a | b);
-    G(a M b) = G b & G F a; G F G a = F G a; G(a & F b & F c) = G a & G F b & G F c."""
+    G(a M b) = G b & G F a; G F G a = F G a; G(a & F b & F c) = G a & G F b & G F c;
+    G(a & (b R c)) = G(a & c), G(a & (b W c)) = G(a & (b | c))."""
     if f.op is not Op.G:
         return None
     a = f.args[0]
@@ -108,7 +127,19 @@ def _g_rules(f: Formula) -> Formula | None:
         if eventual:
             rest = [x for x in a.args if x.op is not Op.F]
             return And(G(And(*rest)), *(G(x) for x in eventual))
+        if any(x.op is Op.R or x.op is Op.W for x in a.args):  # the duals of _F_OPENED
+            return And(*(_opened_under_g(x) for x in a.args))
     return None
+
+
+def _opened_under_g(x: Formula) -> Formula:
+    """G of a conjunct of ``G``'s operand: G(b R c) = G c, G(b W c) = G(b | c) (the
+    conjunct holds at every position iff these do)."""
+    if x.op is Op.R:
+        return G(x.args[1])
+    if x.op is Op.W:
+        return G(Or(*x.args))
+    return G(x)
 
 
 def _until_rules(f: Formula) -> Formula | None:
