@@ -231,6 +231,19 @@ def test_an_until_or_release_under_f_or_g_keeps_the_semantics(
     _equivalent_on(f, simplify(f), data)
 
 
+@settings(max_examples=300)
+@given(formulas(max_leaves=4), formulas(max_leaves=3), st.booleans(), st.data())
+def test_m_of_an_eventuality_and_u_of_a_universality(
+    a: Formula, b: Formula, shifted: bool, data: st.DataObject
+) -> None:
+    # a M e is a pure eventuality and a U u a pure universality, whatever a is.
+    e, u = (X(F(b)), X(G(b))) if shifted else (F(b), G(b))
+    for f, test, outer in ((Formula(Op.M, (a, e)), is_eventual, F),
+                           (Formula(Op.U, (a, u)), is_universal, G)):
+        assert test(f)
+        _equivalent_on(f, outer(f), data)
+
+
 def test_eventuality_classes() -> None:
     assert is_eventual(parse("F a & X F b & (c U F d)"))
     assert not is_eventual(parse("a U b"))
@@ -239,6 +252,7 @@ def test_eventuality_classes() -> None:
     assert all(is_eventual(parse(f"Fa {op} Fb")) for op in "RWM")
     assert all(is_universal(parse(f"Ga {op} Gb")) for op in "UWM")
     assert not is_eventual(parse("a W Fb")) and not is_universal(parse("Ga M b"))
+    assert is_eventual(parse("a M Fb")) and is_universal(parse("a U Gb"))
     assert is_suspendable(parse("G F a")) and is_suspendable(parse("F G a"))
     assert not is_suspendable(parse("F a"))
 

@@ -41,11 +41,11 @@ def is_eventual(f: Formula) -> bool:
         return all(is_eventual(a) for a in f.args)
     if op is Op.X:
         return is_eventual(f.args[0])
-    if op is Op.U:  # a U e = e when e is a pure eventuality
-        return is_eventual(f.args[1])
+    if op is Op.U or op is Op.M:  # a U e = e; a M e holds from the start if ever, as e
+        return is_eventual(f.args[1])  # holds up to any position where it will hold
     if op is Op.G:  # G e for an eventuality e is G F ..., a suspendable formula
         return is_eventual(f.args[0])
-    if op in (Op.R, Op.W, Op.M):  # both operands hold from the start if ever
+    if op is Op.R or op is Op.W:  # both operands hold from the start if ever
         return is_eventual(f.args[0]) and is_eventual(f.args[1])
     return False
 
@@ -59,11 +59,11 @@ def is_universal(f: Formula) -> bool:
         return all(is_universal(a) for a in f.args)
     if op is Op.X:
         return is_universal(f.args[0])
-    if op is Op.R:  # a R u = u when u is a pure universality
-        return is_universal(f.args[1])
+    if op is Op.R or op is Op.U:  # a R u = u; a U u holds forever once it holds, as u
+        return is_universal(f.args[1])  # holds on from any position where it holds
     if op is Op.F:  # F u for a universality u is F G ..., a suspendable formula
         return is_universal(f.args[0])
-    if op in (Op.U, Op.W, Op.M):  # both operands hold forever once they hold
+    if op is Op.W or op is Op.M:  # both operands hold forever once they hold
         return is_universal(f.args[0]) and is_universal(f.args[1])
     return False
 
