@@ -69,7 +69,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("G a & G F b", "G a & G F b"),  # GF terms stay apart
         ("X a & X b", "X(a & b)"),
         ("F a | F b | c", "F(a | b) | c"),
-        ("G F a | G F b | X c", "G F(a | b) | X c"),
+        ("G F a | G F b | X c", "X(c | G F(a | b))"),  # X a | s = X(a | s), s suspendable
         ("G F a | G F X b", "G F(a | b)"),
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
@@ -83,7 +83,9 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("F G a | G F b", "F(G a | G F b)"),
         ("(G F a & F G b) | F c", "F((G F a & F G b) | c)"),
         ("F a | G F b | G c", "F a | G F b | G c"),  # G c is not suspendable
-        ("F a | G F b | X c", "F a | G F b | X c"),
+        ("F a | G F b | X c", "F a | X(c | G F b)"),
+        ("X a | F G b | c", "c | X(a | F G b)"),
+        ("X a & G F b", "X a & G F b"),  # (the dual for & is not made)
         # pure eventualities, universalities, suspendable formulas (ltlkit.ltl.eventual)
         ("G(a & X F b)", "G a & G F b"),
         ("G(a & XF(b & XFc))", "G a & G F b & G F c"),

@@ -274,7 +274,8 @@ def _and_rules(f: Formula) -> Formula | None:
 
 def _or_rules(f: Formula) -> Formula | None:
     """G F a | G F b = G F(a | b); F a | F b = F(a | b); F a | X F b = F(a | X b);
-    X a | X b = X(a | b); with no
+    X a | X b = X(a | b); X a | s = X(a | s) for a suspendable ``s`` (its dual for
+    ``&`` measured worse, docs/translator.md); with no
     ``X`` term, at least one ``F`` term and only suspendable terms beside,
     F a | s = F(a | s) (Spot's rule:
     the automaton of ``F(a | G F b)`` has an initial self-loop, that of
@@ -287,6 +288,11 @@ def _or_rules(f: Formula) -> Formula | None:
         return Or(G(F(Or(*(x.args[0].args[0] for x in gfs)))), *rest)
     fs = [x for x in f.args if x.op is Op.F]
     xs = [x for x in f.args if x.op is Op.X]
+    if xs:  # X a | s = X(a | s) for a suspendable s (X s = s)
+        held = [x for x in f.args if not x.is_boolean and x.op is not Op.X and is_suspendable(x)]
+        if held:
+            rest = [x for x in f.args if x not in held and x not in xs]
+            return Or(X(Or(*(x.args[0] for x in xs), *held)), *rest)
     xfs = [x for x in xs if x.args[0].op is Op.F]
     if fs and xfs:  # F a | X F b = F(a | X b): one obligation (F X b is X F b, _waiting)
         rest = [x for x in f.args if x not in fs and x not in xfs]
