@@ -74,6 +74,9 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("X a | X b", "X(a | b)"),
         ("F F a | F b", "F(a | b)"),
         ("F(b | F a)", "F(a | b)"),
+        ("a U (a & b)", "b M a"),  # Spot's forms of M and W
+        ("a R (b | a)", "b W a"),
+        ("F(a R (a | b))", "F(a | G b)"),
         ("F(a | (b U c))", "F(a | c)"),  # a disjunct under F: where it holds, c does
         ("F(a | (b M c))", "F(a | (b & c))"),
         ("G(a & (b R c))", "G(a & c)"),
@@ -231,6 +234,9 @@ def test_an_until_or_release_under_f_or_g_keeps_the_semantics(
     inner = Formula(op, (b, c))
     f = F(Or(a, inner)) if op in (Op.U, Op.M) else G(And(a, inner))
     _equivalent_on(f, simplify(f), data)
+    # a U (a & c) = c M a and a R (a | c) = c W a
+    g = Formula(op, (b, (And if op in (Op.U, Op.M) else Or)(b, c)))
+    _equivalent_on(g, simplify(g), data)
 
 
 @settings(max_examples=300)

@@ -144,7 +144,7 @@ def _opened_under_g(x: Formula) -> Formula:
 
 def _until_rules(f: Formula) -> Formula | None:
     """a U true = true; a U false = false; false U a = a; true U a = F a; a U a = a;
-    X a U X b = X(a U b); a U (b | G a) = a W b."""
+    X a U X b = X(a U b); a U (b | G a) = a W b; a U (a & b) = b M a."""
     if f.op is not Op.U:
         return None
     a, b = f.args
@@ -156,6 +156,8 @@ def _until_rules(f: Formula) -> Formula | None:
         return F(b)
     if a.op is Op.X and b.op is Op.X:
         return X(U(a.args[0], b.args[0]))
+    if b.op is Op.AND and a in b.args:  # a U (a & b) = b M a
+        return M(And(*(x for x in b.args if x is not a)), a)
     return _weakened(f)
 
 
@@ -190,7 +192,7 @@ def _x_outside(op: Callable[[Formula], Formula], a: Formula) -> Formula:
 
 def _release_rules(f: Formula) -> Formula | None:
     """a R true = true; a R false = false; true R a = a; false R a = G a; a R a = a;
-    X a R X b = X(a R b)."""
+    X a R X b = X(a R b); a R (a | b) = b W a."""
     if f.op is not Op.R:
         return None
     a, b = f.args
@@ -202,6 +204,8 @@ def _release_rules(f: Formula) -> Formula | None:
         return G(b)
     if a.op is Op.X and b.op is Op.X:
         return X(R(a.args[0], b.args[0]))
+    if b.op is Op.OR and a in b.args:  # a R (a | b) = b W a
+        return W(Or(*(x for x in b.args if x is not a)), a)
     return _weakened(f)
 
 
