@@ -71,12 +71,8 @@ def _f_rules(f: Formula) -> Formula | None:
     a = f.args[0]
     if a in (TRUE, FALSE):
         return a
-    if a.op is Op.F:
-        return a
-    if a.op is Op.U:
-        return F(a.args[1])
-    if a.op is Op.M:
-        return F(And(*a.args))
+    if a.op in _F_OPENED:  # F F a = F a, F(a U b) = F b, F(a M b) = F(a & b)
+        return F(_opened_under_f(a))
     if a.op is Op.W:  # F(a W b) = F(b | G a)
         return F(Or(a.args[1], G(a.args[0])))
     if a.op is Op.G and a.args[0].op is Op.F:
@@ -114,10 +110,8 @@ def _g_rules(f: Formula) -> Formula | None:
         return a
     if a.op is Op.G:
         return a
-    if a.op is Op.R:
-        return G(a.args[1])
-    if a.op is Op.W:
-        return G(Or(*a.args))
+    if a.op is Op.R or a.op is Op.W:  # G(a R b) = G b, G(a W b) = G(a | b)
+        return _opened_under_g(a)
     if a.op is Op.M:  # G(a M b) = G b & G F a
         return And(G(a.args[1]), G(F(a.args[0])))
     if a.op is Op.F and a.args[0].op is Op.G:
