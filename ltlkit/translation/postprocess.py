@@ -31,14 +31,16 @@ from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.inclusion import included
 from ltlkit.automata.reduce import reduce_automaton
-from ltlkit.ltl.formula import Formula
+from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.hierarchy import is_syntactic_obligation
+from ltlkit.ltl.nnf import nnf
 from ltlkit.translation.degeneralize import (
     degeneralize,
     degeneralize_tba,
     permute_sets,
     smallest_degeneralization,
 )
+from ltlkit.translation.recurrence import is_terminal, recurrence_goal, restarted
 from ltlkit.translation.wdba import minimize_wdba, refuted_by_cycles
 
 __all__ = ["finish", "better", "WDBA_MAX_STATES", "TBA_ORDERED_SETS"]
@@ -111,6 +113,69 @@ def _smallest_tba(tgba: Automaton) -> Automaton:
 
 
 def finish(
+    formula: Formula,
+    tgba: Automaton,
+    kind: Literal["tgba", "ba"],
+    tgba_of: Callable[[Formula], Automaton],
+    max_states: int,
+) -> Automaton:
+    """The automaton to return for the NNF ``formula`` (whose reduced TGBA is ``tgba``);
+    ``tgba_of(h)`` builds a reduced TGBA of an NNF formula ``h`` (the negation, the
+    goal of a recurrence), only when a check or a candidate needs it."""
+    best = _from_tableau(formula, tgba, kind, lambda: tgba_of(nnf(Not(formula))), max_states)
+    if _unbeatable(best):
+        return best
+    recurrence = _recurrence(formula, kind, tgba_of, max_states)
+    if recurrence is not None and better(recurrence, best):
+        return recurrence
+    return best
+
+
+def _wdba_limit(tgba: Automaton, max_states: int) -> int:
+    return min(max_states, WDBA_MAX_STATES, WDBA_FACTOR * tgba.num_states + WDBA_FACTOR)
+
+
+def _wdba_holds(
+    candidate: Automaton, tgba: Automaton, negation: Callable[[], Automaton]
+) -> bool:
+    """Does the WDBA ``candidate`` accept exactly ``L(tgba)``, whose complement
+    ``negation()`` accepts?  A word round a cycle first, then both inclusions."""
+    if refuted_by_cycles(candidate, tgba) or not included(tgba, candidate):
+        return False
+    return included(candidate, negation(), disjoint=True)
+
+
+def _recurrence(
+    formula: Formula,
+    kind: Literal["tgba", "ba"],
+    tgba_of: Callable[[Formula], Automaton],
+    max_states: int,
+) -> Automaton | None:
+    """The automaton of ``G F ψ`` restarted from the minimal WDBA of ``F ψ``
+    (:mod:`ltlkit.translation.recurrence`), when ``formula`` has that shape and
+    ``F ψ`` is a guarantee property; else ``None``."""
+    goal = recurrence_goal(formula)
+    if goal is None:
+        return None
+    goal_tgba = tgba_of(goal)
+    obligation = is_syntactic_obligation(goal)
+    dfa = minimize_wdba(goal_tgba, _wdba_limit(goal_tgba, max_states), refute=not obligation)
+    if dfa is None or not is_terminal(dfa):
+        return None
+    if not obligation and not _wdba_holds(dfa, goal_tgba, lambda: tgba_of(nnf(Not(goal)))):
+        return None
+    found: Automaton | None = None
+    for terminal in (dfa, goal_tgba) if is_terminal(goal_tgba) else (dfa,):
+        if kind == "ba":
+            aut = _reduce_ba(restarted(terminal, state_based=True))
+        else:
+            aut = iterated_simulations(reduce_automaton(restarted(terminal, state_based=False)))
+        if found is None or better(aut, found):
+            found = aut
+    return found
+
+
+def _from_tableau(
     nnf_formula: Formula,
     tgba: Automaton,
     kind: Literal["tgba", "ba"],
@@ -139,7 +204,7 @@ def finish(
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
                 best = via_ba
-    limit = min(max_states, WDBA_MAX_STATES, WDBA_FACTOR * tgba.num_states + WDBA_FACTOR)
+    limit = _wdba_limit(tgba, max_states)
     # A syntactic obligation's candidate is exact; any other is refuted as early as
     # a cycle of the subset construction can (the same result: a refuted candidate
     # fails the checks below).
@@ -155,8 +220,4 @@ def finish(
         return best
     if obligation:
         return shaped  # the subset construction is exact (Dax et al.), no check needed
-    if refuted_by_cycles(candidate, tgba) or not included(tgba, candidate):
-        return best
-    if included(candidate, negation(), disjoint=True):
-        return shaped
-    return best
+    return shaped if _wdba_holds(candidate, tgba, negation) else best

@@ -41,7 +41,7 @@ from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.emptiness import is_empty
 from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.errors import LimitError
-from ltlkit.ltl.formula import Formula, Not
+from ltlkit.ltl.formula import Formula
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
 from ltlkit.ltl.printer import to_spot
@@ -432,15 +432,13 @@ def translate(
         )
         tgba = iterated_simulations(tgba, max_states=MAX_TGBA_SIMULATION_STATES)
 
-        def negation() -> Automaton:  # built only if a check of postprocess needs it
-            h = simplify(nnf(Not(f))) if simplify_formula else nnf(Not(f))
-            return reduce_automaton(
-                translate_tgba(
-                    h, sigma, max_states=max_states, names=False, implication=implication
-                )
-            )
+        def tgba_of(h: Formula) -> Automaton:  # built only if postprocess needs it
+            return reduce_automaton(translate_tgba(
+                simplify(h) if simplify_formula else h,
+                sigma, max_states=max_states, names=False, implication=implication,
+            ))
 
-        return finish(nnf(f), tgba, kind, negation, max_states).replace_unchecked(name=to_spot(f))
+        return finish(g, tgba, kind, tgba_of, max_states).replace_unchecked(name=to_spot(f))
     except RecursionError:
         raise LimitError(
             f"the formula is nested too deeply to translate ({f.size} nodes); "
