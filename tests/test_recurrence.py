@@ -2,8 +2,8 @@
 
 Checked: the shapes read as a recurrence; which automata are terminal; on random
 guarantee formulas ψ, every variant of the construction (transition- or
-state-based, from the minimal WDBA and from the tableau when that is
-terminal) accepts exactly the lassos of ``G F ψ``; every
+state-based, from the minimal WDBA with and without replayed histories, and
+from the tableau when that is terminal) accepts exactly the lassos of ``G F ψ``; every
 state of a deterministic result accepts the same lassos (what lets the initial
 state move); the translator's automata of random ``G F`` formulas pass the
 ltlcross-style self-check; and the sizes this construction gives where the
@@ -80,7 +80,10 @@ def test_every_variant_accepts_the_recurrence(
     assert is_terminal(dfa)  # the minimal WDBA of a guarantee
     sources = [dfa, tableau] if is_terminal(tableau) else [dfa]
     variants = [
-        restarted(source, state_based=based) for source in sources for based in (False, True)
+        restarted(source, state_based=based, replay=replay)
+        for source in sources
+        for based in (False, True)
+        for replay in (False, True)
     ]
     gf = G(goal)
     for _ in range(25):

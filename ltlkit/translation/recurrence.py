@@ -20,7 +20,9 @@ smaller (``G F(a <-> X X b)``: 4 states where the tableau gives 9).  See
 
 from __future__ import annotations
 
-from ltlkit.automata.alphabet import Alphabet
+from collections.abc import Iterable
+
+from ltlkit.automata.alphabet import Alphabet, Label
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.trim import reachable_part, scc_info
 from ltlkit.ltl.formula import TRUE, And, F, Formula, Op
@@ -69,15 +71,17 @@ def is_terminal(aut: Automaton) -> bool:
     return True
 
 
-def restarted(aut: Automaton, *, state_based: bool) -> Automaton:
+def restarted(aut: Automaton, *, state_based: bool, replay: bool = True) -> Automaton:
     """The Büchi automaton of ``G F ψ`` from a terminal automaton ``aut`` of ``F ψ``
     (:func:`is_terminal`): transition-based (one set) or, with ``state_based``, one
     accepting state that stands for a restart.
 
-    A deterministic ``aut`` restarts on the letter that ended the check, and its
-    initial state is then the one that reaches the fewest states.  A
-    nondeterministic one restarts in its initial state, on the same letter only
-    when that state is on no cycle (as Spot does)."""
+    A deterministic ``aut`` restarts on the letter that ended the check; with
+    ``replay``, where the letters that every run to the edge's source has just read
+    lead from the initial state (Spot's histories), as if the new check had started
+    that many letters earlier.  Its initial state is then the one that reaches the
+    fewest states.  A nondeterministic one restarts in its initial state, on the
+    same letter only when that state is on no cycle (as Spot does)."""
     terminal = _terminal_states(aut)
     init = aut.initial[0]
     if init in terminal:  # F ψ is valid, and so is G F ψ
@@ -86,6 +90,7 @@ def restarted(aut: Automaton, *, state_based: bool) -> Automaton:
     det = aut.is_deterministic
     scc_of, _ = scc_info(aut)
     on_cycle = any(scc_of[e.dst] == scc_of[init] for e in aut.out[init])
+    history = _histories(aut, terminal) if replay and det and not state_based else None
     edges: list[Edge] = []
     for e in aut.edges:
         if e.src in terminal:
@@ -97,7 +102,8 @@ def restarted(aut: Automaton, *, state_based: bool) -> Automaton:
         elif e.src == init or (not det and on_cycle):
             edges.append(Edge(e.src, e.label, init, 1))
         else:  # restart on the same letter, within e's label
-            for r in aut.out[init]:
+            start = init if history is None else _replayed(aut, terminal, history[e.src], e)
+            for r in aut.out[start]:
                 label = sigma.conj(e.label, r.label)
                 if not sigma.is_false(label):
                     dst = init if r.dst in terminal else r.dst
@@ -121,6 +127,62 @@ def restarted(aut: Automaton, *, state_based: bool) -> Automaton:
     )
     candidates = [reachable_part(whole.replace_unchecked(initial=(q,))) for q in starts]
     return min(candidates, key=lambda a: a.num_states)
+
+
+def _histories(dfa: Automaton, terminal: set[int]) -> list[list[Label]]:
+    """For each state, ``h[0]``, ``h[1]``, …: a label that holds of the last letter,
+    of the one before, … on every path into the state (as long as each is not
+    ``false`` and every path is that long; at most as long as the longest path)."""
+    sigma = dfa.alphabet
+    into: list[list[Edge]] = [[] for _ in range(dfa.num_states)]
+    for e in dfa.edges:
+        if e.src not in terminal:
+            into[e.dst].append(e)
+    hist: list[list[Label]] = [
+        [sigma.disj_all(e.label for e in into[q])] if into[q] else []
+        for q in range(dfa.num_states)
+    ]
+    for depth in range(1, dfa.num_states):
+        longer = False
+        for q in range(dfa.num_states):
+            if len(hist[q]) != depth or q in terminal:
+                continue
+            if any(len(hist[e.src]) < depth for e in into[q]):
+                continue
+            label = sigma.disj_all(hist[e.src][depth - 1] for e in into[q])
+            if not sigma.is_false(label):
+                hist[q].append(label)
+                longer = True
+        if not longer:
+            break
+    return hist
+
+
+def _replayed(dfa: Automaton, terminal: set[int], history: list[Label], e: Edge) -> int:
+    """The state the longest usable suffix of ``history`` leads to from the initial
+    state: each letter within one edge's label, no terminal state on the way, and no
+    edge out of the state into a terminal one on ``e``'s label (the restarted check
+    must not end on the letter that starts it)."""
+    sigma = dfa.alphabet
+    for length in range(len(history), 0, -1):
+        q = _follow(dfa, terminal, reversed(history[:length]))
+        if q is not None and not any(
+            r.dst in terminal and sigma.overlaps(r.label, e.label) for r in dfa.out[q]
+        ):
+            return q
+    return dfa.initial[0]
+
+
+def _follow(dfa: Automaton, terminal: set[int], labels: Iterable[Label]) -> int | None:
+    """Where ``labels`` lead from the initial state of the deterministic ``dfa``, each
+    within one edge's label and avoiding ``terminal``; ``None`` where that fails."""
+    q = dfa.initial[0]
+    for label in labels:
+        step = [r for r in dfa.out[q] if dfa.alphabet.implies(label, r.label)]
+        if not step or step[0].dst in terminal:
+            return None
+        q = step[0].dst
+    return q
 
 
 def _true_loop(sigma: Alphabet, state_based: bool) -> Automaton:
