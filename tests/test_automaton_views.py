@@ -38,10 +38,15 @@ def test_determinism_on_bitsets_is_the_definition(aut: Automaton, split: bool) -
     st.sampled_from(["all", "none"]),
 )
 def test_views_handed_on_by_mark_changes_are_right(aut: Automaton, transient: str) -> None:
-    from ltlkit.automata.reduce import drop_redundant_sets, normalize_transient_marks
+    from ltlkit.automata.reduce import (
+        drop_redundant_sets,
+        normalize_transient_marks,
+        renumber_sets_per_scc,
+    )
 
     _ = aut.is_deterministic, aut.targets  # computed, so that they are handed on
-    for b in (normalize_transient_marks(aut, transient=transient), drop_redundant_sets(aut)):
+    for b in (normalize_transient_marks(aut, transient=transient), drop_redundant_sets(aut),
+              renumber_sets_per_scc(aut)):
         fresh = b.replace()  # a copy without the cached views
         assert b.is_deterministic == fresh.is_deterministic
         assert b.targets == fresh.targets

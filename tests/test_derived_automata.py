@@ -21,6 +21,7 @@ from ltlkit.automata.reduce import (
     merge_parallel_edges,
     normalize_transient_marks,
     reduce_automaton,
+    renumber_sets_per_scc,
 )
 from ltlkit.automata.trim import TRIMMED, _scc_info, scc_info, trim
 from ltlkit.errors import AutomatonError
@@ -92,6 +93,7 @@ def test_the_kept_scc_information_is_right(a: Automaton, transient: str) -> None
     for b in (
         normalize_transient_marks(a, transient=transient),
         drop_redundant_sets(a),
+        renumber_sets_per_scc(a),
         merge_parallel_edges(a),
     ):
         if "scc_info" in b.memo:

@@ -25,6 +25,7 @@ from ltlkit.automata.trim import TRIMMED, scc_info, trim
 __all__ = [
     "normalize_transient_marks",
     "drop_redundant_sets",
+    "renumber_sets_per_scc",
     "merge_parallel_edges",
     "reduce_automaton",
 ]
@@ -156,6 +157,64 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
             state_marks=tuple(project(m) for m in aut.state_marks),
         ),
     )
+
+
+def _useful_sets(marks: set[int], num_sets: int) -> list[int]:
+    """The sets of an accepting SCC not implied by another (Spot's
+    ``acc_cond::useless``): ``marks`` are the SCC's distinct inner edge marks; set
+    ``y`` is implied by ``x`` when every mark with ``x`` has ``y``."""
+    useless = 0
+    for x in range(num_sets):
+        if useless >> x & 1:
+            continue
+        together = ((1 << num_sets) - 1) & ~(useless | 1 << x)
+        for m in marks:
+            if m >> x & 1:
+                together &= m
+                if not together:
+                    break
+        useless |= together
+    return [x for x in range(num_sets) if not useless >> x & 1]
+
+
+def renumber_sets_per_scc(aut: Automaton) -> Automaton:
+    """Each accepting SCC's own sets, renumbered from 0: in each accepting SCC, the
+    sets implied by another set of that SCC are dropped, the others numbered in
+    order, and the numbers it does not need put on every inner edge; the automaton
+    then needs only as many sets as the most demanding SCC (as Spot's
+    ``scc_filter`` does with ``remove_all_useless``).  An accepting run stays in one
+    SCC in the end, where the acceptance is the same.  Transition-based only."""
+    if aut.semantics != "omega" or aut.num_sets < 2 or any(aut.state_marks):
+        return aut
+    scc_of, accepting = scc_info(aut)
+    inner: dict[int, set[int]] = {}
+    for src, _, dst, marks in aut.edges:
+        c = scc_of[src]
+        if c == scc_of[dst] and accepting[c]:
+            inner.setdefault(c, set()).add(marks)
+    useful = {c: _useful_sets(ms, aut.num_sets) for c, ms in inner.items()}
+    count = max((len(u) for u in useful.values()), default=0)
+    if count in (0, aut.num_sets):
+        return aut
+    full = (1 << count) - 1
+    maps: dict[int, tuple[list[int], int]] = {
+        c: (u, full & ~((1 << len(u)) - 1)) for c, u in useful.items()
+    }
+    edges = []
+    for src, label, dst, marks in aut.edges:
+        c = scc_of[src]
+        if c != scc_of[dst]:
+            new = full
+        elif c in maps:
+            sets, filler = maps[c]
+            new = filler
+            for i, x in enumerate(sets):
+                if marks >> x & 1:
+                    new |= 1 << i
+        else:
+            new = 0
+        edges.append(new_edge((src, label, dst, new)))
+    return _same_sccs(aut, aut.replace_unchecked(num_sets=count, edges=tuple(edges)))
 
 
 def reduce_automaton(aut: Automaton, *, keep_acceptance: bool = False) -> Automaton:

@@ -30,7 +30,7 @@ from typing import Literal
 from ltlkit.automata.automaton import Automaton, Edge
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.inclusion import included
-from ltlkit.automata.reduce import reduce_automaton
+from ltlkit.automata.reduce import reduce_automaton, renumber_sets_per_scc
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.hierarchy import is_syntactic_obligation
 from ltlkit.ltl.nnf import nnf
@@ -188,6 +188,11 @@ def _from_tableau(
         best = smallest_degeneralization(tgba, _reduce_ba)
     else:
         best = tgba
+        renumbered = renumber_sets_per_scc(tgba)
+        if renumbered is not tgba:
+            renumbered = iterated_simulations(reduce_automaton(renumbered))
+            if not better(tgba, renumbered):
+                best = renumbered
     if _unbeatable(best):
         return best
     if tgba.num_sets >= 2:  # a one-set degeneralisation is sometimes smaller
