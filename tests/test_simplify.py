@@ -126,6 +126,14 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("(X a) R (X !a)", "X G !a"),
         ("a M (b & a)", "a & b"),
         ("a M (b & !a)", "false"),
+        ("F(a | G F a)", "F a"),
+        ("F(a | (b & X F a))", "F a"),
+        ("G(a & F G a)", "G a"),
+        ("X b U G b", "X G b"),
+        ("(a | G b) W G b", "G(a | G b)"),
+        ("(a | G b) U G b", "F G b & G(a | G b)"),
+        ("X a R F a", "X F a"),
+        ("(a & F b) M F b", "!a U (a & F b)"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -250,6 +258,26 @@ def test_m_of_an_eventuality_and_u_of_a_universality(
                            (Formula(Op.U, (a, u)), is_universal, G)):
         assert test(f)
         _equivalent_on(f, outer(f), data)
+
+
+@settings(max_examples=300)
+@given(formulas(max_leaves=4), formulas(max_leaves=3), st.sampled_from(range(4)), st.data())
+def test_rules_of_an_implied_operand_keep_the_semantics(
+    a: Formula, b: Formula, shape: int, data: st.DataObject
+) -> None:
+    # F(a | d) = F a when d -> F a; G(a & c) = G a when G a -> c; a U u = G a & F u
+    # and a W u = G a when u -> a; a M e = F a and a R e = F a when a -> e (and
+    # G e -> F a for R); each operand built so that the implication holds.
+    candidates = [
+        [F(Or(a, G(F(a)))), F(Or(a, And(b, X(F(a))))), G(And(a, F(G(a)))), G(And(a, X(a)))],
+        [Formula(op, (Or(a, G(b)), G(b))) for op in (Op.U, Op.W)]
+        + [Formula(op, (X(G(b)), G(b))) for op in (Op.U, Op.W)],
+        [Formula(op, (And(a, F(b)), F(b))) for op in (Op.M, Op.R)]
+        + [Formula(op, (X(b), F(b))) for op in (Op.M, Op.R)],
+        [Formula(Op.R, (X(F(b)), F(b))), Formula(Op.R, (And(a, X(b)), F(b)))],
+    ][shape]
+    for f in candidates:
+        _equivalent_on(f, simplify(f), data)
 
 
 def test_eventuality_classes() -> None:

@@ -11,7 +11,12 @@ equivalences of LTL, each making the formula smaller:
   ``a R b = G b`` (and ``a M b = false``) when ``b -> !a``;
 * ``e U b = F b`` for a pure eventuality ``e`` with ``b -> e``, ``u R b = G b`` for a
   pure universality ``u`` with ``u -> b``, and Spot's ``a U (b U c) = b U c`` when
-  ``a -> b``, ``a U (b U c) = a U c`` when ``b -> a``, with their duals for ``R``.
+  ``a -> b``, ``a U (b U c) = a U c`` when ``b -> a``, with their duals for ``R``;
+* ``F(a | d) = F a`` when ``d -> F a`` and ``G(a & c) = G a`` when ``G a -> c``;
+  for a pure universality ``u`` with ``u -> a``, ``a U u = G a & F u`` and ``a W u =
+  G a``; for a pure eventuality ``e`` with ``a -> e``, ``a M e = F a``, and ``a R e =
+  F a`` when also ``G e -> F a`` (``a R e`` is ``F(a & e) | G e``: ``X a R F a`` is
+  ``X F a``).
 
 Implications are decided over the valuations of the formula's atoms,
 which makes them valid for the event alphabet as well (every event letter is a
@@ -104,6 +109,27 @@ def _in_context(a: Formula, b: Formula, conj: bool, atoms: tuple[str, ...]) -> F
     return None
 
 
+def _under_f_or_g(f: Formula) -> Formula | None:
+    """``F(a | d) = F a`` when ``d -> F a``, and ``G(a & c) = G a`` when ``G a -> c``
+    (``F d`` then implies ``F a``, and ``G a`` implies ``G c``)."""
+    if f.op not in (Op.F, Op.G) or f.is_boolean:
+        return None
+    inner = f.args[0]
+    if inner.op is not (Op.OR if f.op is Op.F else Op.AND) or len(inner.args) > MAX_OPERANDS:
+        return None
+    atoms = _atoms(f)
+    if atoms is None:
+        return None
+    parts = inner.args
+    for k, d in enumerate(parts):
+        rest = (Or if f.op is Op.F else And)(*(x for m, x in enumerate(parts) if m != k))
+        if f.op is Op.F and _implies(d, F(rest), atoms):
+            return F(rest)
+        if f.op is Op.G and _implies(G(rest), d, atoms):
+            return G(rest)
+    return None
+
+
 def _binary(f: Formula) -> Formula | None:
     """The rules for ``U``, ``W``, ``R`` and ``M``, by syntactic implication."""
     if f.op not in (Op.U, Op.W, Op.R, Op.M) or f.is_boolean:
@@ -126,6 +152,8 @@ def binary_by(f: Formula, implies: Callable[[Formula, Formula], bool]) -> Formul
             return F(b) if f.op is Op.U else TRUE
         if f.op is Op.U and is_eventual(a) and implies(b, a):
             return F(b)
+        if is_universal(b) and implies(b, a):
+            return And(G(a), F(b)) if f.op is Op.U else G(a)
         return _nested(f, implies)
     if implies(b, a):
         return b
@@ -133,6 +161,8 @@ def binary_by(f: Formula, implies: Callable[[Formula, Formula], bool]) -> Formul
         return G(b) if f.op is Op.R else FALSE
     if f.op is Op.R and is_universal(a) and implies(a, b):
         return G(b)
+    if is_eventual(b) and implies(a, b) and (f.op is Op.M or implies(G(b), F(a))):
+        return F(a)
     return _nested(f, implies)
 
 
@@ -155,4 +185,4 @@ def _nested(f: Formula, implies: Callable[[Formula, Formula], bool]) -> Formula 
 
 
 #: The rules of this module, in the form of :data:`ltlkit.ltl.simplify.RULES`.
-IMPLIED_RULES = (_connective, _binary)
+IMPLIED_RULES = (_connective, _under_f_or_g, _binary)

@@ -17,7 +17,7 @@ from typing import Any
 
 from ltlkit.ltl.boolean_labels import BooleanLabels
 from ltlkit.ltl.eventual import is_universal
-from ltlkit.ltl.formula import FALSE, TRUE, Formula, Op
+from ltlkit.ltl.formula import FALSE, TRUE, F, Formula, Op, X
 
 __all__ = ["Implication"]
 
@@ -75,7 +75,8 @@ class Implication:
                 return True  # a U b -> F c when b -> F c
             if fo is Op.M and (imp(f.args[0], g) or imp(f.args[1], g)):
                 return True  # a M c -> F(a & c)
-            return False
+            # F X c = X F c (G F a -> F X a, as G F a -> X F a)
+            return b.op is Op.X and imp(f, X(F(b.args[0])))
         if go is Op.G:
             (b,) = g.args
             if fo is Op.G and imp(f.args[0], b):
