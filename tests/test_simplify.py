@@ -134,6 +134,7 @@ SIGMA = Propositional(("a", "b", "c", "d"))
         ("(a | G b) U G b", "F G b & G(a | G b)"),
         ("X a R F a", "X F a"),
         ("(a & F b) M F b", "!a U (a & F b)"),
+        ("F(a | G F(b | G c))", "F(a | G c | G F b)"),
     ],
 )
 def test_each_rule(before: str, after: str) -> None:
@@ -274,7 +275,8 @@ def test_rules_of_an_implied_operand_keep_the_semantics(
         + [Formula(op, (X(G(b)), G(b))) for op in (Op.U, Op.W)],
         [Formula(op, (And(a, F(b)), F(b))) for op in (Op.M, Op.R)]
         + [Formula(op, (X(b), F(b))) for op in (Op.M, Op.R)],
-        [Formula(Op.R, (X(F(b)), F(b))), Formula(Op.R, (And(a, X(b)), F(b)))],
+        [Formula(Op.R, (X(F(b)), F(b))), Formula(Op.R, (And(a, X(b)), F(b))),
+         F(Or(a, G(F(Or(b, G(nnf(Not(a))))))))],  # F(a | G F(b | u)) = F(a | G F b | u)
     ][shape]
     for f in candidates:
         _equivalent_on(f, simplify(f), data)

@@ -6,8 +6,9 @@ pure universality under ``F`` only has to hold once, and a suspendable formula h
 at every position or at none:
 
 * ``G F(a | X b) = G F(a | b)`` and ``F G(a & X b) = F G(a & b)``;
-* ``F(a | X u) = F(a | u)`` and ``F(a | G(b | u)) = F(a | G b | u)`` for a pure
-  universality ``u`` (``X u`` is one as well, and is stripped to ``u``);
+* ``F(a | X u) = F(a | u)``, ``F(a | G(b | u)) = F(a | G b | u)`` and ``F(a | G F(b
+  | u)) = F(a | G F b | u)`` for a pure universality ``u`` (``X u`` is one as well,
+  and is stripped to ``u``);
 * ``q U X b = X(q U b)`` and ``q R X b = X(q R b)`` for a suspendable ``q``;
 * ``F G a & F G b = F G(a & b)`` (as ``G F a | G F b = G F(a | b)``).
 """
@@ -40,7 +41,8 @@ def _unshifted_universality(u: Formula) -> Formula:
 
 
 def _universal_once(f: Formula) -> Formula | None:
-    """F(a | X u) = F(a | u); F(a | G(b | u)) = F(a | G b | u) (u a pure universality)."""
+    """F(a | X u) = F(a | u); F(a | G(b | u)) = F(a | G b | u); F(a | G F(b | u)) =
+    F(a | G F b | u) (u a pure universality)."""
     if f.op is not Op.F:
         return None
     a = f.args[0]
@@ -57,6 +59,14 @@ def _universal_once(f: Formula) -> Formula | None:
             univ = [y for y in inner if not y.is_boolean and is_universal(y)]
             if univ and len(univ) < len(inner):
                 out.append(G(Or(*(y for y in inner if y not in univ))))
+                out.extend(_unshifted_universality(y) for y in univ)
+                changed = True
+                continue
+        if x.op is Op.G and x.args[0].op is Op.F and x.args[0].args[0].op is Op.OR:
+            inner = x.args[0].args[0].args  # G F(b | u) = G F b | F u, and F u is u here
+            univ = [y for y in inner if not y.is_boolean and is_universal(y)]
+            if univ and len(univ) < len(inner):
+                out.append(G(F(Or(*(y for y in inner if y not in univ)))))
                 out.extend(_unshifted_universality(y) for y in univ)
                 changed = True
                 continue
