@@ -22,54 +22,45 @@ from ltlkit.translation.translator import translate
 from tests.automaton_strategies import automata
 from tests.formula_strategies import lassos
 
+SIGMA = Propositional(("a", "b"))
+A, B = SIGMA.atom("a"), SIGMA.atom("b")
+BOTH = next(SIGMA.letters_of(SIGMA.conj(A, B)))
+A_ONLY = next(SIGMA.letters_of(SIGMA.diff(A, B)))
+NONE = next(SIGMA.letters_of(SIGMA.negate(SIGMA.disj(A, B))))
 
-def test_two_sccs_needing_different_sets_need_one_set() -> None:
-    sigma = Propositional(("a", "b"))
-    a, b = sigma.atom("a"), sigma.atom("b")
-    not_a = sigma.negate(a)
-    aut = Automaton(
-        alphabet=sigma,
+
+def _two_sccs(marks: tuple[int, int, int, int], num_sets: int) -> Automaton:
+    """State 0 and state 1, each with a loop on ``a`` and one on ``!a`` (marks in
+    that order), and an edge from 0 to 1 on ``b``."""
+    not_a = SIGMA.negate(A)
+    return Automaton(
+        alphabet=SIGMA,
         num_states=2,
         initial=(0,),
-        edges=(
-            Edge(0, a, 0, 0b11), Edge(0, not_a, 0, 0b10),  # set 1 everywhere: needs set 0
-            Edge(0, b, 1, 0),
-            Edge(1, a, 1, 0b11), Edge(1, not_a, 1, 0b01),  # set 0 everywhere: needs set 1
-        ),
-        num_sets=2,
+        edges=(Edge(0, A, 0, marks[0]), Edge(0, not_a, 0, marks[1]), Edge(0, B, 1, 0),
+               Edge(1, A, 1, marks[2]), Edge(1, not_a, 1, marks[3])),
+        num_sets=num_sets,
     )
+
+
+def test_two_sccs_needing_different_sets_need_one_set() -> None:
+    # State 0 has set 1 everywhere (it needs set 0), state 1 set 0 (it needs set 1).
+    aut = _two_sccs((0b11, 0b10, 0b11, 0b01), 2)
     one = renumber_sets_per_scc(aut)
     assert one.num_sets == 1
-    a_letter = next(sigma.letters_of(sigma.diff(a, b)))
-    none = next(sigma.letters_of(sigma.negate(sigma.disj(a, b))))
-    both = next(sigma.letters_of(sigma.conj(a, b)))
-    for w in (Lasso((), (a_letter,)), Lasso((), (none,)), Lasso((both,), (none, a_letter)),
-              Lasso((both,), (none,))):
-        assert accepts(one, w) == accepts(aut, w)
+    for w, accepted in ((Lasso((), (A_ONLY,)), True), (Lasso((), (NONE, A_ONLY)), True),
+                        (Lasso((BOTH,), (NONE, A_ONLY)), True), (Lasso((BOTH,), (NONE,)), False)):
+        assert accepts(aut, w) == accepted
+        assert accepts(one, w) == accepted
 
 
 def test_an_scc_that_needs_fewer_sets_gets_the_others_on_every_edge() -> None:
-    sigma = Propositional(("a", "b"))
-    a, b = sigma.atom("a"), sigma.atom("b")
-    not_a = sigma.negate(a)
-    aut = Automaton(
-        alphabet=sigma,
-        num_states=2,
-        initial=(0,),
-        edges=(
-            Edge(0, a, 0, 0b101), Edge(0, not_a, 0, 0b110),  # needs sets 0 and 1
-            Edge(0, b, 1, 0),
-            Edge(1, a, 1, 0b111), Edge(1, not_a, 1, 0),  # needs set 0 only
-        ),
-        num_sets=3,
-    )
+    # State 0 needs sets 0 and 1; state 1 needs set 0 only.
+    aut = _two_sccs((0b101, 0b110, 0b111, 0), 3)
     two = renumber_sets_per_scc(aut)
     assert two.num_sets == 2
-    both = next(sigma.letters_of(sigma.conj(a, b)))
-    a_only = next(sigma.letters_of(sigma.diff(a, b)))
-    none = next(sigma.letters_of(sigma.negate(sigma.disj(a, b))))
-    for w, accepted in ((Lasso((both,), (a_only,)), True), (Lasso((both,), (none,)), False),
-                        (Lasso((), (a_only, none)), True), (Lasso((), (a_only,)), False)):
+    for w, accepted in ((Lasso((BOTH,), (A_ONLY,)), True), (Lasso((BOTH,), (NONE,)), False),
+                        (Lasso((), (A_ONLY, NONE)), True), (Lasso((), (A_ONLY,)), False)):
         assert accepts(aut, w) == accepted
         assert accepts(two, w) == accepted
 
@@ -87,8 +78,8 @@ def test_the_language_stays_the_same(aut: Automaton, data: st.DataObject) -> Non
 
 
 def test_a_formula_whose_sccs_need_one_set_each() -> None:
-    # Spot 2.12's ltl2tgba also gives one set; the tableau's two sets are needed by
-    # no single SCC together.
-    aut = translate("Gp1 R XXF(p2 | GF(p2 | G!p3))")
+    # Spot 2.12's ltl2tgba also gives one set; no SCC needs both of the tableau's sets.
+    # (Not rewritten: the rewriting rules now make it the smaller Gp1 R XXF(p2 | G!p3).)
+    aut = translate("Gp1 R XXF(p2 | GF(p2 | G!p3))", simplify_formula=False)
     assert aut.num_sets == 1
     assert aut.num_states == 10
