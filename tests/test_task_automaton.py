@@ -255,7 +255,9 @@ def test_exact_constructions_are_never_refuted(f: Formula, events: tuple[str, ..
         ("G(Fa & Fb)", "translation"),
         ("G!a", "translation"),
         ("Fa | Gb", "translation"),  # an obligation: the translator gives its minimal WDBA
-        ("GF(a & Xb)", "product of parts"),
+        # (G F(a & X b) itself is now deterministic from the translator, the recurrence
+        # of docs/translator.md; with X X its smallest automaton is not.)
+        ("GF(a & XXb)", "product of parts"),
         ("G(a -> F(b & Xc))", "breakpoint"),
     ],
 )
