@@ -6,8 +6,10 @@ state-based, from the minimal WDBA with and without replayed histories, and
 from the tableau when that is terminal) accepts exactly the lassos of ``G F ψ``; every
 state of a deterministic result accepts the same lassos (what lets the initial
 state move); the translator's automata of random ``G F`` formulas pass the
-ltlcross-style self-check; and the sizes this construction gives where the
-tableau gave more (Spot 2.12's sizes).
+ltlcross-style self-check, and so do conjunctions with such a conjunct (the
+product of the restarted automaton and the others); and the sizes this
+construction gives where the tableau gave more (Spot 2.12's sizes; its BA of
+``GF(a <-> XXb) & G(c -> Fd)`` has 15 states).
 """
 
 from __future__ import annotations
@@ -118,6 +120,15 @@ def test_random_recurrences_pass_the_self_check(psi: Formula, kind: str) -> None
     assert crosscheck(G(F(psi)), kind, ATOMS, words=40) == []
 
 
+@settings(max_examples=60, deadline=None)
+@given(nested_formulas(ATOMS, max_size=8), nested_formulas(ATOMS, max_size=8),
+       st.sampled_from(["propositional", "events"]))
+def test_conjunctions_with_a_recurrence_pass_the_self_check(
+    psi: Formula, rest: Formula, kind: str
+) -> None:
+    assert crosscheck(And(G(F(psi)), rest), kind, ATOMS, words=40) == []
+
+
 @pytest.mark.parametrize(
     ("text", "tgba", "ba"),
     [
@@ -126,6 +137,9 @@ def test_random_recurrences_pass_the_self_check(psi: Formula, kind: str) -> None
         ("GF(a & XXb)", 3, 4),
         ("GF((a & Xb) | (b & XXa))", 4, 5),
         ("GX(p3 U F!(p3 <-> FXX(!p3 U p3)))", 2, 3),
+        # conjunctions: the product with the other conjuncts (15/15 and 4/6 before)
+        ("GF(a <-> XXb) & G(c -> Fd)", 8, 14),
+        ("GF(a & XXb) & GFc", 3, 6),
     ],
 )
 def test_sizes_of_recurrences(text: str, tgba: int, ba: int) -> None:

@@ -28,10 +28,12 @@ from itertools import permutations
 from typing import Literal
 
 from ltlkit.automata.automaton import Automaton, Edge
+from ltlkit.automata.compose import product
 from ltlkit.automata.cosimulation import iterated_simulations
 from ltlkit.automata.inclusion import included
 from ltlkit.automata.reduce import reduce_automaton, renumber_sets_per_scc
-from ltlkit.ltl.formula import Formula, Not
+from ltlkit.errors import LimitError
+from ltlkit.ltl.formula import And, Formula, Not, Op
 from ltlkit.ltl.hierarchy import is_syntactic_obligation
 from ltlkit.ltl.nnf import nnf
 from ltlkit.translation.degeneralize import (
@@ -125,9 +127,10 @@ def finish(
     best = _from_tableau(formula, tgba, kind, lambda: tgba_of(nnf(Not(formula))), max_states)
     if _unbeatable(best):
         return best
-    recurrence = _recurrence(formula, kind, tgba_of, max_states)
-    if recurrence is not None and better(recurrence, best):
-        return recurrence
+    for candidate in (_recurrence(formula, kind, tgba_of, max_states),
+                      _with_recurrences(formula, kind, tgba_of, max_states)):
+        if candidate is not None and better(candidate, best):
+            best = candidate
     return best
 
 
@@ -173,6 +176,39 @@ def _recurrence(
         if found is None or better(aut, found):
             found = aut
     return found
+
+
+def _with_recurrences(
+    formula: Formula,
+    kind: Literal["tgba", "ba"],
+    tgba_of: Callable[[Formula], Automaton],
+    max_states: int,
+) -> Automaton | None:
+    """A conjunction with conjuncts ``G F ψ`` (``F ψ`` a guarantee) as the product of
+    their restarted automata (:func:`_recurrence`) and the TGBA of the other
+    conjuncts, reduced (Spot's ``ltl-split`` does the same); else ``None``."""
+    if formula.op is not Op.AND:
+        return None
+    parts: list[Automaton] = []
+    rest: list[Formula] = []
+    for c in formula.args:
+        part = _recurrence(c, "tgba", tgba_of, max_states)
+        if part is None:
+            rest.append(c)
+        else:
+            parts.append(part)
+    if not parts:
+        return None
+    if rest:
+        parts.append(iterated_simulations(tgba_of(And(*rest))))
+    whole = parts[0]
+    try:
+        for part in parts[1:]:
+            whole = iterated_simulations(reduce_automaton(product(whole, part,
+                                                                  max_states=max_states)))
+    except LimitError:
+        return None
+    return smallest_degeneralization(whole, _reduce_ba) if kind == "ba" else whole
 
 
 def _from_tableau(
