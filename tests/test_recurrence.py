@@ -49,9 +49,11 @@ def guarantees(atoms: tuple[str, ...] = ATOMS) -> st.SearchStrategy[Formula]:
 
 
 def test_the_shapes_of_a_recurrence() -> None:
-    a, b, c = ap("a"), ap("b"), ap("c")
-    assert recurrence_goal(G(F(a))) is F(a)
-    assert recurrence_goal(G(And(F(a), F(b), F(c)))) is F(And(a, F(And(b, F(c)))))
+    a, b = ap("a"), ap("b")
+    assert recurrence_goal(G(F(And(a, X(b))))) is F(And(a, X(b)))
+    assert recurrence_goal(G(And(F(a), F(X(b))))) is F(And(a, F(X(b))))
+    assert recurrence_goal(G(F(a))) is None  # Boolean: the tableau's own G F a
+    assert recurrence_goal(G(And(F(a), F(b)))) is None
     assert recurrence_goal(F(G(a))) is None
     assert recurrence_goal(G(And(F(a), b))) is None
     assert recurrence_goal(G(Or(F(a), F(b)))) is None

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from itertools import permutations
+from math import prod
 from typing import Literal
 
 from ltlkit.automata.automaton import Automaton, Edge
@@ -54,6 +55,13 @@ WDBA_MAX_STATES = 256
 #: --section random`` 24 TGBA states fewer (a valid formula's 10-state TGBA among
 #: them needs 100 subsets before its minimal WDBA, ``true``), no measurable time.
 WDBA_FACTOR = 16
+
+#: A product of recurrences is built only up to this many times the states of the
+#: automaton it has to beat (plus one).  On 2026-12-24, ``GF(p0 & Xp1) & … &
+#: GF(p10 & Xp11)`` (6 parts of 2 states, its BA 27 states): with 4 the product took
+#: 17 s more and gave nothing; 2 and 8 give the same sizes on 600 random
+#: conjunctions but 3 TGBA and 3 BA states.
+PRODUCT_FACTOR = 2
 
 #: Up to this many sets, every order is tried for the one-set TGBA.
 TBA_ORDERED_SETS = 3
@@ -128,7 +136,7 @@ def finish(
     if _unbeatable(best):
         return best
     for candidate in (_recurrence(formula, kind, tgba_of, max_states),
-                      _with_recurrences(formula, kind, tgba_of, max_states)):
+                      _with_recurrences(formula, kind, tgba_of, max_states, best)):
         if candidate is not None and better(candidate, best):
             best = candidate
     return best
@@ -183,10 +191,13 @@ def _with_recurrences(
     kind: Literal["tgba", "ba"],
     tgba_of: Callable[[Formula], Automaton],
     max_states: int,
+    best: Automaton,
 ) -> Automaton | None:
     """A conjunction with conjuncts ``G F ψ`` (``F ψ`` a guarantee) as the product of
     their restarted automata (:func:`_recurrence`) and the TGBA of the other
-    conjuncts, reduced (Spot's ``ltl-split`` does the same); else ``None``."""
+    conjuncts, reduced (Spot's ``ltl-split`` does the same); else ``None``, and
+    also when the product could pass :data:`PRODUCT_FACTOR` times the states of
+    ``best`` (the automaton it has to beat)."""
     if formula.op is not Op.AND:
         return None
     parts: list[Automaton] = []
@@ -201,11 +212,14 @@ def _with_recurrences(
         return None
     if rest:
         parts.append(iterated_simulations(tgba_of(And(*rest))))
+    limit = min(max_states, PRODUCT_FACTOR * (best.num_states + 1))
+    if prod(p.num_states for p in parts) > limit:
+        return None
     whole = parts[0]
     try:
         for part in parts[1:]:
             whole = iterated_simulations(reduce_automaton(product(whole, part,
-                                                                  max_states=max_states)))
+                                                                  max_states=limit)))
     except LimitError:
         return None
     return smallest_degeneralization(whole, _reduce_ba) if kind == "ba" else whole

@@ -32,16 +32,20 @@ __all__ = ["recurrence_goal", "is_terminal", "restarted"]
 
 def recurrence_goal(f: Formula) -> Formula | None:
     """``F ψ`` when ``f`` is ``G F ψ``; ``F(ψ₁ & F(ψ₂ & … F ψₙ))`` when ``f`` is
-    ``G(F ψ₁ & … & F ψₙ)`` (the same language under ``G``); else ``None``."""
+    ``G(F ψ₁ & … & F ψₙ)`` (the same language under ``G``); else ``None``, and also
+    when every ``ψ`` is Boolean: the tableau's ``G F p`` costs no state, and its
+    automata of those are already the smallest (``G(F p0 & … & F p15)``, 16 atoms,
+    would take minutes here)."""
     if f.op is not Op.G:
         return None
     body = f.args[0]
-    if body.op is Op.F:
-        return body
-    if body.op is not Op.AND or any(c.op is not Op.F for c in body.args):
+    goals = (body,) if body.op is Op.F else body.args if body.op is Op.AND else ()
+    if not goals or any(c.op is not Op.F for c in goals):
+        return None
+    if all(c.args[0].is_boolean for c in goals):
         return None
     nested = TRUE
-    for c in reversed(body.args):
+    for c in reversed(goals):
         nested = F(And(c.args[0], nested))
     return nested
 
