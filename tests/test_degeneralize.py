@@ -93,6 +93,25 @@ def test_saturated_and_reordered_marks_keep_the_language(
             assert accepts(degeneralize(changed), w) == want, w.text(aut.alphabet)
 
 
+@settings(max_examples=200)
+@given(automata(max_states=4, num_sets=None, state_based=None, max_edges=10, max_initial=2),
+       st.data())
+def test_sets_picked_one_at_a_time_keep_the_language(
+    aut: Automaton, data: st.DataObject
+) -> None:
+    # The order of an SCC with more inner edges than ALL_ORDERS_EDGES is picked one
+    # set at a time: with the bound at 0, every SCC takes that path.
+    from unittest import mock
+
+    with mock.patch("ltlkit.translation.degeneralize.ALL_ORDERS_EDGES", 0):
+        changed = ordered_per_scc(aut)
+    for _ in range(12):
+        w = data.draw(lassos(aut.alphabet))
+        want = accepts(aut, w)
+        assert accepts(changed, w) == want, w.text(aut.alphabet)
+        assert accepts(degeneralize(changed), w) == want, w.text(aut.alphabet)
+
+
 def _one_state(marks: list[int], k: int) -> Automaton:
     """One state, a self-loop per letter a, b, c with the given marks."""
     sigma = Events(ATOMS)

@@ -253,6 +253,14 @@ def permute_sets(aut: Automaton, order: Sequence[int]) -> Automaton:
     )
 
 
+#: Every order of an SCC's sets is tried only up to this many inner edges; beyond, the
+#: sets are picked one at a time.  On 2026-12-24 the 16-atom conjunction of
+#: ``bench/atoms.py`` (one SCC of some 10,000 edges, 5 sets) spent 6 of its 10 s
+#: (profiled) on the 120 orders, for no state less; no SCC of the random formulas of
+#: ``bench/translate.py`` has as many.
+ALL_ORDERS_EDGES = 2000
+
+
 def ordered_per_scc(aut: Automaton) -> Automaton:
     """``aut`` with the marks of each accepting SCC's inner edges renamed so that its
     level counter visits the sets in the order that leaves it the fewest copies of
@@ -324,7 +332,7 @@ def _best_order(aut: Automaton, scc: int, scc_of: list[int], entries: list[int])
     def cost(order: Sequence[int]) -> int:
         return degeneralize(permute_sets(part, [*order, *tail])).num_states
 
-    if len(needed) <= MAX_ORDERED_SETS + 1:
+    if len(needed) <= MAX_ORDERED_SETS + 1 and len(part.edges) <= ALL_ORDERS_EDGES:
         return (*min(permutations(needed), key=cost), *tail)
     chosen: list[int] = []
     while len(chosen) < len(needed):
