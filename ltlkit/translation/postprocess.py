@@ -18,7 +18,13 @@ module picks what :func:`ltlkit.translation.translator.translate` returns (see
   (determinism where it is free).  It is exact for syntactic obligation
   formulas; for any other formula it is kept only when both inclusions hold,
   checked against the TGBA and against the automaton of the negation (after no
-  word of the candidate's cycles refutes it).
+  word of the candidate's cycles refutes it);
+* for ``G F ψ`` with ``F ψ`` a guarantee, and for a conjunction with such
+  conjuncts, the automaton restarted from a terminal automaton of ``F ψ`` (its
+  minimal WDBA, or the tableau's; :mod:`ltlkit.translation.recurrence`; for a
+  conjunction, its product with the others), when it is :func:`better`;
+* for a TGBA, its acceptance sets renumbered SCC by SCC
+  (:func:`~ltlkit.automata.reduce.renumber_sets_per_scc`) unless that has more states.
 """
 
 from __future__ import annotations
@@ -59,8 +65,8 @@ WDBA_FACTOR = 16
 #: A product of recurrences is built only up to this many times the states of the
 #: automaton it has to beat (plus one).  On 2026-12-24, ``GF(p0 & Xp1) & … &
 #: GF(p10 & Xp11)`` (6 parts of 2 states, its BA 27 states): with 4 the product took
-#: 17 s more and gave nothing; 2 and 8 give the same sizes on 600 random
-#: conjunctions but 3 TGBA and 3 BA states.
+#: 17 s more and gave nothing.  Over 600 random conjunctions ``G F ψ & φ``, 2 leaves
+#: 3 TGBA and 3 BA states more in all than 8 does.
 PRODUCT_FACTOR = 2
 
 #: Up to this many sets, every order is tried for the one-set TGBA.
@@ -162,7 +168,8 @@ def _recurrence(
     tgba_of: Callable[[Formula], Automaton],
     max_states: int,
 ) -> Automaton | None:
-    """The automaton of ``G F ψ`` restarted from the minimal WDBA of ``F ψ``
+    """The automaton of ``G F ψ`` restarted from the minimal WDBA of ``F ψ``, or from
+    the tableau's automaton of ``F ψ`` when that is terminal and gives fewer states
     (:mod:`ltlkit.translation.recurrence`), when ``formula`` has that shape and
     ``F ψ`` is a guarantee property; else ``None``."""
     goal = recurrence_goal(formula)
