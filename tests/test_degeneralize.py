@@ -23,6 +23,7 @@ from ltlkit.automata.reduce import reduce_automaton
 from ltlkit.ltl.formula import Formula, Not
 from ltlkit.ltl.nnf import nnf
 from ltlkit.ltl.parser import parse
+from ltlkit.ltl.semantics import Lasso
 from ltlkit.translation.degeneralize import (
     degeneralize,
     degeneralize_tba,
@@ -110,6 +111,38 @@ def test_sets_picked_one_at_a_time_keep_the_language(
         want = accepts(aut, w)
         assert accepts(changed, w) == want, w.text(aut.alphabet)
         assert accepts(degeneralize(changed), w) == want, w.text(aut.alphabet)
+
+
+@settings(max_examples=200)
+@given(automata(max_states=5, num_sets=1, state_based=False, max_edges=12, max_initial=2),
+       st.sets(st.integers(0, 4)), st.data())
+def test_marks_by_source_need_no_copy(
+    aut: Automaton, sources: set[int], data: st.DataObject
+) -> None:
+    # Every edge marked exactly when its source is in ``sources``: the BA is the
+    # automaton itself with those states accepting where they lie on a cycle.
+    by_source = aut.replace(
+        edges=tuple(e._replace(marks=1 if e.src in sources else 0) for e in aut.edges)
+    )
+    ba = degeneralize(by_source)
+    assert ba.num_states == aut.num_states and ba.is_state_based
+    for _ in range(12):
+        w = data.draw(lassos(aut.alphabet))
+        assert accepts(ba, w) == accepts(by_source, w), w.text(aut.alphabet)
+
+
+def test_an_unmarked_cycle_in_an_accepting_scc_stays_rejecting() -> None:
+    # 0 -a-> 1 marked, 1 -a-> 0 and 1 -b-> 1 unmarked: a b^ω stays on the unmarked
+    # loop of 1, in the accepting SCC {0, 1}; (a a)^ω takes the marked edge.
+    sigma = Events(ATOMS)
+    a, b = sigma.atom("a"), sigma.atom("b")
+    aut = Automaton(alphabet=sigma, num_states=2, initial=(0,), num_sets=1,
+                    edges=(Edge(0, a, 1, 1), Edge(1, a, 0, 0), Edge(1, b, 1, 0)))
+    ba = degeneralize(aut)
+    assert ba.num_states == 2 and ba.state_marks == (1, 0)
+    la, lb = next(sigma.letters_of(a)), next(sigma.letters_of(b))
+    assert not accepts(ba, Lasso((la,), (lb,)))
+    assert accepts(ba, Lasso((), (la, la)))
 
 
 def _one_state(marks: list[int], k: int) -> Automaton:

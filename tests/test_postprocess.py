@@ -68,3 +68,11 @@ def test_a_ba_by_the_one_set_tgba_accepts_the_formula(f: Formula, data: st.DataO
     for _ in range(20):
         w = data.draw(lassos(sigma))
         assert accepts(ba, w) == satisfies(f, w, sigma), (str(f), w.text(sigma))
+
+
+def test_a_ba_read_back_as_a_smaller_tgba_is_degeneralised_again() -> None:
+    # The tableau's 6-state BA read as a TGBA simulates down to 5 states, whose BA
+    # has 5 (Spot 2.12's ltl2tgba -B: 5).
+    f = "!X(((Fp3 R (p1 W 0)) W F!GXp2) <-> (Fp2 U ((p0 xor !p0) R (!p3 -> p2))))"
+    assert translate(f, kind="ba").num_states == 5
+    assert crosscheck(parse(f), "propositional", ("p0", "p1", "p2", "p3"), kinds=("ba",)) == []

@@ -103,6 +103,10 @@ def degeneralize(aut: Automaton) -> Automaton:
             state_marks=(1,) * aut.num_states,
         )
     scc_of, accepting = scc_info(aut)
+    if k == 1:
+        by_source = _marked_by_source(aut, scc_of, accepting)
+        if by_source is not None:
+            return by_source
 
     def step(level: int, marks: int) -> int:
         if level == k:
@@ -121,6 +125,28 @@ def degeneralize(aut: Automaton) -> Automaton:
     start = [(q, k if accepting[scc_of[q]] else 0) for q in aut.initial]
     return _counter_automaton(
         aut, start, move, lambda level: 1 if level == k else 0, k > 1, scc_of, accepting
+    )
+
+
+def _marked_by_source(
+    aut: Automaton, scc_of: list[int], accepting: list[bool]
+) -> Automaton | None:
+    """A one-set automaton whose inner edges of accepting SCCs are marked or not by
+    their source alone (all of a state's inner edges, or none), as the state-based
+    automaton with those sources accepting: no state needs a copy.  A run that ends
+    in an SCC takes a marked edge exactly when it leaves an accepting state there;
+    ``None`` when some state has both kinds of inner edges."""
+    marked: dict[int, bool] = {}
+    for e in aut.edges:
+        c = scc_of[e.src]
+        if c != scc_of[e.dst] or not accepting[c]:
+            continue
+        visits = bool(aut.visited_sets(e) & 1)
+        if marked.setdefault(e.src, visits) != visits:
+            return None
+    return aut.replace_unchecked(
+        edges=tuple(Edge(e.src, e.label, e.dst) for e in aut.edges),
+        state_marks=tuple(1 if marked.get(q, False) else 0 for q in range(aut.num_states)),
     )
 
 

@@ -266,6 +266,12 @@ def _from_tableau(
             via_ba = _as_tgba(_reduce_ba(degeneralize(tgba)))
             if better(via_ba, best):
                 best = via_ba
+    else:  # the BA read as a TGBA is sometimes smaller, and its BA then too
+        back = _as_tgba(best)
+        if back.num_states < best.num_states:
+            again = _reduce_ba(degeneralize(back))
+            if better(again, best):
+                best = again
     limit = _wdba_limit(tgba, max_states)
     # A syntactic obligation's candidate is exact; any other is refuted as early as
     # a cycle of the subset construction can (the same result: a refuted candidate
