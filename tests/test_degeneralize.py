@@ -31,8 +31,9 @@ from ltlkit.translation.degeneralize import (
     permute_sets,
     saturate_marks,
 )
-from ltlkit.translation.translator import translate_tgba
+from ltlkit.translation.translator import translate, translate_tgba
 from tests.automaton_strategies import automata
+from tests.crosscheck import crosscheck
 from tests.formula_strategies import lassos, nested_formulas
 
 SETTINGS = settings(max_examples=settings().max_examples // 2)
@@ -125,7 +126,7 @@ def test_marks_by_source_need_no_copy(
         edges=tuple(e._replace(marks=1 if e.src in sources else 0) for e in aut.edges)
     )
     ba = degeneralize(by_source)
-    assert ba.num_states == aut.num_states and ba.is_state_based
+    assert ba.num_states <= aut.num_states and ba.is_state_based  # (the reachable ones)
     for _ in range(12):
         w = data.draw(lassos(aut.alphabet))
         assert accepts(ba, w) == accepts(by_source, w), w.text(aut.alphabet)
@@ -143,6 +144,15 @@ def test_an_unmarked_cycle_in_an_accepting_scc_stays_rejecting() -> None:
     la, lb = next(sigma.letters_of(a)), next(sigma.letters_of(b))
     assert not accepts(ba, Lasso((la,), (lb,)))
     assert accepts(ba, Lasso((), (la, la)))
+
+
+def test_a_state_with_every_inner_edge_marked_is_accepting_itself() -> None:
+    # Its TGBA's states 1 and 3 have all their inner edges marked: each is one
+    # accepting state, and the marked edges leaving them need no accepting copy of
+    # their targets (7 states before; Spot 2.12's ltl2tgba -B: 6).
+    f = parse("G(GX(p0 <-> p0) U (((p3 <-> Xp1) W p0) R p1))")
+    assert translate(f, kind="ba").num_states == 6
+    assert crosscheck(f, "propositional", ("p0", "p1", "p3"), kinds=("ba",)) == []
 
 
 def _one_state(marks: list[int], k: int) -> Automaton:

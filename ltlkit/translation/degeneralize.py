@@ -103,10 +103,10 @@ def degeneralize(aut: Automaton) -> Automaton:
             state_marks=(1,) * aut.num_states,
         )
     scc_of, accepting = scc_info(aut)
-    if k == 1:
-        by_source = _marked_by_source(aut, scc_of, accepting)
-        if by_source is not None:
-            return by_source
+    # With one set, a state whose inner edges are all marked is accepting itself (its
+    # one copy), and the mark of an edge leaving it is then counted: a target that
+    # no other edge needs in its accepting copy gets none for it.
+    sources, plain = _accepting_sources(aut, scc_of, accepting) if k == 1 else (set(), set())
 
     def step(level: int, marks: int) -> int:
         if level == k:
@@ -118,8 +118,10 @@ def degeneralize(aut: Automaton) -> Automaton:
     def move(e: Edge, level: int) -> tuple[int, int]:
         if not accepting[scc_of[e.dst]]:
             return 0, 0
-        if scc_of[e.src] != scc_of[e.dst]:
+        if scc_of[e.src] != scc_of[e.dst] or e.dst in sources:
             return k, 0
+        if e.src in sources and e.dst in plain:
+            return 0, 0
         return step(level, aut.visited_sets(e)), 0
 
     start = [(q, k if accepting[scc_of[q]] else 0) for q in aut.initial]
@@ -128,26 +130,30 @@ def degeneralize(aut: Automaton) -> Automaton:
     )
 
 
-def _marked_by_source(
+def _accepting_sources(
     aut: Automaton, scc_of: list[int], accepting: list[bool]
-) -> Automaton | None:
-    """A one-set automaton whose inner edges of accepting SCCs are marked or not by
-    their source alone (all of a state's inner edges, or none), as the state-based
-    automaton with those sources accepting: no state needs a copy.  A run that ends
-    in an SCC takes a marked edge exactly when it leaves an accepting state there;
-    ``None`` when some state has both kinds of inner edges."""
-    marked: dict[int, bool] = {}
+) -> tuple[set[int], set[int]]:
+    """With one set: the states of accepting SCCs whose inner edges are all marked
+    (the next step from one of them is marked, so the state itself can be
+    accepting), and the other states of accepting SCCs whose inner edges from the
+    rest are all unmarked (a marked edge from a state of the first kind then needs
+    no accepting copy of its target: that state has counted its mark)."""
+    unmarked: set[int] = set()
+    inner: set[int] = set()
     for e in aut.edges:
         c = scc_of[e.src]
-        if c != scc_of[e.dst] or not accepting[c]:
-            continue
-        visits = bool(aut.visited_sets(e) & 1)
-        if marked.setdefault(e.src, visits) != visits:
-            return None
-    return aut.replace_unchecked(
-        edges=tuple(Edge(e.src, e.label, e.dst) for e in aut.edges),
-        state_marks=tuple(1 if marked.get(q, False) else 0 for q in range(aut.num_states)),
-    )
+        if c == scc_of[e.dst] and accepting[c]:
+            inner.add(e.src)
+            if not aut.visited_sets(e) & 1:
+                unmarked.add(e.src)
+    sources = inner - unmarked
+    entered_marked: set[int] = set()
+    entered_unmarked: set[int] = set()
+    for e in aut.edges:
+        c = scc_of[e.src]
+        if c == scc_of[e.dst] and accepting[c] and e.src not in sources:
+            (entered_marked if aut.visited_sets(e) & 1 else entered_unmarked).add(e.dst)
+    return sources, (entered_unmarked - entered_marked) - sources
 
 
 def degeneralize_tba(aut: Automaton) -> Automaton:
