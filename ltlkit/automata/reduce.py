@@ -26,6 +26,7 @@ __all__ = [
     "normalize_transient_marks",
     "drop_redundant_sets",
     "renumber_sets_per_scc",
+    "implied_sets_per_scc",
     "merge_parallel_edges",
     "reduce_automaton",
 ]
@@ -159,22 +160,34 @@ def drop_redundant_sets(aut: Automaton) -> Automaton:
     )
 
 
-def _useful_sets(marks: set[int], num_sets: int) -> list[int]:
-    """The sets of an accepting SCC not implied by another (Spot's
-    ``acc_cond::useless``): ``marks`` are the SCC's distinct inner edge marks; set
-    ``y`` is implied by ``x`` when every mark with ``x`` has ``y``."""
-    useless = 0
-    for x in range(num_sets):
-        if useless >> x & 1:
-            continue
-        together = ((1 << num_sets) - 1) & ~(useless | 1 << x)
-        for m in marks:
-            if m >> x & 1:
-                together &= m
-                if not together:
+def implied_sets_per_scc(aut: Automaton) -> dict[int, int]:
+    """For each accepting SCC (with inner edges), the mask of the sets that need no
+    visit of their own there: set ``i`` when the inner edges of another set ``j``
+    all carry ``i`` (visiting ``j`` infinitely often visits ``i``; of sets on the
+    same edges the first is kept), a set on every inner edge among them.  Spot's
+    ``acc_cond::useless`` computes the same per SCC.  Marks of states count on their
+    edges."""
+    k = aut.num_sets
+    scc_of, accepting = scc_info(aut)
+    on: dict[int, list[int]] = {}  # accepting SCC -> per set, its inner edges as a bitset
+    for n, e in enumerate(aut.edges):
+        c = scc_of[e.src]
+        if accepting[c] and scc_of[e.dst] == c:
+            per_set = on.setdefault(c, [0] * k)
+            marks = aut.visited_sets(e)
+            for i in range(k):
+                if marks >> i & 1:
+                    per_set[i] |= 1 << n
+    implied: dict[int, int] = {}
+    for c, per_set in on.items():
+        mask = 0
+        for i, mine in enumerate(per_set):
+            for j, other in enumerate(per_set):
+                if j != i and other & ~mine == 0 and (other != mine or j < i):
+                    mask |= 1 << i  # j visited infinitely often visits i as often
                     break
-        useless |= together
-    return [x for x in range(num_sets) if not useless >> x & 1]
+        implied[c] = mask
+    return implied
 
 
 def renumber_sets_per_scc(aut: Automaton) -> Automaton:
@@ -186,13 +199,11 @@ def renumber_sets_per_scc(aut: Automaton) -> Automaton:
     SCC in the end, where the acceptance is the same.  Transition-based only."""
     if aut.semantics != "omega" or aut.num_sets < 2 or any(aut.state_marks):
         return aut
-    scc_of, accepting = scc_info(aut)
-    inner: dict[int, set[int]] = {}
-    for src, _, dst, marks in aut.edges:
-        c = scc_of[src]
-        if c == scc_of[dst] and accepting[c]:
-            inner.setdefault(c, set()).add(marks)
-    useful = {c: _useful_sets(ms, aut.num_sets) for c, ms in inner.items()}
+    scc_of, _ = scc_info(aut)
+    useful = {
+        c: [x for x in range(aut.num_sets) if not mask >> x & 1]
+        for c, mask in implied_sets_per_scc(aut).items()
+    }
     count = max((len(u) for u in useful.values()), default=0)
     if count in (0, aut.num_sets):
         return aut

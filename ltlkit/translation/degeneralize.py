@@ -28,6 +28,7 @@ from collections.abc import Callable, Sequence
 from itertools import permutations
 
 from ltlkit.automata.automaton import Automaton, Edge, new_edge
+from ltlkit.automata.reduce import implied_sets_per_scc
 from ltlkit.automata.trim import reachable_part, scc_info
 
 __all__ = [
@@ -56,34 +57,15 @@ def saturate_marks(aut: Automaton) -> Automaton:
     k = aut.num_sets
     if k < 2 or aut.semantics != "omega":
         return aut
-    scc_of, accepting = scc_info(aut)
-    on: dict[int, list[int]] = {}  # accepting SCC -> per set, its inner edges as a bitset
-    edges = aut.edges
-    for n, e in enumerate(edges):
-        c = scc_of[e.src]
-        if accepting[c] and scc_of[e.dst] == c:
-            per_set = on.setdefault(c, [0] * k)
-            marks = aut.visited_sets(e)
-            for i in range(k):
-                if marks >> i & 1:
-                    per_set[i] |= 1 << n
-    extra: dict[int, int] = {}
-    for c, per_set in on.items():
-        added = 0
-        for i, mine in enumerate(per_set):
-            for j, other in enumerate(per_set):
-                if j != i and other & ~mine == 0 and (other != mine or j < i):
-                    added |= 1 << i  # j visited infinitely often visits i as often
-                    break
-        if added:
-            extra[c] = added
+    scc_of, _ = scc_info(aut)
+    extra = {c: mask for c, mask in implied_sets_per_scc(aut).items() if mask}
     if not extra:
         return aut
     new_edges = tuple(
         Edge(e.src, e.label, e.dst, e.marks | extra[scc_of[e.src]])
         if scc_of[e.src] in extra and scc_of[e.dst] == scc_of[e.src]
         else e
-        for e in edges
+        for e in aut.edges
     )
     return aut.replace_unchecked(edges=new_edges)
 
@@ -138,22 +120,15 @@ def _accepting_sources(
     accepting), and the other states of accepting SCCs whose inner edges from the
     rest are all unmarked (a marked edge from a state of the first kind then needs
     no accepting copy of its target: that state has counted its mark)."""
-    unmarked: set[int] = set()
-    inner: set[int] = set()
-    for e in aut.edges:
-        c = scc_of[e.src]
-        if c == scc_of[e.dst] and accepting[c]:
-            inner.add(e.src)
-            if not aut.visited_sets(e) & 1:
-                unmarked.add(e.src)
-    sources = inner - unmarked
-    entered_marked: set[int] = set()
-    entered_unmarked: set[int] = set()
-    for e in aut.edges:
-        c = scc_of[e.src]
-        if c == scc_of[e.dst] and accepting[c] and e.src not in sources:
-            (entered_marked if aut.visited_sets(e) & 1 else entered_unmarked).add(e.dst)
-    return sources, (entered_unmarked - entered_marked) - sources
+    inner = [
+        (e.src, e.dst, bool(aut.visited_sets(e) & 1))
+        for e in aut.edges
+        if scc_of[e.src] == scc_of[e.dst] and accepting[scc_of[e.src]]
+    ]
+    sources = {src for src, _, _ in inner} - {src for src, _, marked in inner if not marked}
+    entered = [(dst, marked) for src, dst, marked in inner if src not in sources]
+    marked_into = {dst for dst, marked in entered if marked}
+    return sources, {dst for dst, marked in entered if not marked} - marked_into - sources
 
 
 def degeneralize_tba(aut: Automaton) -> Automaton:
